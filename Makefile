@@ -1,0 +1,54 @@
+# Quick start (fresh Debian 12):  make demo   |   make test
+# Both install missing Debian packages (scripts/install-deps.sh), configure and build first.
+BUILD      ?= build
+JOBS       ?= $(shell nproc)
+CMAKE_ARGS ?=
+GENERATOR  := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
+ifdef CI
+CMAKE_ARGS += -DAIRET_WERROR=ON
+endif
+
+.PHONY: all deps configure build demo test sanitize fuzz format format-check clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@if [ ! -f $(BUILD)/CMakeCache.txt ]; then cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_ARGS); \
+	 else cmake $(BUILD) $(CMAKE_ARGS) >/dev/null; fi
+
+build: configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+demo: build
+	$(BUILD)/bin/airet demo
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# ASan + UBSan build of everything, then the whole test suite under it.
+sanitize: deps
+	cmake -S . -B build-asan $(GENERATOR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="-O1" \
+	  -DAIRET_SANITIZE=ON -DAIRET_BUILD_BENCH=OFF $(CMAKE_ARGS)
+	cmake --build build-asan -j$(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j$(JOBS)
+
+# libFuzzer targets (clang), each run for FUZZ_SECONDS.
+FUZZ_SECONDS ?= 30
+fuzz: deps
+	CXX=clang++ cmake -S . -B build-fuzz $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAIRET_FUZZ=ON \
+	  -DAIRET_BUILD_TESTS=OFF -DAIRET_BUILD_BENCH=OFF
+	cmake --build build-fuzz -j$(JOBS)
+	bash scripts/run-fuzzers.sh build-fuzz/fuzz $(FUZZ_SECONDS)
+
+SOURCES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null)
+format:
+	clang-format -i $(SOURCES)
+
+format-check:
+	clang-format --dry-run --Werror $(SOURCES)
+
+clean:
+	rm -rf $(BUILD) build-asan build-fuzz

@@ -1,0 +1,1 @@
+airet_add_tests(app SOURCES test_cli.cpp)
