@@ -23,6 +23,10 @@
 
 namespace airet::knowledge {
 
+namespace detail {
+struct Impl;
+}
+
 // Interned term id. 0 is "no term"; ids are stable for the lifetime of a KnowledgeBase.
 using TermId = std::uint32_t;
 inline constexpr TermId kNoTerm = 0;
@@ -261,8 +265,7 @@ class KnowledgeBase {
   [[nodiscard]] Stats stats() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::Impl> impl_;
 };
 
 }  // namespace airet::knowledge

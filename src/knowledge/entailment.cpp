@@ -1,0 +1,195 @@
+// Materialised entailment: the OWL 2 RL rules the reasoner needs (docs/knowledge.md lists them).
+// The schema (class and property hierarchies, inverses, characteristics, domains and ranges) is
+// read from the asserted triples and closed first; then every instance triple is pushed through
+// the rules with a work list until nothing new follows. Adding facts is incremental (only the new
+// triples go through the work list); removing facts or changing the schema recomputes.
+#include <algorithm>
+#include <chrono>
+#include <unordered_set>
+
+#include "impl.hpp"
+
+namespace airet::knowledge::detail {
+
+namespace {
+
+// Strict reflexive-free transitive closure of a directed graph given as adjacency lists.
+std::unordered_map<TermId, std::vector<TermId>> close(
+    const std::unordered_map<TermId, std::vector<TermId>>& edges) {
+  std::unordered_map<TermId, std::vector<TermId>> closed;
+  for (const auto& [start, direct] : edges) {
+    (void)direct;
+    std::unordered_set<TermId> seen;
+    std::vector<TermId> stack{start};
+    std::vector<TermId> out;
+    while (!stack.empty()) {
+      const TermId at = stack.back();
+      stack.pop_back();
+      auto it = edges.find(at);
+      if (it == edges.end()) continue;
+      for (TermId next : it->second)
+        if (seen.insert(next).second) {
+          if (next != start) out.push_back(next);
+          stack.push_back(next);
+        }
+    }
+    if (!out.empty()) closed.emplace(start, std::move(out));
+  }
+  return closed;
+}
+
+void add_edge(std::unordered_map<TermId, std::vector<TermId>>& edges, TermId a, TermId b) {
+  auto& v = edges[a];
+  if (std::find(v.begin(), v.end(), b) == v.end()) v.push_back(b);
+}
+
+}  // namespace
+
+bool Impl::is_schema_predicate(TermId p) const {
+  return p == wk.rdfs_subclass || p == wk.rdfs_subproperty || p == wk.owl_equivalent_class ||
+         p == wk.owl_equivalent_property || p == wk.owl_inverse_of || p == wk.rdfs_domain ||
+         p == wk.rdfs_range;
+}
+
+bool Impl::affects_schema(const Triple& t) const {
+  return is_schema_predicate(t.predicate) ||
+         (t.predicate == wk.rdf_type &&
+          (t.object == wk.owl_transitive || t.object == wk.owl_symmetric));
+}
+
+void Impl::rebuild_schema() {
+  std::unordered_map<TermId, std::vector<TermId>> class_edges, property_edges;
+  inverses.clear();
+  domains.clear();
+  ranges.clear();
+  transitive.clear();
+  symmetric.clear();
+  for (const auto& [t, f] : facts) {
+    if (!(f & kAsserted)) continue;
+    if (t.predicate == wk.rdfs_subclass) {
+      add_edge(class_edges, t.subject, t.object);
+    } else if (t.predicate == wk.owl_equivalent_class) {
+      add_edge(class_edges, t.subject, t.object);
+      add_edge(class_edges, t.object, t.subject);
+    } else if (t.predicate == wk.rdfs_subproperty) {
+      add_edge(property_edges, t.subject, t.object);
+    } else if (t.predicate == wk.owl_equivalent_property) {
+      add_edge(property_edges, t.subject, t.object);
+      add_edge(property_edges, t.object, t.subject);
+    } else if (t.predicate == wk.owl_inverse_of) {
+      add_edge(inverses, t.subject, t.object);
+      add_edge(inverses, t.object, t.subject);
+    } else if (t.predicate == wk.rdfs_domain) {
+      add_edge(domains, t.subject, t.object);
+    } else if (t.predicate == wk.rdfs_range) {
+      if (!is_literal(t.object)) add_edge(ranges, t.subject, t.object);
+    } else if (t.predicate == wk.rdf_type) {
+      if (t.object == wk.owl_transitive) transitive.insert(t.subject);
+      if (t.object == wk.owl_symmetric) symmetric.insert(t.subject);
+    }
+  }
+  class_supers = close(class_edges);
+  property_supers = close(property_edges);
+  // A property equivalent to (or a super-property of) a transitive/symmetric one does not inherit
+  // the characteristic; but equivalent properties share it.
+  for (const auto& [p, supers] : property_supers)
+    for (TermId q : supers) {
+      const bool equivalent = [&] {
+        auto it = property_supers.find(q);
+        return it != property_supers.end() &&
+               std::find(it->second.begin(), it->second.end(), p) != it->second.end();
+      }();
+      if (!equivalent) continue;
+      if (transitive.count(q)) transitive.insert(p);
+      if (symmetric.count(q)) symmetric.insert(p);
+    }
+  // Inverses carry over to equivalent properties through the sub-property rule at instance level.
+  class_subs.clear();
+  for (const auto& [c, supers] : class_supers)
+    for (TermId d : supers) class_subs[d].push_back(c);
+}
+
+void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId>* changed) {
+  auto derive = [&](const Triple& t) {
+    if (is_literal(t.subject)) return;
+    if (insert(t, kInferred)) {
+      queue.push_back(t);
+      if (changed) changed->insert(t.subject);
+    }
+  };
+  std::vector<TermId> scratch;
+  while (!queue.empty()) {
+    const Triple t = queue.back();
+    queue.pop_back();
+    const TermId s = t.subject, p = t.predicate, o = t.object;
+    if (p == wk.rdf_type) {
+      if (auto it = class_supers.find(o); it != class_supers.end())
+        for (TermId d : it->second) derive({s, p, d});
+      continue;
+    }
+    if (is_schema_predicate(p)) continue;  // closed in rebuild_schema()
+    if (auto it = property_supers.find(p); it != property_supers.end())
+      for (TermId q : it->second) derive({s, q, o});
+    const bool resource_object = !is_literal(o);
+    if (resource_object) {
+      if (auto it = inverses.find(p); it != inverses.end())
+        for (TermId q : it->second) derive({o, q, s});
+      if (symmetric.count(p)) derive({o, p, s});
+    }
+    if (resource_object && transitive.count(p)) {
+      if (const auto* next = objects(o, p)) {
+        scratch.assign(next->begin(), next->end());
+        for (TermId z : scratch) derive({s, p, z});
+      }
+      if (const auto* prev = subjects(p, s)) {
+        scratch.assign(prev->begin(), prev->end());
+        for (TermId w : scratch) derive({w, p, o});
+      }
+    }
+    if (auto it = domains.find(p); it != domains.end())
+      for (TermId c : it->second) derive({s, wk.rdf_type, c});
+    if (resource_object)
+      if (auto it = ranges.find(p); it != ranges.end())
+        for (TermId c : it->second) derive({o, wk.rdf_type, c});
+  }
+}
+
+std::unordered_set<TermId> Impl::materialise_all() {
+  const auto start = std::chrono::steady_clock::now();
+  // Remember what was inferred to report which subjects changed.
+  std::unordered_set<Triple, TripleHash> before;
+  std::vector<Triple> inferred_only;
+  for (const auto& [t, f] : facts) {
+    if (f == kInferred) inferred_only.push_back(t);
+    if (f & kInferred) before.insert(t);
+  }
+  for (const auto& t : inferred_only) erase(t);
+  for (auto& [t, f] : facts) f = kAsserted;
+  inferred_count = 0;
+
+  rebuild_schema();
+  std::vector<Triple> queue;
+  queue.reserve(facts.size());
+  for (const auto& [t, f] : facts) {
+    (void)f;
+    queue.push_back(t);
+  }
+  // Schema closure as triples, so that queries on rdfs:subClassOf see the hierarchy.
+  for (const auto& [c, supers] : class_supers)
+    for (TermId d : supers) insert({c, wk.rdfs_subclass, d}, kInferred);
+  for (const auto& [p, supers] : property_supers)
+    for (TermId q : supers) insert({p, wk.rdfs_subproperty, q}, kInferred);
+  // A triple both asserted and entailed keeps the inferred bit for the change report below.
+  materialise_from(std::move(queue), nullptr);
+
+  std::unordered_set<TermId> changed;
+  for (const auto& [t, f] : facts)
+    if ((f & kInferred) && !before.count(t)) changed.insert(t.subject);
+  for (const auto& t : before)
+    if (!(flags(t) & kInferred)) changed.insert(t.subject);
+  entailment_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return changed;
+}
+
+}  // namespace airet::knowledge::detail

@@ -1,0 +1,687 @@
+// Terms, indices, queries, names and typed access of the KnowledgeBase.
+#include "airet/knowledge/knowledge_base.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <string>
+
+#include "airet/knowledge/vocabulary.hpp"
+#include "impl.hpp"
+
+namespace airet::knowledge {
+
+namespace detail {
+
+namespace {
+std::string cat(std::string_view a, std::string_view b) {
+  std::string s(a);
+  s += b;
+  return s;
+}
+}  // namespace
+
+Impl::Impl() {
+  terms.emplace_back();  // id 0: no term
+  auto r = [&](std::string_view local) { return intern_iri(cat(vocab::rdf, local)); };
+  auto rs = [&](std::string_view local) { return intern_iri(cat(vocab::rdfs, local)); };
+  auto o = [&](std::string_view local) { return intern_iri(cat(vocab::owl, local)); };
+  auto x = [&](std::string_view local) { return intern_iri(cat(vocab::xsd, local)); };
+  wk.rdf_type = r("type");
+  wk.rdf_property = r("Property");
+  wk.rdf_lang_string = r("langString");
+  wk.rdfs_subclass = rs("subClassOf");
+  wk.rdfs_subproperty = rs("subPropertyOf");
+  wk.rdfs_domain = rs("domain");
+  wk.rdfs_range = rs("range");
+  wk.rdfs_class = rs("Class");
+  wk.owl_class = o("Class");
+  wk.owl_equivalent_class = o("equivalentClass");
+  wk.owl_equivalent_property = o("equivalentProperty");
+  wk.owl_inverse_of = o("inverseOf");
+  wk.owl_transitive = o("TransitiveProperty");
+  wk.owl_symmetric = o("SymmetricProperty");
+  wk.owl_imports = o("imports");
+  wk.owl_ontology = o("Ontology");
+  wk.owl_object_property = o("ObjectProperty");
+  wk.owl_datatype_property = o("DatatypeProperty");
+  wk.owl_annotation_property = o("AnnotationProperty");
+  wk.owl_named_individual = o("NamedIndividual");
+  wk.owl_thing = o("Thing");
+  wk.owl_restriction = o("Restriction");
+  wk.xsd_string = x("string");
+  wk.xsd_double = x("double");
+  wk.xsd_decimal = x("decimal");
+  wk.xsd_integer = x("integer");
+  wk.xsd_boolean = x("boolean");
+  prefixes = {{"rdf", std::string(vocab::rdf)},      {"rdfs", std::string(vocab::rdfs)},
+              {"owl", std::string(vocab::owl)},      {"xsd", std::string(vocab::xsd)},
+              {"airet", std::string(vocab::airet)},  {"lab", std::string(vocab::lab)},
+              {"cora", std::string(vocab::cora)},    {"corax", std::string(vocab::corax)},
+              {"rparts", std::string(vocab::rparts)}};
+}
+
+Impl::~Impl() {
+  if (journal_fd >= 0) ::close(journal_fd);
+}
+
+TermId Impl::intern_iri(std::string_view iri) {
+  auto [it, fresh] = iri_ids.try_emplace(std::string(iri), static_cast<TermId>(terms.size()));
+  if (fresh) {
+    Term t;
+    t.kind = TermKind::Iri;
+    t.text = std::string(iri);
+    terms.push_back(std::move(t));
+  }
+  return it->second;
+}
+
+TermId Impl::intern_blank(std::string_view label) {
+  auto [it, fresh] = blank_ids.try_emplace(std::string(label), static_cast<TermId>(terms.size()));
+  if (fresh) {
+    Term t;
+    t.kind = TermKind::Blank;
+    t.text = std::string(label);
+    terms.push_back(std::move(t));
+  }
+  return it->second;
+}
+
+TermId Impl::intern_literal(std::string_view lexical, TermId datatype, std::string_view language) {
+  if (datatype == kNoTerm) datatype = language.empty() ? wk.xsd_string : wk.rdf_lang_string;
+  std::string key;
+  key.reserve(lexical.size() + language.size() + 8);
+  key.append(reinterpret_cast<const char*>(&datatype), sizeof datatype);
+  key += language;
+  key += '\x1f';
+  key += lexical;
+  auto [it, fresh] = literal_ids.try_emplace(std::move(key), static_cast<TermId>(terms.size()));
+  if (fresh) {
+    Term t;
+    t.kind = TermKind::Literal;
+    t.text = std::string(lexical);
+    t.datatype = datatype;
+    t.language = std::string(language);
+    (void)check_lexical(t.text, terms[datatype].text, &t.number, &t.has_number);
+    terms.push_back(std::move(t));
+  }
+  return it->second;
+}
+
+TermId Impl::find_iri(std::string_view iri) const {
+  auto it = iri_ids.find(std::string(iri));
+  return it == iri_ids.end() ? kNoTerm : it->second;
+}
+
+static std::string_view local_of(std::string_view iri) {
+  const auto cut = iri.find_last_of("#/:");
+  if (cut == std::string_view::npos || cut + 1 >= iri.size()) return iri;
+  return iri.substr(cut + 1);
+}
+
+void Impl::build_local_index() {
+  for (; local_indexed < terms.size(); ++local_indexed) {
+    const Term& t = terms[local_indexed];
+    if (t.kind != TermKind::Iri) continue;
+    local_index[std::string(local_of(t.text))].push_back(static_cast<TermId>(local_indexed));
+  }
+}
+
+bool Impl::insert(const Triple& t, std::uint8_t flag) {
+  auto [it, fresh] = facts.try_emplace(t, flag);
+  if (!fresh) {
+    const std::uint8_t before = it->second;
+    it->second |= flag;
+    if (!(before & kAsserted) && (flag & kAsserted)) {
+      ++asserted_count;
+      if (before & kInferred) --inferred_count;  // counted once, as asserted
+    }
+    return false;
+  }
+  if (flag & kAsserted)
+    ++asserted_count;
+  else
+    ++inferred_count;
+  auto& objs = sp_index[pair_key(t.subject, t.predicate)];
+  if (objs.empty()) subject_predicates[t.subject].push_back(t.predicate);
+  objs.push_back(t.object);
+  po_index[pair_key(t.predicate, t.object)].push_back(t.subject);
+  return true;
+}
+
+static void erase_value(std::vector<TermId>& v, TermId x) {
+  auto it = std::find(v.begin(), v.end(), x);
+  if (it != v.end()) v.erase(it);
+}
+
+void Impl::erase(const Triple& t) {
+  auto it = facts.find(t);
+  if (it == facts.end()) return;
+  if (it->second & kAsserted)
+    --asserted_count;
+  else
+    --inferred_count;
+  facts.erase(it);
+  auto sp = sp_index.find(pair_key(t.subject, t.predicate));
+  if (sp != sp_index.end()) {
+    erase_value(sp->second, t.object);
+    if (sp->second.empty()) {
+      sp_index.erase(sp);
+      auto sub = subject_predicates.find(t.subject);
+      if (sub != subject_predicates.end()) {
+        erase_value(sub->second, t.predicate);
+        if (sub->second.empty()) subject_predicates.erase(sub);
+      }
+    }
+  }
+  auto po = po_index.find(pair_key(t.predicate, t.object));
+  if (po != po_index.end()) {
+    erase_value(po->second, t.subject);
+    if (po->second.empty()) po_index.erase(po);
+  }
+}
+
+bool Impl::assert_triple(const Triple& t, CompactLocation where) {
+  const std::uint8_t before = flags(t);
+  insert(t, kAsserted);
+  if (where.file != 0) locations.try_emplace(t, where);
+  return !(before & kAsserted);
+}
+
+std::optional<SourceLocation> Impl::location_of(const Triple& t) const {
+  auto it = locations.find(t);
+  if (it == locations.end() || it->second.file == 0) return std::nullopt;
+  return SourceLocation{files[it->second.file - 1].string(), it->second.line};
+}
+
+std::string Impl::where(const Triple& t) const {
+  auto loc = location_of(t);
+  if (!loc) return {};
+  return loc->file + ":" + std::to_string(loc->line) + ": ";
+}
+
+std::string Impl::display(TermId id) const {
+  if (id == kNoTerm || id >= terms.size()) return "<?>";
+  const Term& t = terms[id];
+  switch (t.kind) {
+    case TermKind::Blank:
+      return "_:" + t.text;
+    case TermKind::Literal: {
+      std::string out = "\"" + escape_ntriples(t.text) + "\"";
+      if (!t.language.empty()) return out + "@" + t.language;
+      if (t.datatype != wk.xsd_string) out += "^^" + display(t.datatype);
+      return out;
+    }
+    case TermKind::Iri:
+      break;
+  }
+  std::string_view best_prefix;
+  std::size_t best_len = 0;
+  for (const auto& [prefix, ns] : prefixes) {
+    if (ns.size() > best_len && t.text.size() > ns.size() &&
+        t.text.compare(0, ns.size(), ns) == 0 &&
+        t.text.find_first_of("/#", ns.size()) == std::string::npos) {
+      best_prefix = prefix;
+      best_len = ns.size();
+    }
+  }
+  if (best_len > 0) return std::string(best_prefix) + ":" + t.text.substr(best_len);
+  return "<" + t.text + ">";
+}
+
+std::string Impl::display(const Triple& t) const {
+  return display(t.subject) + " " + display(t.predicate) + " " + display(t.object);
+}
+
+}  // namespace detail
+
+using detail::Impl;
+using detail::pair_key;
+
+// ---- Value ----------------------------------------------------------------------------------
+
+Value Value::resource(TermId term) {
+  Value v;
+  v.kind_ = Kind::Resource;
+  v.term_ = term;
+  return v;
+}
+Value Value::literal(std::string lexical, std::string datatype_iri) {
+  Value v;
+  v.kind_ = Kind::Literal;
+  v.lexical_ = std::move(lexical);
+  v.datatype_ = std::move(datatype_iri);
+  return v;
+}
+Value Value::number(double value) {
+  char buf[64];
+  // Shortest text that reads back to the same double, in xsd:double form.
+  auto res = std::to_chars(buf, buf + sizeof buf, value);
+  std::string text(buf, res.ptr);
+  if (text == "inf") text = "INF";
+  if (text == "-inf") text = "-INF";
+  if (text == "nan" || text == "-nan") text = "NaN";
+  return literal(std::move(text), std::string(vocab::xsd) + "double");
+}
+Value Value::integer(std::int64_t value) {
+  return literal(std::to_string(value), std::string(vocab::xsd) + "integer");
+}
+Value Value::boolean(bool value) {
+  return literal(value ? "true" : "false", std::string(vocab::xsd) + "boolean");
+}
+Value Value::text(std::string value) {
+  return literal(std::move(value), std::string(vocab::xsd) + "string");
+}
+
+// ---- Subscription -----------------------------------------------------------------------------
+
+Subscription::Subscription(Subscription&& other) noexcept : cancel_(std::move(other.cancel_)) {
+  other.cancel_ = nullptr;
+}
+Subscription& Subscription::operator=(Subscription&& other) noexcept {
+  if (this != &other) {
+    reset();
+    cancel_ = std::move(other.cancel_);
+    other.cancel_ = nullptr;
+  }
+  return *this;
+}
+Subscription::~Subscription() {
+  reset();
+}
+void Subscription::reset() {
+  if (cancel_) {
+    auto cancel = std::move(cancel_);
+    cancel_ = nullptr;
+    cancel();
+  }
+}
+
+// ---- KnowledgeBase: terms -------------------------------------------------------------------
+
+KnowledgeBase::KnowledgeBase() : impl_(std::make_unique<Impl>()) {}
+KnowledgeBase::~KnowledgeBase() = default;
+KnowledgeBase::KnowledgeBase(KnowledgeBase&&) noexcept = default;
+KnowledgeBase& KnowledgeBase::operator=(KnowledgeBase&&) noexcept = default;
+
+const std::vector<Diagnostic>& KnowledgeBase::diagnostics() const {
+  return impl_->diagnostics;
+}
+std::vector<std::filesystem::path> KnowledgeBase::loaded_files() const {
+  return impl_->files;
+}
+
+TermId KnowledgeBase::iri(std::string_view full_iri) {
+  return impl_->intern_iri(full_iri);
+}
+TermId KnowledgeBase::find_iri(std::string_view full_iri) const {
+  return impl_->find_iri(full_iri);
+}
+const Term& KnowledgeBase::term(TermId id) const {
+  if (id >= impl_->terms.size()) throw KnowledgeError("unknown term id " + std::to_string(id));
+  return impl_->terms[id];
+}
+std::string_view KnowledgeBase::local_name(TermId id) const {
+  const Term& t = term(id);
+  if (t.kind != TermKind::Iri) return t.text;
+  return detail::local_of(t.text);
+}
+std::string KnowledgeBase::display(TermId id) const {
+  return impl_->display(id);
+}
+std::optional<std::string> KnowledgeBase::prefix_iri(std::string_view prefix) const {
+  auto it = impl_->prefixes.find(std::string(prefix));
+  if (it == impl_->prefixes.end()) return std::nullopt;
+  return it->second;
+}
+
+// ---- names ----------------------------------------------------------------------------------
+
+namespace {
+
+bool described(const Impl& impl, TermId id) {
+  auto it = impl.subject_predicates.find(id);
+  if (it == impl.subject_predicates.end()) return false;
+  for (TermId p : it->second)
+    if (const auto* objs = impl.objects(id, p))
+      for (TermId o : *objs)
+        if (impl.flags({id, p, o}) & detail::kAsserted) return true;
+  return false;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t limit) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    std::size_t best = row[0];
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+      best = std::min(best, row[j]);
+    }
+    if (best > limit) return limit + 1;
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+TermId KnowledgeBase::resolve(std::string_view name) const {
+  if (name.empty()) return kNoTerm;
+  if (name.front() == '<' && name.back() == '>' && name.size() >= 2)
+    return impl_->find_iri(name.substr(1, name.size() - 2));
+  if (name.find("://") != std::string_view::npos || name.rfind("urn:", 0) == 0)
+    return impl_->find_iri(name);
+  const auto colon = name.find(':');
+  if (colon != std::string_view::npos) {
+    auto it = impl_->prefixes.find(std::string(name.substr(0, colon)));
+    if (it == impl_->prefixes.end()) return kNoTerm;
+    return impl_->find_iri(it->second + std::string(name.substr(colon + 1)));
+  }
+  impl_->build_local_index();
+  auto it = impl_->local_index.find(std::string(name));
+  if (it == impl_->local_index.end()) return kNoTerm;
+  if (it->second.size() == 1) return it->second.front();
+  TermId chosen = kNoTerm;
+  for (TermId id : it->second) {
+    if (!described(*impl_, id)) continue;
+    if (chosen != kNoTerm) return kNoTerm;  // ambiguous
+    chosen = id;
+  }
+  return chosen;
+}
+
+std::vector<std::string> KnowledgeBase::closest_names(std::string_view name,
+                                                      std::size_t max_results) const {
+  impl_->build_local_index();
+  std::string_view key = name;
+  if (auto colon = key.find(':'); colon != std::string_view::npos && key.find("://") == key.npos)
+    key = key.substr(colon + 1);
+  const std::size_t limit = std::max<std::size_t>(2, (key.size() + 2) / 3);
+  std::vector<std::pair<std::size_t, std::string>> scored;
+  for (const auto& [local, ids] : impl_->local_index) {
+    if (local.empty()) continue;
+    const std::size_t diff =
+        local.size() > key.size() ? local.size() - key.size() : key.size() - local.size();
+    if (diff > limit) continue;
+    const std::size_t d = edit_distance(key, local, limit);
+    if (d > limit) continue;
+    if (ids.size() == 1 || d == 0) {
+      for (TermId id : ids) scored.emplace_back(d, ids.size() == 1 ? local : impl_->display(id));
+    } else {
+      scored.emplace_back(d, local);
+    }
+  }
+  std::sort(scored.begin(), scored.end());
+  scored.erase(std::unique(scored.begin(), scored.end()), scored.end());
+  std::vector<std::string> out;
+  for (auto& [d, s] : scored) {
+    if (out.size() >= max_results) break;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+TermId KnowledgeBase::require(std::string_view name) const {
+  const TermId id = resolve(name);
+  if (id != kNoTerm) return id;
+  std::string message;
+  impl_->build_local_index();
+  auto it = impl_->local_index.find(std::string(name));
+  std::vector<std::string> suggestions;
+  if (it != impl_->local_index.end() && it->second.size() > 1) {
+    message = "ambiguous name '" + std::string(name) + "': it could be";
+    for (TermId cand : it->second) {
+      suggestions.push_back(impl_->display(cand));
+      message += " " + suggestions.back();
+    }
+    message += "; use a prefixed name or the full IRI";
+  } else {
+    suggestions = closest_names(name);
+    message = "unknown name '" + std::string(name) + "'";
+    if (!suggestions.empty()) {
+      message += "; did you mean";
+      for (std::size_t i = 0; i < suggestions.size(); ++i)
+        message += (i ? ", " : " ") + suggestions[i];
+      message += "?";
+    }
+  }
+  throw UnknownNameError(std::string(name), std::move(suggestions), message);
+}
+
+// ---- queries --------------------------------------------------------------------------------
+
+std::span<const TermId> KnowledgeBase::objects(TermId subject, TermId predicate) const {
+  const auto* v = impl_->objects(subject, predicate);
+  return v ? std::span<const TermId>(*v) : std::span<const TermId>();
+}
+std::span<const TermId> KnowledgeBase::subjects(TermId predicate, TermId object) const {
+  const auto* v = impl_->subjects(predicate, object);
+  return v ? std::span<const TermId>(*v) : std::span<const TermId>();
+}
+TermId KnowledgeBase::object(TermId subject, TermId predicate) const {
+  const auto* v = impl_->objects(subject, predicate);
+  return v && !v->empty() ? v->front() : kNoTerm;
+}
+std::vector<Fact> KnowledgeBase::facts_about(TermId subject) const {
+  std::vector<Fact> out;
+  auto it = impl_->subject_predicates.find(subject);
+  if (it == impl_->subject_predicates.end()) return out;
+  for (TermId p : it->second)
+    for (TermId o : objects(subject, p)) {
+      const Triple t{subject, p, o};
+      out.push_back(
+          {t, (impl_->flags(t) & detail::kAsserted) ? Origin::Asserted : Origin::Inferred});
+    }
+  return out;
+}
+bool KnowledgeBase::contains(const Triple& triple) const {
+  return impl_->flags(triple) != 0;
+}
+bool KnowledgeBase::is_asserted(const Triple& triple) const {
+  return (impl_->flags(triple) & detail::kAsserted) != 0;
+}
+std::optional<Origin> KnowledgeBase::origin(const Triple& triple) const {
+  const auto f = impl_->flags(triple);
+  if (f == 0) return std::nullopt;
+  return (f & detail::kAsserted) ? Origin::Asserted : Origin::Inferred;
+}
+void KnowledgeBase::for_each_fact(const std::function<void(const Fact&)>& fn) const {
+  for (const auto& [t, f] : impl_->facts)
+    fn({t, (f & detail::kAsserted) ? Origin::Asserted : Origin::Inferred});
+}
+
+bool KnowledgeBase::is_instance_of(TermId individual, TermId cls) const {
+  return impl_->flags({individual, impl_->wk.rdf_type, cls}) != 0;
+}
+std::span<const TermId> KnowledgeBase::types(TermId individual) const {
+  return objects(individual, impl_->wk.rdf_type);
+}
+std::span<const TermId> KnowledgeBase::instances_of(TermId cls) const {
+  return subjects(impl_->wk.rdf_type, cls);
+}
+bool KnowledgeBase::is_subclass_of(TermId sub, TermId super) const {
+  if (sub == super) return true;
+  auto it = impl_->class_supers.find(sub);
+  if (it == impl_->class_supers.end()) return false;
+  return std::find(it->second.begin(), it->second.end(), super) != it->second.end();
+}
+std::span<const TermId> KnowledgeBase::superclasses(TermId cls) const {
+  auto it = impl_->class_supers.find(cls);
+  return it == impl_->class_supers.end() ? std::span<const TermId>()
+                                         : std::span<const TermId>(it->second);
+}
+std::span<const TermId> KnowledgeBase::subclasses(TermId cls) const {
+  auto it = impl_->class_subs.find(cls);
+  return it == impl_->class_subs.end() ? std::span<const TermId>()
+                                       : std::span<const TermId>(it->second);
+}
+bool KnowledgeBase::is_subproperty_of(TermId sub, TermId super) const {
+  if (sub == super) return true;
+  auto it = impl_->property_supers.find(sub);
+  if (it == impl_->property_supers.end()) return false;
+  return std::find(it->second.begin(), it->second.end(), super) != it->second.end();
+}
+
+static bool builtin_iri(const std::string& iri) {
+  return iri.rfind(vocab::owl, 0) == 0 || iri.rfind(vocab::rdf, 0) == 0 ||
+         iri.rfind(vocab::rdfs, 0) == 0 || iri.rfind(vocab::xsd, 0) == 0;
+}
+
+std::vector<TermId> KnowledgeBase::most_specific_types(TermId individual) const {
+  std::vector<TermId> named;
+  for (TermId c : types(individual)) {
+    const Term& t = impl_->term(c);
+    if (t.kind == TermKind::Iri && !builtin_iri(t.text)) named.push_back(c);
+  }
+  std::vector<TermId> out;
+  for (TermId c : named) {
+    bool has_strict_sub = false;
+    for (TermId d : named)
+      if (d != c && is_subclass_of(d, c) && !is_subclass_of(c, d)) has_strict_sub = true;
+    if (!has_strict_sub) out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(), [&](TermId a, TermId b) {
+    return std::pair(local_name(a), a) < std::pair(local_name(b), b);
+  });
+  return out;
+}
+
+std::vector<TermId> KnowledgeBase::annotation_values(TermId subject, TermId property) const {
+  std::vector<TermId> out;
+  for (TermId o : objects(subject, property))
+    if (impl_->flags({subject, property, o}) & detail::kAsserted) out.push_back(o);
+  return out;
+}
+
+// ---- typed access ---------------------------------------------------------------------------
+
+namespace {
+
+[[noreturn]] void value_error(const Impl& impl, const Triple& t, const std::string& what) {
+  throw KnowledgeError(impl.where(t) + "the value of " + impl.display(t.predicate) + " on " +
+                       impl.display(t.subject) + " " + what + " (triple " + impl.display(t) + ")");
+}
+
+// The single value of (s, p), or kNoTerm; several distinct values are an error.
+TermId single_value(const Impl& impl, TermId s, TermId p) {
+  const auto* objs = impl.objects(s, p);
+  if (!objs || objs->empty()) return kNoTerm;
+  if (objs->size() > 1) {
+    // Equal numbers written differently ("0.2" and "0.20"^^xsd:double) are not a conflict.
+    const Term& first = impl.term(objs->front());
+    for (TermId o : *objs) {
+      const Term& t = impl.term(o);
+      if (!(first.has_number && t.has_number && first.number == t.number))
+        value_error(impl, {s, p, o},
+                    "has " + std::to_string(objs->size()) + " values where one is expected");
+    }
+  }
+  return objs->front();
+}
+
+}  // namespace
+
+std::optional<double> KnowledgeBase::number(TermId subject, TermId property) const {
+  const TermId o = single_value(*impl_, subject, property);
+  if (o == kNoTerm) return std::nullopt;
+  const Term& t = impl_->terms[o];
+  if (t.has_number) [[likely]]
+    return t.number;
+  if (t.kind != TermKind::Literal) value_error(*impl_, {subject, property, o}, "is not a number");
+  if (detail::is_numeric_datatype(impl_->terms[t.datatype].text))
+    value_error(*impl_, {subject, property, o},
+                "is not a valid " + impl_->display(t.datatype) + " lexical form");
+  value_error(*impl_, {subject, property, o},
+              "is not a number (datatype " + impl_->display(t.datatype) + ")");
+}
+
+std::optional<std::int64_t> KnowledgeBase::integer(TermId subject, TermId property) const {
+  const TermId o = single_value(*impl_, subject, property);
+  if (o == kNoTerm) return std::nullopt;
+  const Term& t = impl_->terms[o];
+  if (t.kind != TermKind::Literal ||
+      detail::lexical_kind(impl_->terms[t.datatype].text) != detail::LexicalKind::Integer ||
+      !t.has_number)
+    value_error(*impl_, {subject, property, o}, "is not an integer");
+  return static_cast<std::int64_t>(t.number);
+}
+
+std::optional<bool> KnowledgeBase::boolean(TermId subject, TermId property) const {
+  const TermId o = single_value(*impl_, subject, property);
+  if (o == kNoTerm) return std::nullopt;
+  const Term& t = impl_->terms[o];
+  if (t.kind == TermKind::Literal && t.datatype == impl_->wk.xsd_boolean) {
+    if (t.text == "true" || t.text == "1") return true;
+    if (t.text == "false" || t.text == "0") return false;
+  }
+  value_error(*impl_, {subject, property, o}, "is not an xsd:boolean");
+}
+
+std::optional<std::string> KnowledgeBase::text(TermId subject, TermId property) const {
+  const TermId o = single_value(*impl_, subject, property);
+  if (o == kNoTerm) return std::nullopt;
+  const Term& t = impl_->terms[o];
+  if (t.kind != TermKind::Literal) value_error(*impl_, {subject, property, o}, "is not a literal");
+  return t.text;
+}
+
+std::optional<double> KnowledgeBase::probability(TermId subject, TermId property) const {
+  auto v = number(subject, property);
+  if (v && !(*v >= 0.0 && *v <= 1.0))
+    value_error(*impl_, {subject, property, single_value(*impl_, subject, property)},
+                "is not a probability in [0, 1]");
+  return v;
+}
+
+std::optional<SourceLocation> KnowledgeBase::location(const Triple& triple) const {
+  return impl_->location_of(triple);
+}
+
+// ---- stats ----------------------------------------------------------------------------------
+
+Stats KnowledgeBase::stats() const {
+  Stats s;
+  const auto& wk = impl_->wk;
+  s.asserted_triples = impl_->asserted_count;
+  s.inferred_triples = impl_->inferred_count;
+  s.terms = impl_->terms.size() - 1;
+  s.files = impl_->files.size();
+  s.load_ms = impl_->load_ms;
+  s.entailment_ms = impl_->entailment_ms;
+  std::unordered_set<TermId> classes, properties, individuals;
+  for (const auto& [t, f] : impl_->facts) {
+    (void)f;
+    if (impl_->term(t.predicate).kind == TermKind::Iri &&
+        !builtin_iri(impl_->term(t.predicate).text))
+      properties.insert(t.predicate);
+    if (t.predicate == wk.rdf_type) {
+      const Term& cls = impl_->term(t.object);
+      if (t.object == wk.owl_class || t.object == wk.rdfs_class) {
+        if (impl_->term(t.subject).kind == TermKind::Iri) classes.insert(t.subject);
+      } else if (t.object == wk.owl_object_property || t.object == wk.owl_datatype_property ||
+                 t.object == wk.owl_annotation_property || t.object == wk.rdf_property) {
+        properties.insert(t.subject);
+      } else if (cls.kind == TermKind::Iri && !builtin_iri(cls.text) &&
+                 impl_->term(t.subject).kind == TermKind::Iri) {
+        individuals.insert(t.subject);
+        classes.insert(t.object);
+      } else if (t.object == wk.owl_named_individual) {
+        individuals.insert(t.subject);
+      }
+    }
+  }
+  s.classes = classes.size();
+  s.properties = properties.size();
+  s.individuals = individuals.size();
+  return s;
+}
+
+}  // namespace airet::knowledge
