@@ -1,0 +1,346 @@
+#include "airet/reasoner/reasoner.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "airet/bayes/learning.hpp"
+#include "evaluate.hpp"
+#include "terms.hpp"
+
+namespace airet::reasoner {
+
+using detail::Candidate;
+using detail::Evaluation;
+using knowledge::kNoTerm;
+using knowledge::TermId;
+
+std::string_view to_string(Task task) {
+  switch (task) {
+    case Task::Pick:
+      return "pick";
+    case Task::Place:
+      return "place";
+    case Task::Move:
+      return "move";
+  }
+  return "pick";
+}
+
+std::optional<Task> parse_task(std::string_view text) {
+  if (text == "pick") return Task::Pick;
+  if (text == "place") return Task::Place;
+  if (text == "move") return Task::Move;
+  return std::nullopt;
+}
+
+QueryError::QueryError(const std::string& message, std::string name,
+                       std::vector<std::string> suggestions)
+    : std::runtime_error(message), name_(std::move(name)), suggestions_(std::move(suggestions)) {}
+
+namespace {
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::vector<std::string> closest(std::string_view name, std::vector<std::string> candidates,
+                                 std::size_t max_results = 3) {
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [&](const std::string& x, const std::string& y) {
+                     return edit_distance(name, x) < edit_distance(name, y);
+                   });
+  if (candidates.size() > max_results) candidates.resize(max_results);
+  return candidates;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "(none known)" : out;
+}
+
+}  // namespace
+
+struct Reasoner::Impl {
+  knowledge::KnowledgeBase& kb;
+  Options options;
+  detail::Terms terms;
+  knowledge::Subscription subscription;
+
+  std::vector<detail::Constraint> constraints;
+  bool constraints_dirty = true;
+
+  struct Entry {
+    Query names;  // the query as local names
+    Task task = Task::Pick;
+    TermId robot = kNoTerm, object = kNoTerm, target = kNoTerm;
+    std::vector<detail::NodeEvidence> evidence;
+    std::vector<TermId> depends_on;  // what the list of candidates depends on
+    bool dirty = true;
+    std::vector<Candidate> candidates;
+    std::vector<Evaluation> evaluations;
+    std::vector<bool> evaluation_dirty;
+  };
+  std::unordered_map<std::string, Entry> cache;
+  std::unordered_map<std::string, Evaluation> last_by_action;  // for record_outcome
+
+  Impl(knowledge::KnowledgeBase& k, Options o) : kb(k), options(o), terms(k) {
+    subscription = kb.subscribe_all([this](const knowledge::Change& change) { on_change(change); });
+  }
+
+  void invalidate_all() {
+    constraints_dirty = true;
+    for (auto& [key, entry] : cache) entry.dirty = true;
+  }
+
+  // A change to a class, a constraint or a type can alter any answer; any other change only the
+  // evaluations that read the changed subject.
+  void on_change(const knowledge::Change& change) {
+    bool structural = kb.is_instance_of(change.subject, terms.hard_constraint) ||
+                      kb.is_instance_of(change.subject, terms.owl_class) ||
+                      !kb.subclasses(change.subject).empty();
+    for (const auto& [kind, triple] : change.asserted) {
+      const TermId p = triple.predicate;
+      if (p == terms.rdf_type || p == terms.for_gripper_type || p == terms.for_product_shape ||
+          p == terms.depends_on || p == terms.applies_to_action_type || p == terms.action_of)
+        structural = true;
+    }
+    if (structural) {
+      invalidate_all();
+      return;
+    }
+    for (auto& [key, entry] : cache) {
+      if (entry.dirty) continue;
+      if (std::binary_search(entry.depends_on.begin(), entry.depends_on.end(), change.subject)) {
+        entry.dirty = true;
+        continue;
+      }
+      for (std::size_t i = 0; i < entry.evaluations.size(); ++i) {
+        const auto& deps = entry.evaluations[i].depends_on;
+        if (std::binary_search(deps.begin(), deps.end(), change.subject))
+          entry.evaluation_dirty[i] = true;
+      }
+    }
+  }
+
+  detail::Context context() const { return {kb, terms, options, constraints}; }
+
+  std::vector<std::string> local_names_of(std::initializer_list<TermId> classes) const {
+    std::vector<std::string> names;
+    for (TermId cls : classes)
+      for (TermId i : kb.instances_of(cls)) names.emplace_back(kb.local_name(i));
+    return names;
+  }
+
+  TermId resolve(std::string_view name, std::string_view what,
+                 std::initializer_list<TermId> expected) const {
+    const TermId id = kb.resolve(name);
+    if (id != kNoTerm && kb.term(id).kind == knowledge::TermKind::Iri &&
+        !kb.facts_about(id).empty())
+      return id;
+    auto suggestions = closest(name, local_names_of(expected));
+    if (suggestions.empty()) suggestions = kb.closest_names(name);
+    throw QueryError(
+        fmt::format("unknown {} '{}'; closest names: {}", what, name, join(suggestions)),
+        std::string(name), suggestions);
+  }
+
+  TermId resolve_robot(std::string_view name) const {
+    const TermId id = resolve(name, "robot", {terms.robot_class, terms.tiago_class});
+    if (kb.is_instance_of(id, terms.robot_class) || kb.is_instance_of(id, terms.tiago_class) ||
+        !kb.objects(id, terms.has_arm).empty() || !kb.objects(id, terms.has_mobile_base).empty())
+      return id;
+    auto robots = closest(name, local_names_of({terms.robot_class, terms.tiago_class}));
+    throw QueryError(fmt::format("'{}' is not a robot; robots: {}", name, join(robots)),
+                     std::string(name), robots);
+  }
+
+  std::vector<detail::NodeEvidence> resolve_evidence(
+      const std::vector<Observation>& observed) const {
+    std::vector<detail::NodeEvidence> out;
+    for (const Observation& o : observed) {
+      const TermId id = resolve(o.component, "component", {terms.prior_over_plans});
+      if (kb.is_instance_of(id, terms.prior_over_plans)) {
+        out.push_back({id, o.works});
+        continue;
+      }
+      const auto nodes = kb.subjects(terms.prior_of, id);
+      if (nodes.empty())
+        throw QueryError(
+            fmt::format("'{}' has no prior node (airet:priorOf) to observe", o.component),
+            o.component, {});
+      for (TermId n : nodes) out.push_back({n, o.works});
+    }
+    return out;
+  }
+
+  void refresh(Entry& entry) {
+    if (constraints_dirty) {
+      constraints = detail::read_constraints(kb, terms);
+      constraints_dirty = false;
+    }
+    const auto ctx = context();
+    if (entry.dirty) {
+      entry.candidates =
+          detail::candidates(ctx, entry.task, entry.robot, entry.object, entry.target);
+      entry.depends_on = {entry.robot};
+      for (const auto& cand : entry.candidates)
+        if (cand.arm != kNoTerm) entry.depends_on.push_back(cand.arm);
+      std::sort(entry.depends_on.begin(), entry.depends_on.end());
+      entry.depends_on.erase(std::unique(entry.depends_on.begin(), entry.depends_on.end()),
+                             entry.depends_on.end());
+      entry.evaluations.assign(entry.candidates.size(), Evaluation{});
+      entry.evaluation_dirty.assign(entry.candidates.size(), true);
+      entry.dirty = false;
+    }
+    for (std::size_t i = 0; i < entry.candidates.size(); ++i) {
+      if (!entry.evaluation_dirty[i]) continue;
+      entry.evaluations[i] = detail::evaluate(ctx, entry.candidates[i], entry.evidence);
+      entry.evaluation_dirty[i] = false;
+      last_by_action[entry.evaluations[i].action.id] = entry.evaluations[i];
+    }
+  }
+};
+
+Reasoner::Reasoner(knowledge::KnowledgeBase& kb, Options options)
+    : impl_(std::make_unique<Impl>(kb, options)) {}
+
+Reasoner::~Reasoner() = default;
+
+const Options& Reasoner::options() const {
+  return impl_->options;
+}
+
+void Reasoner::set_options(const Options& options) {
+  impl_->options = options;
+  impl_->cache.clear();
+  impl_->last_by_action.clear();
+  impl_->constraints_dirty = true;
+}
+
+Answer Reasoner::reason(const Query& query) {
+  const auto start = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  const TermId robot = m.resolve_robot(query.robot);
+  const TermId object = query.task == Task::Move
+                            ? m.resolve(query.object, "destination",
+                                        {m.terms.place_class, m.terms.shelf_class,
+                                         m.terms.table_class, m.terms.basket_class})
+                            : m.resolve(query.object, "object", {m.terms.product_class});
+  TermId target = kNoTerm;
+  if (query.task == Task::Place && !query.target)
+    throw QueryError("a place task needs a target (where the object goes)", "", {});
+  if (query.target)
+    target = m.resolve(
+        *query.target, "target",
+        {m.terms.place_class, m.terms.shelf_class, m.terms.table_class, m.terms.basket_class});
+  auto evidence = m.resolve_evidence(query.evidence);
+
+  std::string key = fmt::format("{}|{}|{}|{}", robot, static_cast<int>(query.task), object, target);
+  for (const auto& e : evidence) key += fmt::format("|{}{}", e.node, e.works ? '+' : '-');
+  auto [it, inserted] = m.cache.try_emplace(key);
+  Impl::Entry& entry = it->second;
+  if (inserted) {
+    entry.task = query.task;
+    entry.robot = robot;
+    entry.object = object;
+    entry.target = target;
+    entry.evidence = std::move(evidence);
+    entry.names.robot = m.kb.local_name(robot);
+    entry.names.task = query.task;
+    entry.names.object = m.kb.local_name(object);
+    if (target != kNoTerm) entry.names.target = std::string(m.kb.local_name(target));
+    for (const auto& o : query.evidence) entry.names.evidence.push_back(o);
+  }
+  m.refresh(entry);
+
+  Answer answer;
+  answer.query = entry.names;
+  answer.actions.reserve(entry.evaluations.size());
+  for (const auto& e : entry.evaluations) answer.actions.push_back(e.action);
+  answer.idle_prior = m.options.idle_prior;
+  const std::chrono::duration<double, std::micro> elapsed =
+      std::chrono::steady_clock::now() - start;
+  answer.elapsed_us = elapsed.count();
+  return answer;
+}
+
+namespace {
+
+TermId component_of(knowledge::KnowledgeBase& kb, const detail::Terms& t, TermId id) {
+  if (kb.is_instance_of(id, t.prior_over_plans))
+    if (const TermId of = kb.object(id, t.prior_of); of != kNoTerm) return of;
+  return id;
+}
+
+}  // namespace
+
+void Reasoner::report_fault(std::string_view component) {
+  Impl& m = *impl_;
+  const TermId id = m.resolve(component, "component", {});
+  m.kb.set(component_of(m.kb, m.terms, id), m.terms.has_health,
+           knowledge::Value::resource(m.terms.failed));
+}
+
+void Reasoner::report_repair(std::string_view component) {
+  Impl& m = *impl_;
+  const TermId id = m.resolve(component, "component", {});
+  const TermId healthy = m.kb.iri(std::string(knowledge::vocab::airet) + "Healthy");
+  m.kb.set(component_of(m.kb, m.terms, id), m.terms.has_health,
+           knowledge::Value::resource(healthy));
+}
+
+bool Reasoner::record_outcome(std::string_view action_id, bool success) {
+  Impl& m = *impl_;
+  if (!m.options.learning) return false;
+  const auto it = m.last_by_action.find(std::string(action_id));
+  if (it == m.last_by_action.end()) {
+    std::vector<std::string> known;
+    for (const auto& [id, e] : m.last_by_action) known.push_back(id);
+    auto suggestions = closest(action_id, known);
+    throw QueryError(fmt::format("unknown action '{}' (an id from a previous answer); closest: {}",
+                                 action_id, join(suggestions)),
+                     std::string(action_id), suggestions);
+  }
+  const std::vector<TermId> nodes = it->second.nodes;  // copy: updates below refresh the map
+  std::vector<TermId> learnable;
+  std::vector<double> values;
+  const auto ctx = m.context();
+  for (TermId n : nodes) {
+    if (!m.kb.probability(n, m.terms.value_prior_plan)) continue;  // a pure grouping node
+    learnable.push_back(n);
+    values.push_back(detail::node_value(ctx, n));
+  }
+  const auto blame =
+      success ? std::vector<double>(values.size(), 0.0) : bayes::failure_responsibilities(values);
+  for (std::size_t i = 0; i < learnable.size(); ++i) {
+    const double worked = m.kb.number(learnable[i], m.terms.learned_successes).value_or(0.0);
+    const double failed = m.kb.number(learnable[i], m.terms.learned_failures).value_or(0.0);
+    m.kb.set(learnable[i], m.terms.learned_successes,
+             knowledge::Value::number(worked + 1.0 - blame[i]));
+    if (blame[i] > 0)
+      m.kb.set(learnable[i], m.terms.learned_failures, knowledge::Value::number(failed + blame[i]));
+  }
+  return true;
+}
+
+}  // namespace airet::reasoner
