@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -165,8 +166,20 @@ std::string escape_ntriples(std::string_view text) {
 std::string ntriples_term(const Impl& impl, TermId id) {
   const Term& t = impl.term(id);
   switch (t.kind) {
-    case TermKind::Iri:
-      return "<" + t.text + ">";
+    case TermKind::Iri: {
+      // Characters N-Triples does not allow inside <>, as \uXXXX (the journal reads them back).
+      std::string out = "<";
+      for (unsigned char c : t.text) {
+        if (c < 0x20 || c == '>' || c == '<' || c == '"' || c == '\\' || c == ' ') {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04X", c);
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+      }
+      return out + ">";
+    }
     case TermKind::Blank:
       return "_:" + t.text;
     case TermKind::Literal: {

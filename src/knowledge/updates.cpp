@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -67,7 +68,18 @@ TermId parse_term(Impl& impl, std::string_view& s) {
   if (s.front() == '<') {
     const auto end = s.find('>');
     if (end == std::string_view::npos) return kNoTerm;
-    const TermId id = impl.intern_iri(s.substr(1, end - 1));
+    std::string iri;
+    const auto raw = s.substr(1, end - 1);
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      if (raw[i] == '\\' && i + 5 < raw.size() && raw[i + 1] == 'u') {
+        iri +=
+            static_cast<char>(std::strtol(std::string(raw.substr(i + 2, 4)).c_str(), nullptr, 16));
+        i += 5;
+      } else {
+        iri += raw[i];
+      }
+    }
+    const TermId id = impl.intern_iri(iri);
     s.remove_prefix(end + 1);
     return id;
   }

@@ -1,0 +1,399 @@
+// `airet kb check|show|set|stats` and `airet bench kb`: parse, call the knowledge room, print.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "airet/knowledge/knowledge.hpp"
+#include "bench_timing.hpp"
+#include "command.hpp"
+
+namespace airet::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace kn = airet::knowledge;
+
+struct KbArgs {
+  std::vector<std::string> paths;
+  std::vector<std::string> catalogs;
+  std::string journal;
+  bool json = false;
+};
+
+void add_kb_options(CLI::App* cmd, KbArgs& args) {
+  cmd->add_option("--kb", args.paths,
+                  "Ontology/store files or folders (Turtle, N-Triples, RDF/XML)")
+      ->required();
+  cmd->add_option("--catalog", args.catalogs, "Protégé catalog-v001.xml for owl:imports");
+  cmd->add_option("--journal", args.journal,
+                  "Update journal (default: <first --kb folder>/airet-updates.journal, or "
+                  "<first --kb file>.journal)");
+  cmd->add_flag("--json", args.json, "Print one JSON document on stdout");
+}
+
+fs::path journal_of(const KbArgs& args) {
+  if (!args.journal.empty()) return args.journal;
+  const fs::path first = args.paths.front();
+  if (fs::is_directory(first)) return first / "airet-updates.journal";
+  return fs::path(first.string() + ".journal");
+}
+
+// Loads the knowledge base; replays the journal when it exists (or always, for updates).
+kn::KnowledgeBase load(const KbArgs& args, bool collect_errors, bool open_journal) {
+  kn::LoadOptions options;
+  for (const auto& c : args.catalogs) options.catalogs.emplace_back(c);
+  options.throw_on_error = !collect_errors;
+  std::vector<fs::path> paths(args.paths.begin(), args.paths.end());
+  auto kb = kn::KnowledgeBase::load(paths, options);
+  const fs::path journal = journal_of(args);
+  if (open_journal || fs::exists(journal)) kb.open_journal(journal);
+  return kb;
+}
+
+std::string severity_name(kn::Severity s) {
+  return kn::to_string(s);
+}
+
+nlohmann::json diagnostic_json(const kn::Diagnostic& d) {
+  return {{"severity", severity_name(d.severity)},
+          {"file", d.file},
+          {"line", d.line},
+          {"check", d.check},
+          {"message", d.message}};
+}
+
+std::string value_text(const kn::KnowledgeBase& kb, kn::TermId id) {
+  const auto& t = kb.term(id);
+  if (t.kind == kn::TermKind::Literal) return t.text;
+  if (t.kind == kn::TermKind::Iri) return std::string(kb.local_name(id));
+  return kb.display(id);
+}
+
+// ---- kb check ---------------------------------------------------------------------------------
+
+void add_check(CLI::App& kb_cmd) {
+  auto args = std::make_shared<KbArgs>();
+  auto no_dl = std::make_shared<bool>(false);
+  auto konclude = std::make_shared<std::string>("/usr/bin/Konclude");
+  auto timeout_s = std::make_shared<double>(30.0);
+  CLI::App* cmd = kb_cmd.add_subcommand(
+      "check",
+      "Validate: syntax, undeclared terms, datatypes, priors, dimensions, prior cycles, "
+      "class/property clashes, and OWL DL consistency through Konclude");
+  add_kb_options(cmd, *args);
+  cmd->add_flag("--no-dl", *no_dl, "Skip the Konclude DL check");
+  cmd->add_option("--konclude", *konclude, "Path of the Konclude binary");
+  cmd->add_option("--timeout", *timeout_s, "Konclude timeout in seconds");
+  cmd->callback([=] {
+    const auto kb = load(*args, true, false);
+    auto diagnostics = kb.validate();
+    kn::DlCheckResult dl;
+    if (!*no_dl) {
+      kn::DlCheckOptions options;
+      options.konclude = *konclude;
+      options.timeout = std::chrono::milliseconds(static_cast<long>(*timeout_s * 1000));
+      dl = kn::dl_check(kb, options);
+      diagnostics.insert(diagnostics.end(), dl.diagnostics.begin(), dl.diagnostics.end());
+    }
+    const bool failed = kn::has_errors(diagnostics);
+    const auto stats = kb.stats();
+    if (args->json) {
+      nlohmann::json doc{{"ok", !failed},
+                         {"files", nlohmann::json::array()},
+                         {"asserted_triples", stats.asserted_triples},
+                         {"inferred_triples", stats.inferred_triples},
+                         {"diagnostics", nlohmann::json::array()}};
+      for (const auto& f : kb.loaded_files()) doc["files"].push_back(f.string());
+      for (const auto& d : diagnostics) doc["diagnostics"].push_back(diagnostic_json(d));
+      doc["dl"] = {{"checked", !*no_dl},
+                   {"reasoner_available", dl.reasoner_available},
+                   {"ran", dl.ran},
+                   {"consistent", dl.consistent},
+                   {"unsatisfiable_classes", dl.unsatisfiable_classes},
+                   {"elapsed_ms", dl.elapsed_ms}};
+      std::cout << doc.dump(2) << '\n';
+    } else {
+      for (const auto& d : diagnostics) std::cerr << d.to_string() << '\n';
+      std::size_t errors = 0, warnings = 0;
+      for (const auto& d : diagnostics) {
+        errors += d.severity == kn::Severity::Error;
+        warnings += d.severity == kn::Severity::Warning;
+      }
+      std::cout << fmt::format(
+          "{} file(s), {} asserted + {} inferred triples: {} error(s), {} "
+          "warning(s)",
+          kb.loaded_files().size(), stats.asserted_triples, stats.inferred_triples, errors,
+          warnings);
+      if (*no_dl)
+        std::cout << "; DL check skipped";
+      else if (!dl.reasoner_available)
+        std::cout << "; Konclude not installed, DL check skipped";
+      else if (dl.ran)
+        std::cout << (dl.consistent ? "; consistent (Konclude)" : "; INCONSISTENT (Konclude)");
+      std::cout << '\n';
+    }
+    if (failed) throw ExitStatus{1};
+  });
+}
+
+// ---- kb show ----------------------------------------------------------------------------------
+
+void add_show(CLI::App& kb_cmd) {
+  auto args = std::make_shared<KbArgs>();
+  auto name = std::make_shared<std::string>();
+  CLI::App* cmd = kb_cmd.add_subcommand(
+      "show", "What is known about an individual (or class); inferred facts are marked");
+  add_kb_options(cmd, *args);
+  cmd->add_option("NAME", *name, "Local name, prefixed name or full IRI")->required();
+  cmd->callback([=] {
+    const auto kb = load(*args, false, false);
+    const kn::TermId subject = kb.require(*name);
+    auto facts = kb.facts_about(subject);
+    std::sort(facts.begin(), facts.end(), [&](const kn::Fact& a, const kn::Fact& b) {
+      return std::tuple(a.origin, kb.display(a.triple.predicate), kb.display(a.triple.object)) <
+             std::tuple(b.origin, kb.display(b.triple.predicate), kb.display(b.triple.object));
+    });
+    const auto most_specific = kb.most_specific_types(subject);
+    if (args->json) {
+      nlohmann::json doc{{"name", std::string(kb.local_name(subject))},
+                         {"iri", kb.term(subject).text},
+                         {"most_specific_types", nlohmann::json::array()},
+                         {"facts", nlohmann::json::array()}};
+      for (auto t : most_specific)
+        doc["most_specific_types"].push_back(std::string(kb.local_name(t)));
+      for (const auto& f : facts) {
+        nlohmann::json fact{{"property", kb.display(f.triple.predicate)},
+                            {"value", value_text(kb, f.triple.object)},
+                            {"term", kb.display(f.triple.object)},
+                            {"inferred", f.origin == kn::Origin::Inferred}};
+        if (auto loc = kb.location(f.triple))
+          fact["source"] = loc->file + ":" + std::to_string(loc->line);
+        doc["facts"].push_back(fact);
+      }
+      std::cout << doc.dump(2) << '\n';
+      return;
+    }
+    std::cout << kb.display(subject) << "  <" << kb.term(subject).text << ">\n";
+    std::cout << "most specific types:";
+    for (auto t : most_specific) std::cout << ' ' << kb.display(t);
+    std::cout << "\n";
+    for (const auto& f : facts)
+      std::cout << fmt::format("  {} {:<28} {}\n",
+                               f.origin == kn::Origin::Inferred ? "[inferred]" : "          ",
+                               kb.display(f.triple.predicate), kb.display(f.triple.object));
+    std::cout << fmt::format(
+        "{} asserted, {} inferred\n",
+        std::count_if(facts.begin(), facts.end(),
+                      [](const kn::Fact& f) { return f.origin == kn::Origin::Asserted; }),
+        std::count_if(facts.begin(), facts.end(),
+                      [](const kn::Fact& f) { return f.origin == kn::Origin::Inferred; }));
+  });
+}
+
+// ---- kb set -----------------------------------------------------------------------------------
+
+// The value for `property`: a resource for object properties (or a known name), else a literal
+// typed by the property's declared range, else a number or a string.
+kn::Value parse_value(const kn::KnowledgeBase& kb, kn::TermId property, const std::string& text) {
+  const std::string owl(kn::vocab::owl), xsd(kn::vocab::xsd);
+  const kn::TermId type = kb.find_iri(std::string(kn::vocab::rdf) + "type");
+  const kn::TermId range_p = kb.find_iri(std::string(kn::vocab::rdfs) + "range");
+  const kn::TermId object_property = kb.find_iri(owl + "ObjectProperty");
+  const kn::TermId datatype_property = kb.find_iri(owl + "DatatypeProperty");
+  const bool is_object = kb.is_instance_of(property, object_property) || property == type;
+  if (is_object) return kn::Value::resource(kb.require(text));
+  for (kn::TermId r : kb.objects(property, range_p)) {
+    const std::string& range = kb.term(r).text;
+    if (range.rfind(xsd, 0) != 0) continue;
+    const std::string local = range.substr(xsd.size());
+    if (local == "string") return kn::Value::text(text);
+    if (local == "double" || local == "float" || local == "decimal") {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0')
+        throw kn::KnowledgeError("value '" + text + "' for " + kb.display(property) +
+                                 " is not a number (its range is " + kb.display(r) + ")");
+      return kn::Value::number(v);
+    }
+    return kn::Value::literal(text, range);
+  }
+  if (!kb.is_instance_of(property, datatype_property))
+    if (const kn::TermId known = kb.resolve(text);
+        known != kn::kNoTerm && kb.term(known).kind != kn::TermKind::Literal)
+      return kn::Value::resource(known);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (!text.empty() && *end == '\0') return kn::Value::number(v);
+  if (text == "true" || text == "false") return kn::Value::boolean(text == "true");
+  return kn::Value::text(text);
+}
+
+void add_set(CLI::App& kb_cmd) {
+  auto args = std::make_shared<KbArgs>();
+  auto name = std::make_shared<std::string>();
+  auto property = std::make_shared<std::string>();
+  auto value = std::make_shared<std::string>();
+  auto add_only = std::make_shared<bool>(false);
+  auto remove = std::make_shared<bool>(false);
+  CLI::App* cmd = kb_cmd.add_subcommand(
+      "set",
+      "Persisted update: replace the values of NAME PROPERTY by VALUE (journalled, fsync'd)");
+  add_kb_options(cmd, *args);
+  cmd->add_option("NAME", *name, "Subject: local name, prefixed name or full IRI")->required();
+  cmd->add_option("PROPERTY", *property, "Property: local, prefixed or full IRI")->required();
+  cmd->add_option("VALUE", *value, "A name for object properties, else a literal")->required();
+  cmd->add_flag("--add", *add_only, "Add the value, keeping the existing ones");
+  cmd->add_flag("--remove", *remove, "Remove this value");
+  cmd->callback([=] {
+    auto kb = load(*args, false, true);
+    const kn::TermId subject = kb.require(*name);
+    const kn::TermId prop = kb.require(*property);
+    const kn::Value v = parse_value(kb, prop, *value);
+    const auto before = kb.version();
+    bool removed = false;
+    if (*remove)
+      removed = kb.remove(subject, prop, v);
+    else if (*add_only)
+      kb.add(subject, prop, v);
+    else
+      kb.set(subject, prop, v);
+    const bool changed = kb.version() != before;
+    if (args->json) {
+      nlohmann::json doc{{"subject", kb.display(subject)},
+                         {"property", kb.display(prop)},
+                         {"value", *value},
+                         {"changed", changed},
+                         {"version", kb.version()},
+                         {"journal", kb.journal_path()->string()}};
+      std::cout << doc.dump(2) << '\n';
+    } else {
+      std::cout << (changed ? "updated " : "unchanged ") << kb.display(subject) << ' '
+                << kb.display(prop) << ' ' << *value << " (journal " << kb.journal_path()->string()
+                << ")\n";
+    }
+    if (*remove && !removed) {
+      std::cerr << "airet: " << kb.display(subject) << ' ' << kb.display(prop) << ' ' << *value
+                << " is not an asserted fact\n";
+      throw ExitStatus{1};
+    }
+  });
+}
+
+// ---- kb stats ---------------------------------------------------------------------------------
+
+void add_stats(CLI::App& kb_cmd) {
+  auto args = std::make_shared<KbArgs>();
+  CLI::App* cmd = kb_cmd.add_subcommand(
+      "stats", "Triples asserted and inferred, classes, properties, individuals, load time");
+  add_kb_options(cmd, *args);
+  cmd->callback([=] {
+    const auto kb = load(*args, false, false);
+    const auto s = kb.stats();
+    if (args->json) {
+      nlohmann::json doc{{"files", s.files},
+                         {"asserted_triples", s.asserted_triples},
+                         {"inferred_triples", s.inferred_triples},
+                         {"terms", s.terms},
+                         {"classes", s.classes},
+                         {"properties", s.properties},
+                         {"individuals", s.individuals},
+                         {"load_ms", s.load_ms},
+                         {"entailment_ms", s.entailment_ms},
+                         {"version", kb.version()}};
+      std::cout << doc.dump(2) << '\n';
+      return;
+    }
+    std::cout << fmt::format(
+        "files              {}\nasserted triples   {}\ninferred triples   {}\nterms              "
+        "{}\nclasses            {}\nproperties         {}\nindividuals        {}\nload time        "
+        "  "
+        "{:.3f} ms (entailment {:.3f} ms)\nupdates replayed   {}\n",
+        s.files, s.asserted_triples, s.inferred_triples, s.terms, s.classes, s.properties,
+        s.individuals, s.load_ms, s.entailment_ms, kb.version());
+  });
+}
+
+// ---- bench kb ---------------------------------------------------------------------------------
+
+void add_bench(CLI::App& bench) {
+  auto paths = std::make_shared<std::vector<std::string>>();
+  auto json = std::make_shared<bool>(false);
+  auto triples = std::make_shared<std::size_t>(100000);
+  CLI::App* cmd = bench.add_subcommand(
+      "kb", "Knowledge base: load the AIR-lab store, load a generated store, typed point lookups");
+  cmd->add_option("--kb", *paths,
+                  "Store to load (default: ontology/ and worlds/airlab/ under the current folder)");
+  cmd->add_option("--triples", *triples, "Size of the generated store");
+  cmd->add_flag("--json", *json, "Print one JSON document on stdout");
+  cmd->callback([=] {
+    std::vector<Latency> results;
+    std::vector<fs::path> store;
+    for (const auto& p : *paths) store.emplace_back(p);
+    if (store.empty())
+      for (const char* p : {"ontology/airet.ttl", "worlds/airlab"})
+        if (fs::exists(p)) store.emplace_back(p);
+    if (!store.empty()) {
+      results.push_back(measure(
+          "kb: load AIR-lab store (parse + entailment)",
+          [&] { (void)kn::KnowledgeBase::load(store); }, 200, 5));
+    }
+    const std::string text = kn::synthetic_store_turtle(*triples);
+    kn::KnowledgeBase big;
+    results.push_back(measure(
+        fmt::format("kb: load generated {}-triple store", *triples),
+        [&] {
+          kn::KnowledgeBase kb;
+          kb.load_text(text, kn::Syntax::Turtle, "generated.ttl");
+          big = std::move(kb);
+        },
+        5, 1));
+    const kn::TermId width = big.require("airet:width");
+    const kn::TermId part = big.require("airet:hasPart");
+    std::vector<kn::TermId> subjects;
+    for (std::size_t i = 0; i < 1024; ++i)
+      subjects.push_back(big.require("lab:I" + std::to_string((i * 7) % 20000)));
+    std::size_t at = 0;
+    double sink = 0;
+    results.push_back(measure(
+        "kb: typed point lookup number(s, airet:width)",
+        [&] { sink += *big.number(subjects[at++ & 1023], width); }, 2000, 100, 1000));
+    results.push_back(measure(
+        "kb: objects(s, airet:hasPart) (entailed)",
+        [&] { sink += static_cast<double>(big.objects(subjects[at++ & 1023], part).size()); }, 2000,
+        100, 1000));
+    results.push_back(measure(
+        "kb: resolve local name", [&] { sink += big.resolve("I4242"); }, 2000, 100, 100));
+    kn::TermId s = subjects[0];
+    double w = 0.5;
+    results.push_back(measure(
+        "kb: set a number (incremental entailment, no journal)",
+        [&] {
+          w = w > 0.9 ? 0.1 : w + 0.01;
+          big.set(s, width, kn::Value::number(w));
+        },
+        500, 10));
+    if (sink == 42.4242) std::cerr << "";
+    print_latencies(results, *json);
+  });
+}
+
+}  // namespace
+
+void add_knowledge_commands(CLI::App& app, CLI::App& bench) {
+  CLI::App* kb = app.add_subcommand("kb", "Knowledge base: check, show, set, stats");
+  kb->require_subcommand(1);
+  add_check(*kb);
+  add_show(*kb);
+  add_set(*kb);
+  add_stats(*kb);
+  add_bench(bench);
+}
+
+}  // namespace airet::app
