@@ -1,0 +1,194 @@
+// `airet bt check|run|nodes` and `airet bench bt`: thin wrappers over the bt room.
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "airet/bt/factory.hpp"
+#include "airet/bt/loggers.hpp"
+#include "bench_timing.hpp"
+#include "command.hpp"
+
+namespace airet::app {
+namespace {
+
+using namespace airet::bt;
+
+struct RunOptions {
+  std::string file;
+  int max_ticks = 1000;
+  bool json = false;
+  bool exactly_once = false;
+  std::string log_json;
+  std::string btlog;
+};
+
+void checkFile(const std::string& file) {
+  BehaviorTreeFactory factory;
+  factory.registerBehaviorTreeFromFile(file);
+  const auto ids = factory.registeredBehaviorTrees();
+  size_t nodes = 0;
+  // Every tree must instantiate on its own (this also validates the trees it uses).
+  for (const auto& id : ids) nodes += factory.createTree(id).nodes().size();
+  std::string main = factory.mainTreeID();
+  if (main.empty() && ids.size() == 1) main = ids.front();
+  if (main.empty())
+    throw RuntimeError(file + ":1: [main_tree_to_execute] was not specified correctly");
+  factory.createTree(main);
+  std::cout << fmt::format("{}: ok ({} BehaviorTree{}, main tree \"{}\", {} nodes)\n", file,
+                           ids.size(), ids.size() == 1 ? "" : "s", main, nodes);
+}
+
+void runFile(const RunOptions& opt) {
+  BehaviorTreeFactory factory;
+  Tree tree;
+  try {
+    tree = factory.createTreeFromFile(opt.file);
+  } catch (const std::exception& e) {
+    if (opt.json) {
+      std::cout << nlohmann::json{{"error", e.what()}}.dump() << '\n';
+      throw ExitStatus{1};
+    }
+    throw;
+  }
+  std::unique_ptr<std::ofstream> json_log_file;
+  std::unique_ptr<JsonLinesLogger> json_logger;
+  std::unique_ptr<FileLogger2> file_logger;
+  if (!opt.log_json.empty()) {
+    json_log_file = std::make_unique<std::ofstream>(opt.log_json);
+    if (!*json_log_file) throw RuntimeError(opt.log_json + ":0: cannot write the log");
+    json_logger = std::make_unique<JsonLinesLogger>(tree, *json_log_file);
+  }
+  if (!opt.btlog.empty()) file_logger = std::make_unique<FileLogger2>(tree, opt.btlog);
+
+  NodeStatus status = NodeStatus::IDLE;
+  int ticks = 0;
+  try {
+    do {
+      status = opt.exactly_once ? tree.tickExactlyOnce() : tree.tickOnce();
+      ++ticks;
+    } while (status == NodeStatus::RUNNING && ticks < opt.max_ticks);
+  } catch (const std::exception& e) {
+    if (opt.json) {
+      std::cout << nlohmann::json{{"error", std::string(e.what())}, {"ticks", ticks}}.dump()
+                << '\n';
+      throw ExitStatus{1};
+    }
+    throw RuntimeError(opt.file + ": error at tick " + std::to_string(ticks + 1) + ": " + e.what());
+  }
+  file_logger.reset();
+  json_logger.reset();
+
+  auto bb = tree.rootBlackboard();
+  nlohmann::json values = nlohmann::json::object();
+  for (const auto& key : bb->getKeys()) {
+    const Any value = bb->getAny(key);
+    if (value.empty()) continue;  // declared by a port but never written
+    values[key] = value.toString();
+  }
+  if (opt.json) {
+    std::cout << nlohmann::json{{"status", toStr(status)}, {"ticks", ticks}, {"blackboard", values}}
+                     .dump()
+              << '\n';
+    return;
+  }
+  std::cout << "status: " << toStr(status) << "\nticks: " << ticks << "\nblackboard:\n";
+  for (const auto& [k, v] : values.items())
+    std::cout << "  " << k << " = " << v.get<std::string>() << '\n';
+}
+
+// 1,000 nodes: a root Sequence of 111 Sequences of 8 AlwaysSuccess.
+std::string plainTree() {
+  std::string xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Bench\"><Sequence>";
+  for (int g = 0; g < 111; ++g) {
+    xml += "<Sequence>";
+    for (int i = 0; i < 8; ++i) xml += "<AlwaysSuccess/>";
+    xml += "</Sequence>";
+  }
+  return xml + "</Sequence></BehaviorTree></root>";
+}
+
+// 1,000 nodes with scripts, ports and pre-conditions: 332 Fallback(AlwaysFailure, Script).
+std::string scriptedTree() {
+  std::string xml =
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Bench\"><Sequence>"
+      "<Script code=\"n := 0\"/><AlwaysSuccess/><AlwaysSuccess _skipIf=\"n &lt; 0\"/>";
+  for (int g = 0; g < 332; ++g)
+    xml += "<Fallback><AlwaysFailure/><Script code=\"n += 1\"/></Fallback>";
+  return xml + "</Sequence></BehaviorTree></root>";
+}
+
+void benchBt(bool json, size_t samples) {
+  std::vector<Latency> results;
+  for (const auto& [label, xml] :
+       {std::pair{"plain", plainTree()}, std::pair{"scripted", scriptedTree()}}) {
+    BehaviorTreeFactory factory;
+    auto tree = factory.createTreeFromText(xml);
+    const double nodes = static_cast<double>(tree.nodes().size());
+    auto tick = measure(
+        fmt::format("bt tick 1000-node tree ({})", label), [&] { tree.tickOnce(); }, samples, 50);
+    Latency per_node = tick;
+    per_node.name = fmt::format("bt tick per node ({}, {} nodes)", label, nodes);
+    per_node.p50_us /= nodes;
+    per_node.p99_us /= nodes;
+    per_node.mean_us /= nodes;
+    per_node.min_us /= nodes;
+    results.push_back(tick);
+    results.push_back(per_node);
+    results.push_back(measure(
+        fmt::format("bt load 1000-node tree ({})", label),
+        [&] {
+          BehaviorTreeFactory f;
+          auto t = f.createTreeFromText(xml);
+        },
+        std::max<size_t>(20, samples / 20), 5));
+  }
+  print_latencies(results, json);
+}
+
+}  // namespace
+
+void add_bt_commands(CLI::App& app, CLI::App& bench) {
+  auto* bt = app.add_subcommand("bt", "Behaviour trees in BehaviorTree.CPP v4 XML");
+  bt->require_subcommand(1);
+
+  auto* check = bt->add_subcommand("check", "Validate a tree file (errors name file and line)");
+  auto file = std::make_shared<std::string>();
+  check->add_option("FILE", *file, "BehaviorTree.CPP v4 XML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  check->callback([file] { checkFile(*file); });
+
+  auto opt = std::make_shared<RunOptions>();
+  auto* run =
+      bt->add_subcommand("run", "Run a tree made of built-in nodes, ticking without sleeping");
+  run->add_option("FILE", opt->file, "BehaviorTree.CPP v4 XML file")->required();
+  run->add_option("--max-ticks", opt->max_ticks, "stop after N ticks (default 1000)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--json", opt->json, "print {status, ticks, blackboard} as one JSON document");
+  run->add_flag("--exactly-once", opt->exactly_once,
+                "tick the root exactly once per iteration (BT.CPP tickExactlyOnce) instead of "
+                "tickOnce, which re-ticks at once when a node asked to be woken up");
+  run->add_option("--log-json", opt->log_json, "write every status transition as JSON lines");
+  run->add_option("--btlog", opt->btlog, "write a Groot2 FileLogger2 .btlog file");
+  run->callback([opt] { runFile(*opt); });
+
+  auto* nodes =
+      bt->add_subcommand("nodes", "Print the TreeNodesModel XML of every registered node");
+  nodes->callback([] {
+    BehaviorTreeFactory factory;
+    std::cout << writeTreeNodesModelXML(factory, true);
+  });
+
+  auto* b = bench.add_subcommand("bt", "Tick cost per node and load time of a 1,000-node tree");
+  auto json = std::make_shared<bool>(false);
+  auto samples = std::make_shared<size_t>(2000);
+  b->add_flag("--json", *json, "JSON output");
+  b->add_option("--samples", *samples, "samples per measurement");
+  b->callback([json, samples] { benchBt(*json, *samples); });
+}
+
+}  // namespace airet::app

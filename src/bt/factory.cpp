@@ -1,0 +1,678 @@
+// BehaviorTreeFactory and the XML loader: documents, includes, TreeNodesModel, validation with
+// FILE:LINE messages, and instantiation of trees with SubTree blackboards and remapping.
+#include "airet/bt/factory.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "builtin_nodes.hpp"
+
+namespace airet::bt {
+
+namespace {
+struct LoadedTree {
+  std::string file;
+  std::shared_ptr<tinyxml2::XMLDocument> doc;
+  const tinyxml2::XMLElement* element;
+};
+
+const char* const kPreAttrs[] = {"_failureIf", "_successIf", "_skipIf", "_while"};
+const char* const kPostAttrs[] = {"_onHalted", "_onFailure", "_onSuccess", "_post"};
+
+bool isReservedAttribute(const std::string& name) {
+  if (name == "name" || name == "ID" || name == "_autoremap") return true;
+  for (auto* a : kPreAttrs)
+    if (name == a) return true;
+  for (auto* a : kPostAttrs)
+    if (name == a) return true;
+  return false;
+}
+bool isAllowedPortName(const std::string& name) {
+  if (name.empty() || name == "name" || name == "ID") return false;
+  return std::isalpha(static_cast<unsigned char>(name[0])) != 0;
+}
+}  // namespace
+
+struct BehaviorTreeFactory::Impl {
+  std::map<std::string, NodeBuilder> builders;
+  std::map<std::string, TreeNodeManifest> manifests;
+  std::set<std::string> builtins;
+  std::shared_ptr<ScriptingEnums> enums = std::make_shared<ScriptingEnums>();
+  std::map<std::string, LoadedTree> trees;
+  std::map<std::string, TreeNodeManifest> subtree_models;
+  std::vector<std::shared_ptr<tinyxml2::XMLDocument>> docs;
+  std::string main_tree;
+
+  [[noreturn]] static void fail(const std::string& file, int line, const std::string& what) {
+    throw RuntimeError(file + ":" + std::to_string(line) + ": " + what);
+  }
+
+  void loadDocument(const std::string& text, const std::string& file,
+                    std::vector<std::string>& stack);
+  void loadModels(const tinyxml2::XMLElement* models, const std::string& file);
+  void validate(const std::string& tree_id);
+  void validateNode(const tinyxml2::XMLElement* el, const std::string& file);
+  Tree instantiate(const std::string& id, Blackboard::Ptr bb);
+  void createSubtree(Tree& tree, const std::string& tree_id, const std::string& path,
+                     const Blackboard::Ptr& bb, TreeNode* parent);
+  TreeNode* createNode(Tree& tree, Tree::Subtree& subtree, const tinyxml2::XMLElement* el,
+                       const std::string& file, const std::string& prefix, TreeNode* parent);
+  std::string nodeID(const tinyxml2::XMLElement* el, const std::string& file) const;
+};
+
+static std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RuntimeError(path.string() + ":0: cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void BehaviorTreeFactory::Impl::loadDocument(const std::string& text, const std::string& file,
+                                             std::vector<std::string>& stack) {
+  auto doc = std::make_shared<tinyxml2::XMLDocument>();
+  if (doc->Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+    fail(file, doc->ErrorLineNum(), std::string("malformed XML: ") + doc->ErrorStr());
+  docs.push_back(doc);
+  const tinyxml2::XMLElement* root = doc->RootElement();
+  if (!root) fail(file, 1, "the document has no root element");
+  if (std::string(root->Name()) != "root")
+    fail(file, root->GetLineNum(),
+         "the root element must be <root>, found <" + std::string(root->Name()) + ">");
+  if (const char* format = root->Attribute("BTCPP_format")) {
+    if (std::string(format) != "4")
+      fail(file, root->GetLineNum(),
+           "BTCPP_format=\"" + std::string(format) + "\" is not supported (only 4)");
+  }
+  const std::filesystem::path dir = file == "<text>" ? std::filesystem::current_path()
+                                                     : std::filesystem::path(file).parent_path();
+  const tinyxml2::XMLElement* models_seen = nullptr;
+  for (auto* el = root->FirstChildElement(); el; el = el->NextSiblingElement()) {
+    const std::string name = el->Name();
+    if (name == "include") {
+      if (el->Attribute("ros_pkg"))
+        fail(file, el->GetLineNum(), "<include ros_pkg=…> needs ROS, which is not available");
+      const char* path = el->Attribute("path");
+      if (!path) fail(file, el->GetLineNum(), "<include> without attribute [path]");
+      std::filesystem::path p(path);
+      if (p.is_relative()) p = dir / p;
+      std::error_code ec;
+      auto canonical = std::filesystem::weakly_canonical(p, ec);
+      const std::string key = ec ? p.string() : canonical.string();
+      if (std::find(stack.begin(), stack.end(), key) != stack.end())
+        fail(file, el->GetLineNum(), "cyclic <include> of " + key);
+      std::ifstream probe(key);
+      if (!probe) fail(file, el->GetLineNum(), "cannot open included file " + p.string());
+      stack.push_back(key);
+      loadDocument(readFile(key), key, stack);
+      stack.pop_back();
+    } else if (name == "BehaviorTree") {
+      const char* id = el->Attribute("ID");
+      if (!id || !*id) fail(file, el->GetLineNum(), "<BehaviorTree> without attribute [ID]");
+      if (trees.count(id))
+        fail(file, el->GetLineNum(), "duplicate <BehaviorTree ID=\"" + std::string(id) + "\">");
+      int children = 0;
+      for (auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
+      if (children != 1)
+        fail(file, el->GetLineNum(), "The tag <BehaviorTree> must have exactly 1 child");
+      trees[id] = LoadedTree{file, doc, el};
+    } else if (name == "TreeNodesModel") {
+      if (models_seen) fail(file, el->GetLineNum(), "more than one <TreeNodesModel>");
+      models_seen = el;
+      loadModels(el, file);
+    } else {
+      fail(file, el->GetLineNum(), "unexpected element <" + name + "> in <root>");
+    }
+  }
+  if (const char* main = root->Attribute("main_tree_to_execute")) main_tree = main;
+}
+
+void BehaviorTreeFactory::Impl::loadModels(const tinyxml2::XMLElement* models,
+                                           const std::string& file) {
+  for (auto* el = models->FirstChildElement(); el; el = el->NextSiblingElement()) {
+    const std::string kind = el->Name();
+    const char* id = el->Attribute("ID");
+    if (!id) fail(file, el->GetLineNum(), "<" + kind + "> in <TreeNodesModel> without [ID]");
+    TreeNodeManifest m;
+    m.registration_ID = id;
+    try {
+      m.type = convertFromString<NodeType>(kind);
+    } catch (const std::exception&) {
+      fail(file, el->GetLineNum(), "unknown node kind <" + kind + "> in <TreeNodesModel>");
+    }
+    if (const char* d = el->Attribute("description")) m.description = d;
+    for (auto* p = el->FirstChildElement(); p; p = p->NextSiblingElement()) {
+      const std::string pk = p->Name();
+      PortDirection dir;
+      if (pk == "input_port")
+        dir = PortDirection::INPUT;
+      else if (pk == "output_port")
+        dir = PortDirection::OUTPUT;
+      else if (pk == "inout_port")
+        dir = PortDirection::INOUT;
+      else if (pk == "MetadataFields") {
+        for (auto* md = p->FirstChildElement(); md; md = md->NextSiblingElement())
+          for (auto* a = md->FirstAttribute(); a; a = a->Next())
+            m.metadata.emplace_back(a->Name(), a->Value());
+        continue;
+      } else {
+        continue;  // Groot2 may add elements we do not need
+      }
+      const char* pname = p->Attribute("name");
+      if (!pname) fail(file, p->GetLineNum(), "<" + pk + "> without [name]");
+      PortInfo info(dir);
+      if (const char* def = p->Attribute("default")) info.setDefault(def);
+      if (const char* txt = p->GetText()) info.setDescription(txt);
+      m.ports.emplace(pname, info);
+    }
+    if (m.type == NodeType::SUBTREE) subtree_models[id] = m;
+    // Models of nodes registered in C++ are informative only: the C++ ports win.
+  }
+}
+
+std::string BehaviorTreeFactory::Impl::nodeID(const tinyxml2::XMLElement* el,
+                                              const std::string& file) const {
+  const std::string tag = el->Name();
+  if (tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator") {
+    const char* id = el->Attribute("ID");
+    if (!id || !*id) fail(file, el->GetLineNum(), "<" + tag + "> requires the attribute [ID]");
+    return id;
+  }
+  if (tag == "SubTree") return "SubTree";
+  if (el->Attribute("ID"))
+    fail(file, el->GetLineNum(),
+         "<" + tag + ">: the attribute [ID] is not allowed in the compact form");
+  return tag;
+}
+
+void BehaviorTreeFactory::Impl::validateNode(const tinyxml2::XMLElement* el,
+                                             const std::string& file) {
+  const std::string tag = el->Name();
+  const int line = el->GetLineNum();
+  const std::string id = nodeID(el, file);
+  size_t children = 0;
+  for (auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
+  if (id == "SubTree") {
+    const char* sid = el->Attribute("ID");
+    if (!sid || !*sid) fail(file, line, "<SubTree> requires the attribute [ID]");
+    if (children != 0)
+      fail(file, line, "<SubTree ID=\"" + std::string(sid) + "\"> must not have children");
+    if (!trees.count(sid))
+      fail(file, line,
+           "SubTree \"" + std::string(sid) + "\" does not exist (no <BehaviorTree ID=\"" + sid +
+               "\">)");
+    if (const char* ar = el->Attribute("_autoremap")) {
+      try {
+        convertFromString<bool>(ar);
+      } catch (const std::exception&) {
+        fail(file, line, "_autoremap must be true or false");
+      }
+    }
+    return;
+  }
+  auto mit = manifests.find(id);
+  if (mit == manifests.end()) fail(file, line, "unknown node ID \"" + id + "\"");
+  const TreeNodeManifest& m = mit->second;
+  if (tag != id && tag != "SubTree") {
+    if (convertFromString<NodeType>(tag) != m.type)
+      fail(file, line, "<" + tag + " ID=\"" + id + "\">: \"" + id + "\" is a " + toStr(m.type));
+  }
+  size_t lo = 0, hi = 0;
+  if (builtinChildCount(id, lo, hi)) {
+    if (children < lo || (hi && children > hi))
+      fail(file, line,
+           id + " must have " +
+               (hi == lo ? std::to_string(lo)
+                         : std::to_string(lo) + (hi ? ".." + std::to_string(hi) : " or more")) +
+               " children, it has " + std::to_string(children));
+  } else if (m.type == NodeType::CONTROL) {
+    if (children == 0) fail(file, line, "the Control node " + id + " must have at least 1 child");
+  } else if (m.type == NodeType::DECORATOR) {
+    if (children != 1)
+      fail(
+          file, line,
+          "the Decorator " + id + " must have exactly 1 child, it has " + std::to_string(children));
+  } else if (children != 0) {
+    fail(file, line, "the " + std::string(toStr(m.type)) + " " + id + " must not have children");
+  }
+  for (auto* a = el->FirstAttribute(); a; a = a->Next()) {
+    const std::string an = a->Name();
+    if (isReservedAttribute(an)) continue;
+    if (!isAllowedPortName(an)) {
+      if (an.empty() || an[0] != '_')
+        fail(file, line,
+             "invalid port name \"" + an + "\" in node " + id + " (must start with a letter)");
+      continue;  // unknown "_x" attributes are metadata (e.g. Groot2's _uid)
+    }
+    auto p = m.ports.find(an);
+    if (p == m.ports.end())
+      fail(file, line, "node " + id + " has no port \"" + an + "\" (possible typo?)");
+    const std::string value = a->Value();
+    if (isBlackboardPointer(value) || value == "{=}") continue;
+    if (p->second.direction() == PortDirection::OUTPUT)
+      fail(file, line,
+           "output port \"" + an + "\" of " + id + " must point to a blackboard entry {…}");
+    if (p->second.converter() && !value.empty()) {
+      try {
+        p->second.converter()(value);
+      } catch (const std::exception& e) {
+        fail(file, line, "port \"" + an + "\" of " + id + ": " + e.what());
+      }
+    }
+    if ((id == "Script" || id == "ScriptCondition") && an == "code") {
+      auto s = parseScript(value);
+      if (!s) fail(file, line, id + ": " + s.error());
+    }
+    if (id == "Precondition" && an == "if") {
+      auto s = parseScript(value);
+      if (!s) fail(file, line, "Precondition: " + s.error());
+    }
+  }
+  for (auto* list : {&kPreAttrs, &kPostAttrs})
+    for (const char* an : *list)
+      if (const char* code = el->Attribute(an)) {
+        auto s = parseScript(code);
+        if (!s) fail(file, line, std::string(an) + ": " + s.error());
+      }
+  for (auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement()) validateNode(c, file);
+}
+
+void BehaviorTreeFactory::Impl::validate(const std::string& tree_id) {
+  const auto& t = trees.at(tree_id);
+  validateNode(t.element->FirstChildElement(), t.file);
+}
+
+TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtree,
+                                                const tinyxml2::XMLElement* el,
+                                                const std::string& file, const std::string& prefix,
+                                                TreeNode* parent) {
+  const std::string id = nodeID(el, file);
+  const int line = el->GetLineNum();
+  std::string instance_name = el->Attribute("name") ? el->Attribute("name") : id;
+  if (id == "SubTree" && !el->Attribute("name")) instance_name = el->Attribute("ID");
+  const TreeNodeManifest& m = manifests.at(id);
+  NodeConfig config;
+  config.blackboard = subtree.blackboard;
+  config.enums = enums;
+  config.manifest = &tree.manifests_.at(id);
+  config.uid = tree.next_uid_++;
+  config.path = prefix + instance_name;
+  for (size_t i = 0; i < 4; ++i) {
+    if (const char* s = el->Attribute(kPreAttrs[i]))
+      config.pre_conditions[static_cast<PreCond>(i)] = s;
+    if (const char* s = el->Attribute(kPostAttrs[i]))
+      config.post_conditions[static_cast<PostCond>(i)] = s;
+  }
+  std::map<std::string, std::string> remap;
+  for (auto* a = el->FirstAttribute(); a; a = a->Next())
+    if (isAllowedPortName(a->Name())) remap[a->Name()] = a->Value();
+
+  std::unique_ptr<TreeNode> node;
+  try {
+    if (id == "SubTree") {
+      for (auto& [k, v] : remap) config.input_ports[k] = v;
+      node = builders.at(id)(instance_name, config);
+      static_cast<SubTreeNode*>(node.get())->setSubtreeID(el->Attribute("ID"));
+    } else {
+      for (const auto& [port_name, info] : m.ports) {
+        auto it = remap.find(port_name);
+        if (it == remap.end()) continue;
+        std::string_view key;
+        std::string bb_key;
+        if (it->second == "{=}" || it->second == "=")
+          bb_key = port_name;
+        else if (isBlackboardPointer(it->second, &key))
+          bb_key = std::string(key);
+        else
+          continue;
+        if (auto* prev = subtree.blackboard->entryInfo(bb_key)) {
+          if (prev->isStronglyTyped() && info.isStronglyTyped() && prev->type() != info.type() &&
+              prev->type() != typeid(std::string))
+            fail(file, line,
+                 "the port [" + bb_key + "] was initially created with type [" + prev->typeName() +
+                     "] and, later type [" + info.typeName() + "] was used somewhere else");
+        } else {
+          subtree.blackboard->createEntry(bb_key, info);
+        }
+      }
+      for (const auto& [k, v] : remap) {
+        const auto& info = m.ports.at(k);
+        if (info.direction() != PortDirection::OUTPUT) config.input_ports[k] = v;
+        if (info.direction() != PortDirection::INPUT) config.output_ports[k] = v;
+      }
+      for (const auto& [k, info] : m.ports) {
+        if (!info.hasDefault()) continue;
+        if (info.direction() != PortDirection::OUTPUT && !config.input_ports.count(k))
+          config.input_ports[k] = info.defaultValueString();
+        if (info.direction() != PortDirection::INPUT && !config.output_ports.count(k) &&
+            isBlackboardPointer(info.defaultValueString()))
+          config.output_ports[k] = info.defaultValueString();
+      }
+      node = builders.at(id)(instance_name, config);
+    }
+    node->setRegistrationID(id);
+    node->setContext(tree.context_);
+    node->compileConditions();
+  } catch (const RuntimeError& e) {
+    const std::string what = e.what();
+    if (what.rfind(file + ":", 0) == 0) throw;
+    fail(file, line, id + ": " + what);
+  } catch (const std::exception& e) {
+    fail(file, line, id + ": " + e.what());
+  }
+  TreeNode* raw = node.get();
+  tree.owned_.push_back(std::move(node));
+  subtree.nodes.push_back(raw);
+  if (parent) {
+    if (auto* c = dynamic_cast<ControlNode*>(parent))
+      c->addChild(raw);
+    else if (auto* d = dynamic_cast<DecoratorNode*>(parent))
+      d->setChild(raw);
+  }
+  if (id == "SubTree") {
+    const std::string sid = el->Attribute("ID");
+    auto child_bb = Blackboard::create(subtree.blackboard);
+    std::map<std::string, std::string> sub_remap;
+    bool autoremap = false;
+    for (auto* a = el->FirstAttribute(); a; a = a->Next()) {
+      const std::string an = a->Name();
+      std::string av = a->Value();
+      if (av == "{=}") av = "{" + an + "}";
+      if (an == "_autoremap") {
+        autoremap = convertFromString<bool>(av);
+        child_bb->enableAutoRemapping(autoremap);
+        continue;
+      }
+      if (!isAllowedPortName(an)) continue;
+      sub_remap[an] = av;
+    }
+    if (auto sm = subtree_models.find(sid); sm != subtree_models.end()) {
+      for (const auto& [pn, info] : sm->second.ports) {
+        if (sub_remap.count(pn) || autoremap) continue;
+        if (!info.hasDefault() || info.defaultValueString().empty())
+          fail(file, line,
+               "In the <TreeNodesModel> the <SubTree ID=\"" + sid +
+                   "\"> is defining a mandatory port called [" + pn +
+                   "], but you are not remapping it.");
+        sub_remap[pn] = info.defaultValueString();
+      }
+    }
+    for (const auto& [an, av] : sub_remap) {
+      std::string_view key;
+      if (isBlackboardPointer(av, &key)) {
+        child_bb->addSubtreeRemapping(an, std::string(key));
+      } else {
+        // A constant goes into the child blackboard itself, typed int, int64, double or string.
+        child_bb->enableAutoRemapping(false);
+        try {
+          const int64_t v = convertFromString<int64_t>(av);
+          if (v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max())
+            child_bb->set(an, static_cast<int>(v));
+          else
+            child_bb->set(an, v);
+        } catch (const std::exception&) {
+          try {
+            child_bb->set(an, convertFromString<double>(av));
+          } catch (const std::exception&) {
+            child_bb->set(an, av);
+          }
+        }
+        child_bb->enableAutoRemapping(autoremap);
+      }
+    }
+    std::string path = subtree.instance_name;
+    if (!path.empty()) path += "/";
+    if (const char* n = el->Attribute("name"))
+      path += n;
+    else
+      path += sid + "::" + std::to_string(raw->UID());
+    createSubtree(tree, sid, path, child_bb, raw);
+  } else {
+    for (auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement())
+      createNode(tree, subtree, c, file, prefix, raw);
+  }
+  return raw;
+}
+
+void BehaviorTreeFactory::Impl::createSubtree(Tree& tree, const std::string& tree_id,
+                                              const std::string& path, const Blackboard::Ptr& bb,
+                                              TreeNode* parent) {
+  auto subtree = std::make_shared<Tree::Subtree>();
+  subtree->blackboard = bb;
+  subtree->instance_name = path;
+  subtree->tree_ID = tree_id;
+  tree.subtrees_.push_back(subtree);
+  const auto& t = trees.at(tree_id);
+  createNode(tree, *subtree, t.element->FirstChildElement(), t.file, path.empty() ? "" : path + "/",
+             parent);
+}
+
+Tree BehaviorTreeFactory::Impl::instantiate(const std::string& requested, Blackboard::Ptr bb) {
+  std::string id = requested;
+  if (id.empty()) id = main_tree;
+  if (id.empty()) {
+    if (trees.size() == 1)
+      id = trees.begin()->first;
+    else if (trees.empty())
+      throw RuntimeError("<text>:0: no <BehaviorTree> has been registered");
+    else
+      throw RuntimeError("<text>:0: [main_tree_to_execute] was not specified correctly");
+  }
+  auto it = trees.find(id);
+  if (it == trees.end()) throw RuntimeError("<text>:0: no <BehaviorTree ID=\"" + id + "\">");
+  // Validate every tree reachable from the root before creating anything.
+  std::set<std::string> seen;
+  std::vector<std::string> todo{id};
+  std::vector<std::string> stack;
+  std::function<void(const std::string&)> visit = [&](const std::string& tid) {
+    if (std::find(stack.begin(), stack.end(), tid) != stack.end()) {
+      const auto& t = trees.at(tid);
+      fail(t.file, t.element->GetLineNum(), "recursive SubTree \"" + tid + "\"");
+    }
+    if (seen.count(tid)) return;
+    validate(tid);
+    seen.insert(tid);
+    stack.push_back(tid);
+    std::function<void(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
+      if (std::string(e->Name()) == "SubTree") visit(e->Attribute("ID"));
+      for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) walk(c);
+    };
+    walk(trees.at(tid).element);
+    stack.pop_back();
+  };
+  visit(id);
+  Tree tree;
+  tree.manifests_ = manifests;
+  if (!bb) bb = Blackboard::create();
+  createSubtree(tree, id, "", bb, nullptr);
+  return tree;
+}
+
+BehaviorTreeFactory::BehaviorTreeFactory() : impl_(std::make_unique<Impl>()) {
+  registerBuiltinNodes(*this);
+  for (const auto& [id, m] : impl_->manifests) impl_->builtins.insert(id);
+}
+BehaviorTreeFactory::~BehaviorTreeFactory() = default;
+
+void BehaviorTreeFactory::registerBuilder(TreeNodeManifest manifest, NodeBuilder builder) {
+  const std::string id = manifest.registration_ID;
+  if (impl_->builders.count(id)) throw LogicError("ID [" + id + "] already registered");
+  impl_->builders[id] = std::move(builder);
+  impl_->manifests[id] = std::move(manifest);
+}
+
+bool BehaviorTreeFactory::unregisterBuilder(const std::string& id) {
+  if (impl_->builtins.count(id))
+    throw LogicError("You can not remove the builtin node [" + id + "]");
+  impl_->manifests.erase(id);
+  return impl_->builders.erase(id) > 0;
+}
+
+void BehaviorTreeFactory::registerSimpleAction(const std::string& id, TickFunctor tick,
+                                               PortsList ports) {
+  TreeNodeManifest m{NodeType::ACTION, id, std::move(ports), {}, {}};
+  registerBuilder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
+    return std::unique_ptr<TreeNode>(std::make_unique<SimpleActionNode>(name, config, tick));
+  });
+}
+
+void BehaviorTreeFactory::registerSimpleCondition(const std::string& id, TickFunctor tick,
+                                                  PortsList ports) {
+  TreeNodeManifest m{NodeType::CONDITION, id, std::move(ports), {}, {}};
+  registerBuilder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
+    return std::unique_ptr<TreeNode>(std::make_unique<SimpleConditionNode>(name, config, tick));
+  });
+}
+
+void BehaviorTreeFactory::registerScriptingEnum(const std::string& name, int value) {
+  (*impl_->enums)[name] = value;
+}
+
+void BehaviorTreeFactory::registerBehaviorTreeFromFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  auto canonical = std::filesystem::weakly_canonical(path, ec);
+  const std::string file = ec ? path.string() : canonical.string();
+  std::vector<std::string> stack{file};
+  impl_->loadDocument(readFile(path), file, stack);
+}
+
+void BehaviorTreeFactory::registerBehaviorTreeFromText(const std::string& xml) {
+  std::vector<std::string> stack;
+  impl_->loadDocument(xml, "<text>", stack);
+}
+
+std::vector<std::string> BehaviorTreeFactory::registeredBehaviorTrees() const {
+  std::vector<std::string> ids;
+  for (const auto& [id, t] : impl_->trees) ids.push_back(id);
+  return ids;
+}
+
+void BehaviorTreeFactory::clearRegisteredBehaviorTrees() {
+  impl_->trees.clear();
+  impl_->subtree_models.clear();
+  impl_->main_tree.clear();
+}
+
+const std::string& BehaviorTreeFactory::mainTreeID() const {
+  return impl_->main_tree;
+}
+
+Tree BehaviorTreeFactory::createTree(const std::string& id, Blackboard::Ptr blackboard) {
+  return impl_->instantiate(id, std::move(blackboard));
+}
+
+Tree BehaviorTreeFactory::createTreeFromText(const std::string& xml, Blackboard::Ptr blackboard) {
+  if (!impl_->trees.empty()) clearRegisteredBehaviorTrees();
+  registerBehaviorTreeFromText(xml);
+  return createTree("", std::move(blackboard));
+}
+
+Tree BehaviorTreeFactory::createTreeFromFile(const std::filesystem::path& path,
+                                             Blackboard::Ptr blackboard) {
+  if (!impl_->trees.empty()) clearRegisteredBehaviorTrees();
+  registerBehaviorTreeFromFile(path);
+  return createTree("", std::move(blackboard));
+}
+
+const std::map<std::string, TreeNodeManifest>& BehaviorTreeFactory::manifests() const {
+  return impl_->manifests;
+}
+const std::set<std::string>& BehaviorTreeFactory::builtinNodes() const {
+  return impl_->builtins;
+}
+const std::map<std::string, TreeNodeManifest>& BehaviorTreeFactory::subtreeModels() const {
+  return impl_->subtree_models;
+}
+
+// ---------------- Tree ----------------
+
+Tree::~Tree() {
+  if (!subtrees_.empty()) {
+    try {
+      haltTree();
+    } catch (...) {
+    }
+  }
+}
+
+TreeNode* Tree::rootNode() const {
+  if (subtrees_.empty() || subtrees_.front()->nodes.empty()) return nullptr;
+  return subtrees_.front()->nodes.front();
+}
+
+Blackboard::Ptr Tree::rootBlackboard() const {
+  return subtrees_.empty() ? nullptr : subtrees_.front()->blackboard;
+}
+
+std::vector<TreeNode*> Tree::nodes() const {
+  std::vector<TreeNode*> out;
+  for (const auto& n : owned_) out.push_back(n.get());
+  return out;
+}
+
+TreeNode* Tree::nodeByUID(uint16_t uid) const {
+  for (const auto& n : owned_)
+    if (n->UID() == uid) return n.get();
+  return nullptr;
+}
+
+static NodeStatus tickRoot(Tree& tree, TreeContext& ctx, bool exactly_once) {
+  TreeNode* root = tree.rootNode();
+  if (!root) throw RuntimeError("empty tree");
+  ctx.wake_up = false;
+  NodeStatus s = root->executeTick();
+  while (!exactly_once && s == NodeStatus::RUNNING && ctx.wake_up) {
+    ctx.wake_up = false;
+    s = root->executeTick();
+  }
+  if (isStatusCompleted(s)) root->resetStatus();
+  return s;
+}
+
+NodeStatus Tree::tickOnce() {
+  return tickRoot(*this, *context_, false);
+}
+NodeStatus Tree::tickExactlyOnce() {
+  return tickRoot(*this, *context_, true);
+}
+
+NodeStatus Tree::tickWhileRunning(std::chrono::milliseconds period) {
+  NodeStatus s = tickOnce();
+  while (s == NodeStatus::RUNNING) {
+    sleep(period);
+    s = tickOnce();
+  }
+  return s;
+}
+
+void Tree::sleep(std::chrono::steady_clock::duration timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!context_->wake_up && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+}
+
+void Tree::haltTree() {
+  if (TreeNode* root = rootNode()) {
+    if (root->status() == NodeStatus::RUNNING) root->haltNode();
+    root->resetStatus();
+  }
+}
+
+int Tree::addObserver(TreeContext::StatusCallback callback) {
+  const int id = context_->next_observer_id++;
+  context_->observers.emplace_back(id, std::move(callback));
+  return id;
+}
+
+void Tree::removeObserver(int id) {
+  auto& obs = context_->observers;
+  obs.erase(std::remove_if(obs.begin(), obs.end(), [id](const auto& p) { return p.first == id; }),
+            obs.end());
+}
+
+}  // namespace airet::bt

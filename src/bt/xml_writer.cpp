@@ -1,0 +1,109 @@
+// TreeNodesModel export and the instantiated tree as XML (Groot2 / .btlog header).
+#include <tinyxml2.h>
+
+#include "airet/bt/factory.hpp"
+#include "builtin_nodes.hpp"
+
+namespace airet::bt {
+namespace {
+
+void addModel(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* models, const TreeNodeManifest& m) {
+  auto* el = doc.NewElement(toStr(m.type));
+  el->SetAttribute("ID", m.registration_ID.c_str());
+  for (const auto& [name, info] : m.ports) {
+    const char* tag = info.direction() == PortDirection::INPUT    ? "input_port"
+                      : info.direction() == PortDirection::OUTPUT ? "output_port"
+                                                                  : "inout_port";
+    auto* p = doc.NewElement(tag);
+    p->SetAttribute("name", name.c_str());
+    if (info.type() != typeid(AnyTypeAllowed)) p->SetAttribute("type", info.typeName().c_str());
+    if (info.hasDefault()) p->SetAttribute("default", info.defaultValueString().c_str());
+    if (!info.description().empty()) p->SetText(info.description().c_str());
+    el->InsertEndChild(p);
+  }
+  if (!m.metadata.empty()) {
+    auto* fields = doc.NewElement("MetadataFields");
+    for (const auto& [k, v] : m.metadata) {
+      auto* md = doc.NewElement("Metadata");
+      md->SetAttribute(k.c_str(), v.c_str());
+      fields->InsertEndChild(md);
+    }
+    el->InsertEndChild(fields);
+  }
+  models->InsertEndChild(el);
+}
+
+std::string print(tinyxml2::XMLDocument& doc) {
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const TreeNode* node,
+             bool metadata) {
+  const bool is_subtree = node->type() == NodeType::SUBTREE;
+  auto* el = doc.NewElement(is_subtree ? "SubTree" : node->registrationID().c_str());
+  if (is_subtree)
+    el->SetAttribute("ID", static_cast<const SubTreeNode*>(node)->subtreeID().c_str());
+  if (node->name() != node->registrationID()) el->SetAttribute("name", node->name().c_str());
+  if (metadata) el->SetAttribute("_uid", node->UID());
+  if (is_subtree && metadata) el->SetAttribute("_fullpath", node->fullPath().c_str());
+  std::map<std::string, std::string> ports(node->config().input_ports.begin(),
+                                           node->config().input_ports.end());
+  for (const auto& [k, v] : node->config().output_ports) ports[k] = v;
+  for (const auto& [k, v] : ports) el->SetAttribute(k.c_str(), v.c_str());
+  for (const auto& [c, s] : node->config().pre_conditions) el->SetAttribute(toStr(c), s.c_str());
+  for (const auto& [c, s] : node->config().post_conditions) el->SetAttribute(toStr(c), s.c_str());
+  parent->InsertEndChild(el);
+  if (is_subtree) return;  // the subtree is written as its own <BehaviorTree>
+  if (auto* c = dynamic_cast<const ControlNode*>(node)) {
+    for (auto* child : c->children()) addNode(doc, el, child, metadata);
+  } else if (auto* d = dynamic_cast<const DecoratorNode*>(node)) {
+    if (d->child()) addNode(doc, el, d->child(), metadata);
+  }
+}
+
+}  // namespace
+
+std::string writeTreeNodesModelXML(const BehaviorTreeFactory& factory, bool include_builtin) {
+  tinyxml2::XMLDocument doc;
+  auto* root = doc.NewElement("root");
+  root->SetAttribute("BTCPP_format", "4");
+  doc.InsertFirstChild(root);
+  auto* models = doc.NewElement("TreeNodesModel");
+  root->InsertEndChild(models);
+  for (const auto& [id, m] : factory.manifests()) {
+    if (id == "SubTree") continue;
+    if (!include_builtin && factory.builtinNodes().count(id)) continue;
+    addModel(doc, models, m);
+  }
+  for (const auto& [id, m] : factory.subtreeModels()) addModel(doc, models, m);
+  return print(doc);
+}
+
+std::string writeTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin_models) {
+  tinyxml2::XMLDocument doc;
+  auto* root = doc.NewElement("root");
+  root->SetAttribute("BTCPP_format", "4");
+  doc.InsertFirstChild(root);
+  std::set<std::string> written;
+  for (const auto& sub : tree.subtrees()) {
+    if (!add_metadata && !written.insert(sub->tree_ID).second) continue;
+    auto* bt = doc.NewElement("BehaviorTree");
+    bt->SetAttribute("ID", sub->tree_ID.c_str());
+    if (add_metadata) bt->SetAttribute("_fullpath", sub->instance_name.c_str());
+    root->InsertEndChild(bt);
+    if (!sub->nodes.empty()) addNode(doc, bt, sub->nodes.front(), add_metadata);
+  }
+  auto* models = doc.NewElement("TreeNodesModel");
+  root->InsertEndChild(models);
+  BehaviorTreeFactory builtin_factory;
+  for (const auto& [id, m] : tree.manifests()) {
+    if (id == "SubTree") continue;
+    if (!add_builtin_models && builtin_factory.builtinNodes().count(id)) continue;
+    addModel(doc, models, m);
+  }
+  return print(doc);
+}
+
+}  // namespace airet::bt
