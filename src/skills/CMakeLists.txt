@@ -1,0 +1,1 @@
+airet_add_room(skills SOURCES skills.cpp)
