@@ -107,6 +107,120 @@ void Impl::rebuild_schema() {
   class_subs.clear();
   for (const auto& [c, supers] : class_supers)
     for (TermId d : supers) class_subs[d].push_back(c);
+  property_subs.clear();
+  for (const auto& [p, supers] : property_supers)
+    for (TermId q : supers) property_subs[q].push_back(p);
+  domain_of_class.clear();
+  range_of_class.clear();
+  for (const auto& [p, classes] : domains)
+    for (TermId c : classes) domain_of_class[c].push_back(p);
+  for (const auto& [p, classes] : ranges)
+    for (TermId c : classes) range_of_class[c].push_back(p);
+}
+
+bool Impl::derivable(const Triple& t) const {
+  const TermId s = t.subject, q = t.predicate, o = t.object;
+  auto present = [&](const Triple& x) { return flags(x) != 0; };
+  if (q == wk.rdf_type) {
+    if (auto it = class_subs.find(o); it != class_subs.end())
+      for (TermId d : it->second)
+        if (present({s, q, d})) return true;
+    if (auto it = domain_of_class.find(o); it != domain_of_class.end())
+      for (TermId p : it->second)
+        if (auto sp = sp_index.find(pair_key(s, p)); sp != sp_index.end() && !sp->second.empty())
+          return true;
+    if (auto it = range_of_class.find(o); it != range_of_class.end())
+      for (TermId p : it->second)
+        if (auto po = po_index.find(pair_key(p, s)); po != po_index.end() && !po->second.empty())
+          return true;
+    return false;
+  }
+  if (auto it = property_subs.find(q); it != property_subs.end())
+    for (TermId p : it->second)
+      if (present({s, p, o})) return true;
+  if (!is_literal(o)) {
+    if (auto it = inverses.find(q); it != inverses.end())
+      for (TermId p : it->second)
+        if (present({o, p, s})) return true;
+    if (symmetric.count(q) && present({o, q, s})) return true;
+    if (transitive.count(q))
+      if (const auto* mids = objects(s, q))
+        for (TermId z : *mids)
+          if (z != o && present({z, q, o})) return true;
+  }
+  return false;
+}
+
+void Impl::retract(const std::vector<Triple>& removed, std::unordered_set<TermId>* changed) {
+  // Over-delete: every inferred-only triple reachable from the removed ones by a rule.
+  std::unordered_set<Triple, TripleHash> doomed;
+  std::vector<Triple> queue(removed.begin(), removed.end());
+  auto consider = [&](const Triple& x) {
+    if (flags(x) == kInferred && doomed.insert(x).second) queue.push_back(x);
+  };
+  std::vector<TermId> scratch;
+  while (!queue.empty()) {
+    const Triple t = queue.back();
+    queue.pop_back();
+    const TermId s = t.subject, p = t.predicate, o = t.object;
+    if (p == wk.rdf_type) {
+      if (auto it = class_supers.find(o); it != class_supers.end())
+        for (TermId d : it->second) consider({s, p, d});
+      continue;
+    }
+    if (is_schema_predicate(p)) continue;
+    if (auto it = property_supers.find(p); it != property_supers.end())
+      for (TermId q : it->second) consider({s, q, o});
+    const bool resource_object = !is_literal(o);
+    if (resource_object) {
+      if (auto it = inverses.find(p); it != inverses.end())
+        for (TermId q : it->second) consider({o, q, s});
+      if (symmetric.count(p)) consider({o, p, s});
+      if (transitive.count(p)) {
+        if (const auto* next = objects(o, p)) {
+          scratch.assign(next->begin(), next->end());
+          for (TermId z : scratch) consider({s, p, z});
+        }
+        if (const auto* prev = subjects(p, s)) {
+          scratch.assign(prev->begin(), prev->end());
+          for (TermId w : scratch) consider({w, p, o});
+        }
+      }
+      if (auto it = ranges.find(p); it != ranges.end())
+        for (TermId c : it->second) consider({o, wk.rdf_type, c});
+    }
+    if (auto it = domains.find(p); it != domains.end())
+      for (TermId c : it->second) consider({s, wk.rdf_type, c});
+  }
+  for (const auto& t : doomed) erase(t);
+  // Re-derive: what still follows in one step goes back, and its consequences with it.
+  std::vector<Triple> candidates(doomed.begin(), doomed.end());
+  candidates.insert(candidates.end(), removed.begin(), removed.end());
+  std::vector<Triple> back;
+  bool progress = true;
+  std::unordered_set<Triple, TripleHash> restored;
+  while (progress) {
+    progress = false;
+    for (const auto& t : candidates) {
+      if (restored.count(t) || flags(t) != 0 || !derivable(t)) continue;
+      insert(t, kInferred);
+      restored.insert(t);
+      back.push_back(t);
+      progress = true;
+    }
+    if (!back.empty()) {
+      materialise_from(std::move(back), nullptr);
+      back.clear();
+      // materialise_from may have restored other candidates through longer chains
+      for (const auto& t : candidates)
+        if (flags(t) != 0) restored.insert(t);
+    }
+  }
+  if (changed) {
+    for (const auto& t : doomed)
+      if (flags(t) == 0) changed->insert(t.subject);
+    for (const auto& t : removed) changed->insert(t.subject);
+  }
 }
 
 void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId>* changed) {

@@ -81,7 +81,9 @@ struct Impl {
   // ---- entailment schema (recomputed from the asserted schema triples)
   std::unordered_map<TermId, std::vector<TermId>> class_supers, class_subs;  // strict, closed
   std::unordered_map<TermId, std::vector<TermId>> property_supers;           // strict, closed
+  std::unordered_map<TermId, std::vector<TermId>> property_subs;  // strict, closed
   std::unordered_map<TermId, std::vector<TermId>> inverses, domains, ranges;
+  std::unordered_map<TermId, std::vector<TermId>> domain_of_class, range_of_class;  // reverse
   std::unordered_set<TermId> transitive, symmetric;
 
   // ---- files and diagnostics
@@ -139,6 +141,10 @@ struct Impl {
   std::unordered_set<TermId> materialise_all();
   // Adds the consequences of newly asserted triples (monotonic); collects changed subjects.
   void materialise_from(std::vector<Triple> queue, std::unordered_set<TermId>* changed);
+  // Delete-and-rederive after the asserted triples `removed` were erased (no schema change):
+  // removes what may have depended on them, then puts back what still follows.
+  void retract(const std::vector<Triple>& removed, std::unordered_set<TermId>* changed);
+  bool derivable(const Triple& t) const;  // in one rule step from the current graph
 
   // provenance and messages
   std::optional<SourceLocation> location_of(const Triple& t) const;

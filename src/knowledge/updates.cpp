@@ -203,15 +203,17 @@ static std::size_t update(Impl& impl, char op, const Triple& t) {
   auto done = apply_asserted(impl, op, t);
   if (done.empty()) return 0;
   std::unordered_set<TermId> changed;
-  const bool only_additions = std::all_of(
-      done.begin(), done.end(), [](const auto& c) { return c.first == ChangeKind::Added; });
   const bool schema = std::any_of(done.begin(), done.end(),
                                   [&](const auto& c) { return impl.affects_schema(c.second); });
-  if (only_additions && !schema) {
-    // Monotonic: only the consequences of the new triple need to be added.
-    if (!was_in_graph) impl.materialise_from({t}, &changed);
-  } else {
+  if (schema) {
     changed = impl.materialise_all();
+  } else {
+    // Removals: delete and re-derive locally; additions: only the new triple's consequences.
+    std::vector<Triple> removed;
+    for (const auto& c : done)
+      if (c.first == ChangeKind::Removed) removed.push_back(c.second);
+    if (!removed.empty()) impl.retract(removed, &changed);
+    if (!was_in_graph && (op == 'A' || op == 'S')) impl.materialise_from({t}, &changed);
   }
   for (const auto& c : done) changed.insert(c.second.subject);
   ++impl.version;
