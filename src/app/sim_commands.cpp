@@ -1,6 +1,8 @@
 // `airet sim …` and `airet bench sim`: thin wrappers around the simulator room.
 #include <fmt/format.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -49,8 +51,15 @@ struct BenchResult {
   std::string name;
   double executions_per_second = 0;
   double ns_per_execution = 0;
+  double cpu_executions_per_second = 0;  // by this thread's CPU time: robust to a busy machine
   std::size_t executions = 0;
 };
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 template <class Body>
 BenchResult time_loop(const std::string& name, std::size_t executions_per_call, Body body,
@@ -58,6 +67,7 @@ BenchResult time_loop(const std::string& name, std::size_t executions_per_call, 
   using clock = std::chrono::steady_clock;
   for (int i = 0; i < 1000; ++i) body();  // warm-up
   std::size_t calls = 0;
+  const double cpu_start = thread_cpu_seconds();
   const auto start = clock::now();
   auto now = start;
   while (std::chrono::duration<double>(now - start).count() < seconds) {
@@ -66,11 +76,13 @@ BenchResult time_loop(const std::string& name, std::size_t executions_per_call, 
     now = clock::now();
   }
   const double elapsed = std::chrono::duration<double>(now - start).count();
+  const double cpu = thread_cpu_seconds() - cpu_start;
   BenchResult r;
   r.name = name;
   r.executions = calls * executions_per_call;
   r.executions_per_second = static_cast<double>(r.executions) / elapsed;
   r.ns_per_execution = 1e9 * elapsed / static_cast<double>(r.executions);
+  r.cpu_executions_per_second = static_cast<double>(r.executions) / cpu;
   return r;
 }
 
@@ -209,6 +221,7 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
     const std::string file = bench_file.empty() ? default_bench_world() : bench_file;
     const sim::World world = sim::load_world(file);
     std::vector<BenchResult> results;
+    std::uint64_t seed = 1;
     {
       // Fast path: names resolved once; a pick and a place alternate, each followed by one
       // noisy observation of its effect.
@@ -232,7 +245,7 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
             // A dropped box is put back upright so the loop keeps measuring picks.
             if (s.world().products[placed.subject].pose != sim::Pose::upright ||
                 s.world().products[placed.subject].slot == sim::no_index) {
-              s = sim::Simulator(world, "Tiago1", 1);
+              s.reset(++seed);
               s.execute(skills::SkillRequest("move_to_reach").with("object", "TomatoBox1"));
             }
           },
@@ -255,7 +268,7 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
             s.execute(place);
             sink = s.observe({skills::Predicate::is_placed_at, "TomatoBox1", "ShelfB1"}).value;
             if (s.pose_of("TomatoBox1") != sim::Pose::upright || s.slot_of("TomatoBox1").empty()) {
-              s = sim::Simulator(world, "Tiago1", 2);
+              s.reset(++seed);
               s.execute(skills::SkillRequest("move_to_reach").with("object", "TomatoBox1"));
             }
           },
@@ -280,6 +293,10 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
       results.push_back(time_loop(
           "world copy + simulator construction", 1,
           [&] { sim::Simulator fresh(world, "Tiago1", 5); }, bench_seconds / 2));
+      sim::Simulator s(world, "Tiago1", 6);
+      results.push_back(time_loop(
+          "reset to the initial truth (a Monte-Carlo run)", 1, [&] { s.reset(++seed); },
+          bench_seconds / 2));
     }
     if (bench_json) {
       nlohmann::json out = {{"machine", machine_description()}, {"world", file}};
@@ -287,13 +304,16 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
         out["results"].push_back({{"name", r.name},
                                   {"executions_per_second", r.executions_per_second},
                                   {"ns_per_execution", r.ns_per_execution},
+                                  {"cpu_executions_per_second", r.cpu_executions_per_second},
                                   {"executions", r.executions}});
       std::cout << out.dump(2) << '\n';
     } else {
-      std::cout << "machine: " << machine_description() << "\nworld: " << file << '\n';
+      std::cout << "machine: " << machine_description() << "\nworld: " << file
+                << "\none execution = one skill run to completion + one noisy perception query\n";
       for (const auto& r : results)
-        std::cout << fmt::format("{:<45} {:>12.0f} /s  {:>8.1f} ns each\n", r.name,
-                                 r.executions_per_second, r.ns_per_execution);
+        std::cout << fmt::format("{:<52} {:>11.0f} /s wall {:>8.1f} ns each {:>11.0f} /s cpu\n",
+                                 r.name, r.executions_per_second, r.ns_per_execution,
+                                 r.cpu_executions_per_second);
     }
   });
 }

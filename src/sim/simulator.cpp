@@ -34,23 +34,7 @@ Simulator::Simulator(World world, std::string_view robot, std::optional<std::uin
   if (robot_ == no_index)
     throw std::invalid_argument("the world " + world_.source + " has no robot '" +
                                 std::string(robot) + "'");
-  const std::uint64_t s = seed.value_or(world_.seed);
-  // Separate streams: asking perception more or less often does not change skill outcomes.
-  std::seed_seq outcome_seq{s, std::uint64_t{1}}, perception_seq{s, std::uint64_t{2}},
-      fault_seq{s, std::uint64_t{3}};
-  outcome_rng_.seed(outcome_seq);
-  perception_rng_.seed(perception_seq);
-  fault_rng_.seed(fault_seq);
-
   const Robot& r = world_.robots[robot_];
-  at_ = last_location_ = r.start;
-  arms_.resize(r.arms.size());
-  comp_.resize(world_.components.size());
-  records_.resize(record_capacity);
-  slot_occupant_.assign(world_.slots.size(), no_index);
-  for (Index p = 0; p < world_.products.size(); ++p)
-    if (world_.products[p].slot != no_index) slot_occupant_[world_.products[p].slot] = p;
-
   auto add = [&](const std::string& name, Entity::Type type, Index index) {
     names_.emplace(name, Entity{type, index});
   };
@@ -68,6 +52,44 @@ Simulator::Simulator(World world, std::string_view robot, std::optional<std::uin
     add(r.arms[a].side, Entity::arm, a);
     add(r.arms[a].gripper.name, Entity::gripper, a);
   }
+  for (const Product& p : world_.products) initial_products_.push_back({p.pose, p.slot});
+  for (const Component& c : world_.components) initial_health_.push_back(c.health);
+  records_.resize(record_capacity);
+  errors_.resize(record_capacity);
+  reset(seed);
+}
+
+void Simulator::reset(std::optional<std::uint64_t> seed) {
+  const std::uint64_t s = seed.value_or(world_.seed);
+  // Separate streams: asking perception more or less often does not change skill outcomes.
+  // splitmix64 spreads one seed into three unrelated ones (cheaper than std::seed_seq).
+  std::uint64_t mix = s;
+  auto next_seed = [&mix] {
+    std::uint64_t z = (mix += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  outcome_rng_.seed(next_seed());
+  perception_rng_.seed(next_seed());
+  fault_rng_.seed(next_seed());
+
+  const Robot& r = world_.robots[robot_];
+  now_ = 0;
+  at_ = last_location_ = r.start;
+  base_busy_ = false;
+  arms_.assign(r.arms.size(), ArmState{});
+  comp_.assign(world_.components.size(), ComponentState{});
+  for (Index i = 0; i < world_.products.size(); ++i) {
+    world_.products[i].pose = initial_products_[i].first;
+    world_.products[i].slot = initial_products_[i].second;
+  }
+  slot_occupant_.assign(world_.slots.size(), no_index);
+  for (Index p = 0; p < world_.products.size(); ++p)
+    if (world_.products[p].slot != no_index) slot_occupant_[world_.products[p].slot] = p;
+  for (std::size_t slot : active_) records_[slot].state = SkillState::cancelled;
+  active_.clear();
+  signals_.clear();
 
   for (Index fi = 0; fi < world_.faults.size(); ++fi) {
     const Fault& f = world_.faults[fi];
@@ -81,8 +103,26 @@ Simulator::Simulator(World world, std::string_view robot, std::optional<std::uin
       c.failed_at = lifetime(fault_rng_);
     }
   }
-  // Faults due at time zero (and components declared failed) are in place before any skill.
+  for (Index c = 0; c < world_.components.size(); ++c) {
+    world_.components[c].health = Health::healthy;
+    if (initial_health_[c] == Health::failed && world_.components[c].robot == robot_)
+      fail_component(c, 0);  // declared failed in the world file: broken from the start
+    else
+      world_.components[c].health = initial_health_[c];
+  }
+  refresh_component_event();
+  // Faults due at time zero are in place before any skill starts.
   process_events_at(0);
+}
+
+void Simulator::refresh_component_event() {
+  component_event_ = never;
+  for (Index c = 0; c < comp_.size(); ++c) {
+    const ComponentState& st = comp_[c];
+    if (st.failed_at < component_event_ && world_.components[c].health == Health::healthy)
+      component_event_ = st.failed_at;
+    if (st.report_at < component_event_ && !st.reported) component_event_ = st.report_at;
+  }
 }
 
 Simulator Simulator::from_file(const std::filesystem::path& world_file, std::string_view robot,
@@ -249,7 +289,7 @@ SkillId Simulator::start(const PreparedSkill& p) {
   r.arm = p.arm;
   r.product = p.product;
   if (!p.error.empty()) {
-    r.error = p.error;
+    errors_[r.id % record_capacity] = p.error;
     return fail_now(r, cause::invalid_request);
   }
   const Robot& robot = world_.robots[robot_];
@@ -386,7 +426,7 @@ std::string Simulator::describe(SkillId id) const {
   if (r->location != no_index) s += " to " + world_.locations[r->location].name;
   s += ": " + std::string(skills::to_string(r->state));
   if (!r->cause.empty()) s += " (" + std::string(r->cause) + ")";
-  if (!r->error.empty()) s += ": " + r->error;
+  if (r->cause == cause::invalid_request) s += ": " + errors_[id % record_capacity];
   return s;
 }
 
@@ -396,11 +436,7 @@ std::string Simulator::describe(SkillId id) const {
 double Simulator::next_event_time() const {
   double t = never;
   for (std::size_t slot : active_) t = std::min(t, records_[slot].end);
-  for (Index c = 0; c < comp_.size(); ++c) {
-    const ComponentState& s = comp_[c];
-    if (s.failed_at < t && world_.components[c].health == Health::healthy) t = s.failed_at;
-    if (s.report_at < t && !s.reported) t = s.report_at;
-  }
+  t = std::min(t, component_event_);
   for (const ArmState& a : arms_)
     if (a.shutdown_until >= 0 && a.shutdown_until < t) t = a.shutdown_until;
   return t;
@@ -408,13 +444,10 @@ double Simulator::next_event_time() const {
 
 void Simulator::process_events_at(double time) {
   // Faults first: a skill ending at the same instant sees the broken part.
-  for (Index c = 0; c < comp_.size(); ++c) {
-    ComponentState& s = comp_[c];
-    if (world_.components[c].robot != robot_) continue;
-    if (world_.components[c].health == Health::healthy && s.failed_at <= time)
-      fail_component(c, s.failed_at);
-    else if (world_.components[c].health == Health::failed && s.failed_at == never)
-      fail_component(c, 0);  // declared failed in the world file
+  if (component_event_ <= time) {
+    for (Index c = 0; c < comp_.size(); ++c)
+      if (world_.components[c].health == Health::healthy && comp_[c].failed_at <= time)
+        fail_component(c, comp_[c].failed_at);
   }
   for (std::size_t i = 0; i < active_.size();) {
     Record& r = records_[active_[i]];
@@ -424,13 +457,16 @@ void Simulator::process_events_at(double time) {
       ++i;
     }
   }
-  for (Index c = 0; c < comp_.size(); ++c) {
-    ComponentState& s = comp_[c];
-    if (!s.reported && s.report_at <= time) {
-      s.reported = true;
-      const Detection& d = detection_of(c);
-      signals_.push_back({world_.components[c].name, "failed", d.confidence, s.report_at});
+  if (component_event_ <= time) {
+    for (Index c = 0; c < comp_.size(); ++c) {
+      ComponentState& st = comp_[c];
+      if (!st.reported && st.report_at <= time) {
+        st.reported = true;
+        signals_.push_back(
+            {world_.components[c].name, "failed", detection_of(c).confidence, st.report_at});
+      }
     }
+    refresh_component_event();
   }
   const Robot& robot = world_.robots[robot_];
   for (Index a = 0; a < arms_.size(); ++a) {
@@ -466,6 +502,7 @@ void Simulator::fail_component(Index component, double time) {
   s.failed_at = time;
   const Detection& d = detection_of(component);
   if (d.delay != never) s.report_at = std::min(s.report_at, time + d.delay);
+  refresh_component_event();
 }
 
 void Simulator::fail_component(std::string_view component) {
@@ -483,8 +520,10 @@ void Simulator::count_failed_attempt(const Record& r) {
       ComponentState& s = comp_[c];
       ++s.failed_attempts;
       const Detection& d = detection_of(c);
-      if (d.failed_attempts > 0 && s.failed_attempts >= d.failed_attempts)
+      if (d.failed_attempts > 0 && s.failed_attempts >= d.failed_attempts) {
         s.report_at = std::min(s.report_at, now_);
+        component_event_ = std::min(component_event_, s.report_at);
+      }
     }
   };
   if (r.kind == SkillKind::move_base || r.kind == SkillKind::move_to_reach) {

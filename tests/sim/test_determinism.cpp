@@ -59,3 +59,28 @@ TEST(Determinism, ACopiedSimulatorContinuesIdentically) {
     EXPECT_EQ(sim.observe({Predicate::is_at, "ShelfB", ""}).value,
               copy.observe({Predicate::is_at, "ShelfB", ""}).value);
 }
+
+TEST(Determinism, ResetRestoresTheInitialTruthAndReplaysASeed) {
+  const World w = load_world(airlab("world-left-servomotor-fault.yaml"));
+  Simulator sim(w, "Tiago1", 8);
+  auto episode = [&] {
+    std::string out;
+    sim.execute(SkillRequest("move_to_reach").with("object", "CerealBox1"));
+    out += std::string(sim.execute(pick("RightArmTiago1", "CerealBox1")).cause) + ";";
+    sim.execute(SkillRequest("move_to_reach").with("object", "Milk1"));
+    out += std::string(sim.execute(pick("RightArmTiago1", "Milk1")).cause) + ";";
+    out += std::string(sim.execute(pick("LeftArmTiago1", "Milk1")).cause) + ";";
+    for (const auto& f : sim.poll_fault_signals()) out += f.component;
+    return out;
+  };
+  const std::string first = episode();
+  EXPECT_EQ(sim.pose_of("CerealBox1"), Pose::tipped);
+  sim.reset(8);
+  EXPECT_DOUBLE_EQ(sim.now(), 0.0);
+  EXPECT_EQ(sim.pose_of("CerealBox1"), Pose::upright);
+  EXPECT_EQ(sim.slot_of("Milk1"), "ShelfA2");
+  EXPECT_EQ(sim.robot_location(), "Home");
+  EXPECT_EQ(sim.health_of("ServomotorLeftTiago1"), Health::failed);  // the fault recurs at t = 0
+  EXPECT_EQ(episode(), first);
+  EXPECT_EQ(sim.execute(SkillRequest("idle")).state, SkillState::succeeded);
+}

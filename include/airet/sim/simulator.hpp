@@ -60,6 +60,10 @@ class Simulator final : public skills::SkillExecutor,
   static Simulator from_file(const std::filesystem::path& world_file, std::string_view robot,
                              std::optional<std::uint64_t> seed = {});
 
+  // Back to the world's initial truth at time 0 with a new seed (default: the world's), keeping
+  // the resolved names: cheap, for Monte-Carlo runs. Skill ids keep counting up.
+  void reset(std::optional<std::uint64_t> seed = {});
+
   // Simulated time, seconds since the start.
   double now() const { return now_; }
   void advance(double seconds);
@@ -112,7 +116,6 @@ class Simulator final : public skills::SkillExecutor,
     Index arm = no_index, product = no_index, location = no_index, slot = no_index;
     double start = 0, end = 0;
     bool stalled = false;  // started with a failed part: it will not move
-    std::string error;     // invalid requests only
   };
   struct ArmState {
     Index holding = no_index;
@@ -149,11 +152,15 @@ class Simulator final : public skills::SkillExecutor,
   std::vector<ComponentState> comp_;
   std::vector<Index> slot_occupant_;
   std::vector<Record> records_;
+  std::vector<std::string> errors_;  // why a request was invalid, by record slot
   std::vector<std::size_t> active_;  // record slots of running skills
   skills::SkillId next_id_ = 1;
   std::vector<skills::FaultSignal> signals_;
   std::unordered_map<std::string, Entity, NameHash, std::equal_to<>> names_;
   std::mt19937_64 outcome_rng_, perception_rng_, fault_rng_;
+  double component_event_ = never;  // earliest pending fault or detection report
+  std::vector<std::pair<Pose, Index>> initial_products_;  // the truth at time 0
+  std::vector<Health> initial_health_;
 
   double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
   bool chance(double p) { return p >= 1 || (p > 0 && uniform(outcome_rng_) < p); }
@@ -176,6 +183,7 @@ class Simulator final : public skills::SkillExecutor,
   void fail_component(Index component, double time);
   void count_failed_attempt(const Record& r);
   double next_event_time() const;
+  void refresh_component_event();
   void process_events_at(double time);
   bool within_reach(Index product, Index slot) const;
   bool fits(Index product, Index slot) const;
