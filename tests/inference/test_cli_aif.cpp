@@ -1,0 +1,58 @@
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.hpp"
+
+using airet::testing::run_cli;
+
+namespace {
+std::string example(const char* name) {
+  return std::string(AIRET_SOURCE_DIR) + "/examples/models/" + name;
+}
+}  // namespace
+
+TEST(CliAif, JsonOutputFollowsTheContract) {
+  const auto r = run_cli({"aif", "--model", example("pick_or_idle.json"), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  ASSERT_EQ(doc["steps"].size(), 3u);
+  const auto& s0 = doc["steps"][0];
+  for (const char* key : {"qs", "fpi_iterations", "neg_efe", "q_pi", "action_marginals",
+                          "p_actions", "p_policies", "action"})
+    EXPECT_TRUE(s0.contains(key)) << key;
+  EXPECT_EQ(doc["policies"].size(), 2u);
+  // pick (policy 0) reaches the preferred outcome: it wins and is executed.
+  EXPECT_GT(s0["q_pi"][0].get<double>(), 0.99);
+  EXPECT_EQ(s0["action"][0].get<int>(), 1);
+}
+
+TEST(CliAif, TextOutputAndLearningModel) {
+  const auto r = run_cli({"aif", "--model", example("two_factor_learning.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("fpi iterations"), std::string::npos);
+}
+
+TEST(CliAif, InvalidModelExitsOneWithFileAndPath) {
+  const std::string path = ::testing::TempDir() + "/bad_model.json";
+  std::ofstream(path)
+      << R"({"A": [[[0.9, 0.2], [0.2, 0.8]]], "B": [[[[1.0], [0.0]], [[0.0], [1.0]]]], "obs": [[0]]})";
+  const auto r = run_cli({"aif", "--model", path, "--json"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find(path + ": A[0][:][0]: column sums to 1.1, not 1"), std::string::npos)
+      << r.err;
+}
+
+TEST(CliAif, SyntaxErrorNamesTheLine) {
+  const std::string path = ::testing::TempDir() + "/broken_model.json";
+  std::ofstream(path) << "{\n  \"A\": [1,\n}\n";
+  const auto r = run_cli({"aif", "--model", path});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("line 3"), std::string::npos) << r.err;
+}
+
+TEST(CliAif, MissingModelOptionIsUsageError) {
+  EXPECT_EQ(run_cli({"aif"}).status, 2);
+}
