@@ -52,6 +52,7 @@ class SequenceNode : public ControlNode {
     if (current_ == count) {
       resetChildren();
       current_ = 0;
+      skipped_ = 0;
     }
     return all_skipped ? NodeStatus::SKIPPED : NodeStatus::SUCCESS;
   }
@@ -152,6 +153,7 @@ class FallbackNode : public ControlNode {
     if (current_ == count) {
       resetChildren();
       current_ = 0;
+      skipped_ = 0;
     }
     return all_skipped ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
   }
