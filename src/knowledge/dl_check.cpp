@@ -200,7 +200,15 @@ DlCheckResult dl_check(const KnowledgeBase& kb, const DlCheckOptions& options) {
                                      "-i", input.string(), "-o", owx.string()},
                                     dir / "classification.log", options.timeout);
     tinyxml2::XMLDocument doc;
-    if (classification.timed_out) {
+    if (classification.log.find("is inconsistent") != std::string::npos) {
+      // Seen with Konclude 0.7: `consistency` said consistent where `classification` (right)
+      // found the ABox inconsistent (a decimal value for an xsd:double property).
+      result.consistent = false;
+      note(Severity::Error,
+           "the knowledge base is inconsistent (Konclude classification): e.g. "
+           "a value outside its property's datatype, or members of disjoint "
+           "classes");
+    } else if (classification.timed_out) {
       note(Severity::Warning, "Konclude did not finish classification within " +
                                   std::to_string(options.timeout.count()) + " ms (killed)");
     } else if (doc.LoadFile(owx.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) {

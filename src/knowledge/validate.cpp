@@ -143,11 +143,28 @@ struct Checker {
               continue;
             }
             const bool want_number = detail::is_numeric_datatype(range.text);
-            const bool is_number = detail::is_numeric_datatype(impl.term(o.datatype).text);
-            // Numbers are compatible with each other: Turtle writes 0.2 as xsd:decimal.
-            if ((want_number && !is_number) ||
-                (!want_number && o.datatype != r &&
-                 !(r == impl.wk.xsd_string && o.datatype == impl.wk.rdf_lang_string)))
+            const std::string& got = impl.term(o.datatype).text;
+            const bool is_number = detail::is_numeric_datatype(got);
+            // OWL keeps the value spaces of xsd:double, xsd:float and xsd:decimal apart (a
+            // reasoner finds 0.15, which Turtle types xsd:decimal, inconsistent with a range
+            // xsd:double); integers are decimals.
+            const bool integer_range =
+                detail::lexical_kind(range.text) == detail::LexicalKind::Integer;
+            const bool compatible_number =
+                o.datatype == r ||
+                (range.text == std::string(vocab::xsd) + "decimal" &&
+                 detail::lexical_kind(got) == detail::LexicalKind::Integer) ||
+                (integer_range && detail::lexical_kind(got) == detail::LexicalKind::Integer);
+            if (want_number && is_number && !compatible_number) {
+              report(t, "datatype",
+                     impl.display(t.predicate) + " of " + impl.display(t.subject) + " has range " +
+                         impl.display(r) + " but " + impl.display(t.object) + " is " +
+                         impl.display(o.datatype) +
+                         " (Turtle types a bare 0.15 as xsd:decimal); write \"" + o.text + "\"^^" +
+                         impl.display(r));
+            } else if ((want_number && !is_number) ||
+                       (!want_number && o.datatype != r &&
+                        !(r == impl.wk.xsd_string && o.datatype == impl.wk.rdf_lang_string)))
               report(t, "datatype",
                      impl.display(t.predicate) + " of " + impl.display(t.subject) + " has range " +
                          impl.display(r) + " but the value is " + impl.display(t.object));

@@ -21,8 +21,13 @@ std::string error_of(const std::function<void()>& fn) {
 TEST(KnowledgeTypedAccess, NumbersInMetresWhateverTheNumericDatatype) {
   const auto kb = load_mini();
   const TermId width = kb.require("airet:width");
-  EXPECT_DOUBLE_EQ(*kb.number(kb.require("CerealBox1"), width), 0.20);      // xsd:double
-  EXPECT_DOUBLE_EQ(*kb.number(kb.require("YoghurtBottle1"), width), 0.07);  // Turtle decimal
+  EXPECT_DOUBLE_EQ(*kb.number(kb.require("CerealBox1"), width), 0.20);  // xsd:double
+  EXPECT_DOUBLE_EQ(*kb.number(kb.require("YoghurtBottle1"), width), 0.07);
+  KnowledgeBase other;
+  other.load_text(std::string(kPrefixes) + "lab:B airet:width 0.07 ; airet:mass 2 .\n",
+                  Syntax::Turtle);
+  EXPECT_DOUBLE_EQ(*other.number(other.require("B"), other.require("width")), 0.07);  // decimal
+  EXPECT_DOUBLE_EQ(*other.number(other.require("B"), other.require("mass")), 2.0);    // integer
   EXPECT_DOUBLE_EQ(*kb.number(kb.require("ServoGripRightTiago2"), kb.require("gripMaxWidth")),
                    0.15);
   EXPECT_FALSE(kb.number(kb.require("Tiago2"), width).has_value());
