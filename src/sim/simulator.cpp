@@ -168,7 +168,7 @@ PreparedSkill Simulator::prepare(const skills::SkillRequest& request) const {
         p.error = "this simulator drives " + robot().name + ", not " + value;
     } else if (key == "arm" && p.kind != SkillKind::move_base && p.kind != SkillKind::idle &&
                p.kind != SkillKind::move_to_reach) {
-      if (const Entity* x = want({Entity::arm})) p.arm = x->index;
+      if (const Entity* x = want({Entity::arm, Entity::gripper})) p.arm = x->index;
     } else if (key == "gripper" && p.kind == SkillKind::pick) {
       if (want({Entity::gripper})) gripper = value;
     } else if (key == "object" &&

@@ -306,6 +306,22 @@ class Loader {
         world.slots.push_back(slot);
       }
       if (place.slots.empty()) r.at("slots").fail("place " + place.name + " has no slots");
+      // Slots must fit inside the place's declared size (when given): no slot taller or deeper
+      // than the place, and the slots of one board no wider together than the place.
+      std::map<double, double> width_per_board;
+      for (Index si : place.slots) {
+        const Slot& slot = world.slots[si];
+        auto too_big = [&](const char* dim, double have, double room) {
+          if (room > 0 && have > room + 1e-9)
+            r.at("slots").fail("slot " + slot.name + " is larger than its place " + place.name +
+                               ": " + dim + " " + fmt(have) + " m > " + fmt(room) + " m");
+        };
+        too_big("height", slot.height, place.height);
+        too_big("depth", slot.depth, place.depth);
+        width_per_board[slot.elevation] += slot.width;
+        too_big("total width of the slots at one elevation", width_per_board[slot.elevation],
+                place.width);
+      }
       r.done();
       world.places.push_back(place);
     }

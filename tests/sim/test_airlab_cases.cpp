@@ -74,7 +74,7 @@ TEST(AirlabCases, Case4A_TheBrokenLeftArmFailsEveryPickAndIsDetected) {
   EXPECT_TRUE(sim.observe({Predicate::is_upright, "TomatoBox1", ""}).value);
 }
 
-TEST(AirlabCases, Case4_FaultDetectionReportsTheServomotorAfterTwoFailedAttempts) {
+TEST(AirlabCases, Case4_FaultDetectionReportsTheServomotorAfterItsDelay) {
   Simulator sim = Simulator::from_file(airlab("world-left-servomotor-fault.yaml"), "Tiago1", 1);
   // Straight to ShelfB (3.16 m → 6.3 s + 1 s + 2 s align = 9.3 s, before the 10 s delay).
   sim.execute(SkillRequest("move_to_reach").with("object", "TomatoBox1"));

@@ -123,6 +123,16 @@ TEST(WorldLoader, RejectsAProductLargerThanItsSlot) {
                   "larger than its slot S1: height 0.45 m > 0.4 m");
 }
 
+TEST(WorldLoader, RejectsSlotsLargerThanTheirPlace) {
+  std::string t = replace_in(tiny_world, "    type: basket\n    position: [0, 1]\n",
+                             "    type: basket\n    position: [0, 1]\n    height: 0.3\n");
+  expect_rejected(t, line_containing(t, "{name: T1"),
+                  "slot T1 is larger than its place Tray: height");
+  t = replace_in(tiny_world, "    type: shelf\n    position: [4, 3]\n",
+                 "    type: shelf\n    position: [4, 3]\n    width: 0.8\n");
+  expect_rejected(t, 0, "total width of the slots at one elevation 0.9 m > 0.8 m");
+}
+
 TEST(WorldLoader, RejectsBrokenReferencesAndDuplicates) {
   std::string t = replace_in(tiny_world, "slot: S3}", "slot: S9}");
   expect_rejected(t, line_containing(t, "S9"), "unknown slot 'S9'");

@@ -8,13 +8,14 @@ seed: 20240601
 locations:
   - {name: Home, position: [0.0, 0.0]}
 
+# Place width/depth are usable, height is the free height above the surface, as in places.ttl.
 places:
   - name: ShelfA
     type: shelf
     position: [3.0, 1.0]
     width: 1.0
-    height: 1.8
-    depth: 0.4
+    height: 0.35
+    depth: 0.40
     slots:
       - {name: ShelfA1, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
       - {name: ShelfA2, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
@@ -23,8 +24,8 @@ places:
     type: shelf
     position: [3.0, -1.0]
     width: 1.0
-    height: 1.8
-    depth: 0.4
+    height: 0.35
+    depth: 0.40
     slots:
       - {name: ShelfB1, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
       - {name: ShelfB2, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
@@ -33,8 +34,8 @@ places:
     type: shelf
     position: [5.0, 1.0]
     width: 1.0
-    height: 1.8
-    depth: 0.4
+    height: 0.35
+    depth: 0.40
     slots:
       - {name: ShelfC1, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
       - {name: ShelfC2, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
@@ -43,8 +44,8 @@ places:
     type: table
     position: [1.0, 2.0]
     width: 1.2
-    height: 0.75
-    depth: 0.6
+    height: 0.60
+    depth: 0.60
     slots:
       - {name: Table1Spot1, width: 0.30, height: 0.60, depth: 0.40, elevation: 0.75}
       - {name: Table1Spot2, width: 0.30, height: 0.60, depth: 0.40, elevation: 0.75}
