@@ -187,13 +187,8 @@ class ReactiveNode : public ControlNode {
       if (s == NodeStatus::RUNNING) {
         for (size_t i = 0; i < children_.size(); ++i)
           if (i != index) haltChild(i);
-        if (running_child_ == -1) {
-          running_child_ = static_cast<int>(index);
-        } else if (running_child_ != static_cast<int>(index)) {
-          throw LogicError(std::string("[") +
-                           (sequence_ ? "ReactiveSequence" : "ReactiveFallback") +
-                           "]: only a single child can return RUNNING.");
-        }
+        // BT.CPP does not throw by default when another child becomes the running one.
+        if (running_child_ == -1) running_child_ = static_cast<int>(index);
         return NodeStatus::RUNNING;
       }
       if (s == stop) {
@@ -944,7 +939,6 @@ class LoopNode : public DecoratorNode {
   LoopNode(const std::string& n, const NodeConfig& c) : DecoratorNode(n, c) {
     const std::string raw = getRawPortValue("queue");
     if (!isBlackboardPointer(raw)) static_queue_ = convertFromString<SharedQueue<T>>(raw);
-    current_ = static_queue_;
   }
   static PortsList providedPorts() {
     return {BidirectionalPort<SharedQueue<T>>("queue"),
@@ -956,6 +950,11 @@ class LoopNode : public DecoratorNode {
  protected:
   NodeStatus tick() override {
     bool popped = false;
+    if (status() == NodeStatus::IDLE) {
+      child_running_ = false;
+      // A literal queue is copied afresh every time the loop starts.
+      if (static_queue_) current_ = std::make_shared<std::deque<T>>(*static_queue_);
+    }
     if (!child_running_) {
       if (!static_queue_) {
         std::string_view key;

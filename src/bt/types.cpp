@@ -52,8 +52,9 @@ const char* toStr(PortDirection direction) {
 
 std::vector<std::string_view> splitString(std::string_view text, char separator) {
   std::vector<std::string_view> parts;
+  // As BT.CPP: "" gives no part and a trailing separator adds none.
   size_t start = 0;
-  while (start <= text.size()) {
+  while (start < text.size()) {
     size_t end = text.find(separator, start);
     if (end == std::string_view::npos) end = text.size();
     parts.push_back(text.substr(start, end - start));

@@ -74,3 +74,16 @@ TEST_F(LoopTest, LoopBoolWritesTypedValues) {
   EXPECT_EQ(tree.tickOnce(), NodeStatus::RUNNING);
   EXPECT_EQ(tree.rootBlackboard()->getAny("b").toString(), "false");
 }
+
+TEST_F(LoopTest, LiteralQueueRestartsEachTimeTheLoopStarts) {
+  auto tree = make(
+      "<Sequence><Script code=\"sum := 0\"/><Repeat num_cycles=\"2\"><LoopInt queue=\"1;2;3;\" "
+      "value=\"{x}\"><Script code=\"sum += x\"/></LoopInt></Repeat></Sequence>");
+  NodeStatus s;
+  int ticks = 0;
+  do {
+    s = tree.tickOnce();
+  } while (s == NodeStatus::RUNNING && ++ticks < 20);
+  EXPECT_EQ(s, NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard()->get<int>("sum").value(), 12);
+}
