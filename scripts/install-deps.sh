@@ -11,6 +11,7 @@ packages=(
   libzmq3-dev cppzmq-dev
   konclude
   clang clang-format libclang-rt-14-dev
+  raptor2-utils
 )
 
 missing=()
