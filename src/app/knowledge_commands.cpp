@@ -27,10 +27,14 @@ struct KbArgs {
   bool json = false;
 };
 
-void add_kb_options(CLI::App* cmd, KbArgs& args) {
-  cmd->add_option("--kb", args.paths,
-                  "Ontology/store files or folders (Turtle, N-Triples, RDF/XML)")
-      ->required();
+// With positional arguments after the options, --kb takes one path per occurrence (repeat it);
+// otherwise it also takes several paths at once.
+void add_kb_options(CLI::App* cmd, KbArgs& args, bool has_positionals = false) {
+  auto* kb = cmd->add_option("--kb", args.paths,
+                             "Ontology/store files or folders (Turtle, N-Triples, RDF/XML); "
+                             "repeat for several")
+                 ->required();
+  if (has_positionals) kb->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--catalog", args.catalogs, "Protégé catalog-v001.xml for owl:imports");
   cmd->add_option("--journal", args.journal,
                   "Update journal (default: <first --kb folder>/airet-updates.journal, or "
@@ -150,7 +154,7 @@ void add_show(CLI::App& kb_cmd) {
   auto name = std::make_shared<std::string>();
   CLI::App* cmd = kb_cmd.add_subcommand(
       "show", "What is known about an individual (or class); inferred facts are marked");
-  add_kb_options(cmd, *args);
+  add_kb_options(cmd, *args, true);
   cmd->add_option("NAME", *name, "Local name, prefixed name or full IRI")->required();
   cmd->callback([=] {
     const auto kb = load(*args, false, false);
@@ -245,7 +249,7 @@ void add_set(CLI::App& kb_cmd) {
   CLI::App* cmd = kb_cmd.add_subcommand(
       "set",
       "Persisted update: replace the values of NAME PROPERTY by VALUE (journalled, fsync'd)");
-  add_kb_options(cmd, *args);
+  add_kb_options(cmd, *args, true);
   cmd->add_option("NAME", *name, "Subject: local name, prefixed name or full IRI")->required();
   cmd->add_option("PROPERTY", *property, "Property: local, prefixed or full IRI")->required();
   cmd->add_option("VALUE", *value, "A name for object properties, else a literal")->required();
