@@ -1,0 +1,128 @@
+// The baseline's per-predicate call against reference-baseline.md §7.2 and §7.3.
+#include <gtest/gtest.h>
+
+#include "airet/inference/baseline_aip.hpp"
+
+using namespace airet::inference;
+using namespace airet::inference::baseline;
+
+namespace {
+
+Vector v(std::initializer_list<double> xs) {
+  Vector out(static_cast<Eigen::Index>(xs.size()));
+  Eigen::Index i = 0;
+  for (double x : xs) out(i++) = x;
+  return out;
+}
+
+Matrix make(bool to_true) {
+  Matrix b = Matrix::Zero(2, 2);
+  b.row(to_true ? 0 : 1).setOnes();
+  return b;
+}
+
+// isHolding: Idle, Pick (-> true), Place (-> false); E = [1.01, 1, 1].
+FactorMdp is_holding(const Vector& C, const Vector& D) {
+  return {Matrix::Identity(2, 2),
+          {Matrix::Identity(2, 2), make(true), make(false)},
+          C,
+          D,
+          v({1.01, 1, 1}),
+          std::nullopt};
+}
+
+FactorMdp is_at(const Vector& C, const Vector& D) {
+  return {Matrix::Identity(2, 2),
+          {Matrix::Identity(2, 2), make(true)},
+          C,
+          D,
+          v({1.01, 1}),
+          std::nullopt};
+}
+
+void expect_vec(const Vector& got, const Vector& want, double tol) {
+  ASSERT_EQ(got.size(), want.size());
+  for (Eigen::Index i = 0; i < got.size(); ++i) EXPECT_NEAR(got(i), want(i), tol) << "entry " << i;
+}
+
+}  // namespace
+
+TEST(BaselineAip, HoldingGoalFromNotHoldingPicks) {
+  const AipResult r = aip_select_action(is_holding(v({1, 0}), v({0, 1})));
+  EXPECT_EQ(r.action, 1u);
+  expect_vec(r.G, v({-2.626523, -1.626523, -2.626523}), 1e-6);
+  expect_vec(r.q, v({0.213608, 0.574898, 0.211493}), 1e-6);
+}
+
+TEST(BaselineAip, OnlyTheMapOfDMatters) {
+  const AipResult r = aip_select_action(is_holding(v({1, 0}), v({0.4167, 0.5833})));
+  EXPECT_EQ(r.action, 1u);
+  expect_vec(r.q, v({0.213608, 0.574898, 0.211493}), 1e-6);
+  expect_vec(r.F, v({-0.538997, -0.538997, -0.538997}), 1e-4);
+}
+
+TEST(BaselineAip, SatisfiedGoalPrefersIdleByHabit) {
+  for (const Vector& D : {v({1, 0}), v({0.5, 0.5})}) {
+    const AipResult r = aip_select_action(is_holding(v({1, 0}), D));
+    EXPECT_EQ(r.action, 0u);
+    expect_vec(r.G, v({-0.626523, -0.626523, -1.626523}), 1e-6);
+    expect_vec(r.q, v({0.424748, 0.420543, 0.154709}), 1e-6);
+  }
+}
+
+TEST(BaselineAip, NotHoldingGoalPlaces) {
+  const AipResult r = aip_select_action(is_holding(v({0, 1}), v({1, 0})));
+  EXPECT_EQ(r.action, 2u);
+  expect_vec(r.G, v({-2.626523, -2.626523, -1.626523}), 1e-6);
+}
+
+TEST(BaselineAip, PushedPreconditionAndInhibition) {
+  AipResult r = aip_select_action(is_holding(v({2, 0}), v({0, 1})));
+  EXPECT_EQ(r.action, 1u);
+  expect_vec(r.G, v({-4.253856, -2.253856, -4.253856}), 1e-6);
+  FactorMdp inhibited = is_holding(v({2, 0}), v({0, 1}));
+  inhibited.E = v({1.01, 0, 1});
+  r = aip_select_action(inhibited);
+  EXPECT_EQ(r.action, 0u);
+  expect_vec(r.q, v({0.502488, 7.4e-16, 0.497512}), 1e-6);
+}
+
+TEST(BaselineAip, IsAtMovesOrCannotFalsify) {
+  AipResult r = aip_select_action(is_at(v({1, 0}), v({0, 1})));
+  EXPECT_EQ(r.action, 1u);
+  expect_vec(r.q, v({0.270902, 0.729098}), 1e-6);
+  r = aip_select_action(is_at(v({0, 1}), v({1, 0})));
+  EXPECT_EQ(r.action, 0u);
+  expect_vec(r.G, v({-2.626523, -2.626523}), 1e-6);
+  expect_vec(r.q, v({0.502488, 0.497512}), 1e-6);
+}
+
+TEST(BaselineAip, NoPreferenceMeansIdle) {
+  const AipResult r = aip_select_action(is_holding(v({0, 0}), v({0, 1})));
+  EXPECT_EQ(r.action, 0u);
+  expect_vec(r.G, v({-1.386294, -1.386294, -1.386294}), 1e-6);
+}
+
+TEST(BaselinePerception, BeliefTrajectoryWithFiltering) {
+  const FactorMdp mdp = is_at(v({0, 0}), v({0.5, 0.5}));
+  Vector d = v({0.5, 0.5});
+  const double up[] = {0.583333, 0.652778, 0.710648, 0.758873,
+                       0.799061, 0.832551, 0.860459, 0.883716};
+  for (double want : up) {
+    d = perceive(mdp, d, 0, 0.2);
+    EXPECT_NEAR(d(0), want, 1e-6);
+  }
+  const double down[] = {0.736430, 0.613692, 0.511410, 0.426175,
+                         0.355146, 0.295955, 0.246629, 0.205524};
+  for (int i = 0; i < 8; ++i) {
+    d = perceive(mdp, d, 1, 0.2);
+    EXPECT_NEAR(d(0), down[i], 1e-6);
+    EXPECT_EQ(argmax(d), i < 3 ? 0u : 1u);  // the estimate flips on the 4th contrary observation
+  }
+}
+
+TEST(BaselinePerception, ResetEveryCallGivesTheLatestObservationOnly) {
+  const FactorMdp mdp = is_at(v({0, 0}), v({0.5, 0.5}));
+  const Vector d = perceive(mdp, v({0.5, 0.5}), 1, 0.2);
+  EXPECT_NEAR(d(0), 0.416667, 1e-6);
+}
