@@ -1,7 +1,9 @@
 // `airet reason` and `airet bench reason`: thin wrappers around the reasoner room.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,7 @@
 
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/reasoner/reasoner.hpp"
+#include "airet/reasoner/synthetic_store.hpp"
 #include "bench_timing.hpp"
 #include "command.hpp"
 
@@ -56,6 +59,157 @@ void run_reason(const ReasonArgs& args) {
   }
 }
 
+struct ReasonerBenchArgs {
+  std::vector<std::string> kb;
+  std::size_t samples = 2000;
+  std::size_t products = 10000;
+  std::size_t robots = 50;
+  bool json = false;
+};
+
+// ontology/ and worlds/airlab/ of the working directory, or of the source tree the binary was
+// built in (build*/bin/airet).
+std::vector<std::filesystem::path> default_airlab() {
+  std::vector<std::filesystem::path> roots{std::filesystem::current_path()};
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    roots.push_back(exe.parent_path().parent_path().parent_path());
+    roots.push_back(exe.parent_path().parent_path());
+  }
+  for (const auto& root : roots)
+    if (std::filesystem::exists(root / "ontology" / "airet.ttl") &&
+        std::filesystem::exists(root / "worlds" / "airlab"))
+      return {root / "ontology", root / "worlds" / "airlab"};
+  throw std::runtime_error(
+      "cannot find ontology/ and worlds/airlab/ (run from the source tree or pass --kb)");
+}
+
+reasoner::Query pick_query(const std::string& robot, const std::string& object) {
+  reasoner::Query q;
+  q.robot = robot;
+  q.task = reasoner::Task::Pick;
+  q.object = object;
+  return q;
+}
+
+void run_reasoner_bench(const ReasonerBenchArgs& args) {
+  std::vector<std::filesystem::path> paths(args.kb.begin(), args.kb.end());
+  if (paths.empty()) paths = default_airlab();
+  std::vector<Latency> results;
+  const std::size_t n = args.samples;
+
+  struct Case {
+    const char* name;
+    const char* robot;
+    const char* object;
+    bool fault;
+  };
+  const Case cases[] = {
+      {"case 1 Tiago1 pick CerealBox1", "Tiago1", "CerealBox1", false},
+      {"case 2 Tiago2 pick CerealBox1", "Tiago2", "CerealBox1", false},
+      {"case 3 Tiago1 pick YoghurtBottle1", "Tiago1", "YoghurtBottle1", false},
+      {"case 4 Tiago1 pick TomatoBox1, left servo failed", "Tiago1", "TomatoBox1", true}};
+  {
+    const auto start = std::chrono::steady_clock::now();
+    auto probe = knowledge::KnowledgeBase::load(paths);
+    const std::chrono::duration<double, std::micro> load = std::chrono::steady_clock::now() - start;
+    Latency l;
+    l.name = "load AIR-lab store (once)";
+    l.samples = 1;
+    l.p50_us = l.p99_us = l.mean_us = l.min_us = load.count();
+    results.push_back(l);
+  }
+  for (const Case& c : cases) {
+    auto kb = knowledge::KnowledgeBase::load(paths);
+    reasoner::Reasoner r(kb);
+    if (c.fault) r.report_fault("ServomotorLeftTiago1");
+    const auto q = pick_query(c.robot, c.object);
+    results.push_back(measure(
+        std::string(c.name) + " (full)",
+        [&] {
+          r.invalidate();
+          (void)r.reason(q);
+        },
+        n));
+    results.push_back(measure(
+        std::string(c.name) + " (cached)", [&] { (void)r.reason(q); }, n));
+  }
+  {
+    // A fault report (through the knowledge room) then the query: only the left pick is redone.
+    auto kb = knowledge::KnowledgeBase::load(paths);
+    reasoner::Reasoner r(kb);
+    const auto q = pick_query("Tiago1", "TomatoBox1");
+    (void)r.reason(q);
+    bool failed = false;
+    auto toggle = [&] {
+      if (failed)
+        r.report_repair("ServomotorLeftTiago1");
+      else
+        r.report_fault("ServomotorLeftTiago1");
+      failed = !failed;
+    };
+    std::vector<double> us;
+    for (std::size_t i = 0; i < n + 100; ++i) {
+      toggle();
+      const auto start = std::chrono::steady_clock::now();
+      (void)r.reason(q);
+      const std::chrono::duration<double, std::micro> e = std::chrono::steady_clock::now() - start;
+      if (i >= 100) us.push_back(e.count());
+    }
+    std::sort(us.begin(), us.end());
+    Latency l;
+    l.name = "query right after a fault update";
+    l.samples = us.size();
+    l.p50_us = us[us.size() / 2];
+    l.p99_us = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+    l.min_us = us.front();
+    for (double v : us) l.mean_us += v / static_cast<double>(us.size());
+    results.push_back(l);
+    results.push_back(measure(
+        "fault update + query",
+        [&] {
+          toggle();
+          (void)r.reason(q);
+        },
+        n));
+  }
+  {
+    auto kb = knowledge::KnowledgeBase::load({paths.front()});
+    const auto text = reasoner::synthetic_store_turtle(args.products, args.robots);
+    const auto start = std::chrono::steady_clock::now();
+    kb.load_text(text, knowledge::Syntax::Turtle, "generated.ttl");
+    const std::chrono::duration<double, std::micro> load = std::chrono::steady_clock::now() - start;
+    Latency l;
+    l.name =
+        fmt::format("load generated store ({} products, {} robots)", args.products, args.robots);
+    l.samples = 1;
+    l.p50_us = l.p99_us = l.mean_us = l.min_us = load.count();
+    results.push_back(l);
+    reasoner::Reasoner r(kb);
+    std::mt19937 rng(42);
+    std::uniform_int_distribution<std::size_t> robot(0, args.robots - 1),
+        product(0, args.products - 1);
+    std::vector<reasoner::Query> queries;
+    for (std::size_t i = 0; i < n; ++i)
+      queries.push_back(pick_query(fmt::format("gen:Robot{}", robot(rng)),
+                                   fmt::format("gen:Product{}", product(rng))));
+    std::size_t next = 0;
+    results.push_back(measure(
+        fmt::format("generated store: random query (full)"),
+        [&] {
+          r.invalidate();
+          (void)r.reason(queries[next++ % queries.size()]);
+        },
+        n));
+    next = 0;
+    results.push_back(measure(
+        "generated store: random query (cached)",
+        [&] { (void)r.reason(queries[next++ % queries.size()]); }, n));
+  }
+  print_latencies(results, args.json);
+}
+
 }  // namespace
 
 void add_reasoner_commands(CLI::App& app, CLI::App& bench) {
@@ -79,7 +233,17 @@ void add_reasoner_commands(CLI::App& app, CLI::App& bench) {
                    "Write elapsed_us as 0 so that outputs compare byte for byte");
   reason->callback([args] { run_reason(*args); });
 
-  (void)bench;
+  auto bench_args = std::make_shared<ReasonerBenchArgs>();
+  CLI::App* b = bench.add_subcommand(
+      "reason", "Reasoner latency: the four thesis cases, a generated store, after a fault");
+  b->add_option("--kb", bench_args->kb,
+                "The AIR-lab knowledge (default: ontology/ and worlds/airlab/ of the source tree)")
+      ->check(CLI::ExistingPath);
+  b->add_option("--samples", bench_args->samples, "Timed queries per benchmark");
+  b->add_option("--products", bench_args->products, "Products in the generated store");
+  b->add_option("--robots", bench_args->robots, "Robots in the generated store");
+  b->add_flag("--json", bench_args->json, "Print one JSON document");
+  b->callback([bench_args] { run_reasoner_bench(*bench_args); });
 }
 
 }  // namespace airet::app

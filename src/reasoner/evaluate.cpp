@@ -36,12 +36,27 @@ bool contains(std::span<const TermId> ids, TermId id) {
   return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
-// "FILE:LINE: " of the triple that makes `subject` what it is, for error messages.
+std::string where(const knowledge::SourceLocation& loc) {
+  if (loc.file.empty()) return {};
+  return loc.line ? fmt::format("{}:{}: ", loc.file, loc.line) : loc.file + ": ";
+}
+
+// "FILE:LINE: " of a triple, for error messages (empty when it was not read from a file).
 std::string where(const knowledge::KnowledgeBase& kb, TermId subject, TermId predicate,
                   TermId object) {
-  if (const auto loc = kb.location({subject, predicate, object}); loc && !loc->file.empty())
-    return loc->line ? fmt::format("{}:{}: ", loc->file, loc->line) : loc->file + ": ";
+  if (const auto loc = kb.location({subject, predicate, object})) return where(*loc);
   return {};
+}
+
+// "FILE:LINE: " of the first asserted statement about `subject`.
+std::string where(const knowledge::KnowledgeBase& kb, TermId subject) {
+  std::optional<knowledge::SourceLocation> best;
+  for (const auto& fact : kb.facts_about(subject)) {
+    if (fact.origin != knowledge::Origin::Asserted) continue;
+    const auto loc = kb.location(fact.triple);
+    if (loc && !loc->file.empty() && (!best || loc->line < best->line)) best = loc;
+  }
+  return best ? where(*best) : std::string();
 }
 
 // The name a factor is shown under: the component it is the prior of, else the node's own name
@@ -108,8 +123,7 @@ std::vector<Constraint> read_constraints(const knowledge::KnowledgeBase& kb, con
         if (!values.empty()) value = values.front();
       }
       if (value == kNoTerm)
-        throw KnowledgeError(fmt::format("{}hard constraint {} states no {} ({})",
-                                         where(kb, id, t.rdf_type, t.hard_constraint),
+        throw KnowledgeError(fmt::format("{}hard constraint {} states no {} ({})", where(kb, id),
                                          kb.display(id), kb.display(property), what));
       return value;
     };
@@ -120,8 +134,7 @@ std::vector<Constraint> read_constraints(const knowledge::KnowledgeBase& kb, con
       throw KnowledgeError(
           fmt::format("{}hard constraint {} states no {} (the action types it "
                       "checks)",
-                      where(kb, id, t.rdf_type, t.hard_constraint), kb.display(id),
-                      kb.display(t.applies_to_action_type)));
+                      where(kb, id), kb.display(id), kb.display(t.applies_to_action_type)));
     c.quantity_role = one(t.quantity_role, "whose quantity is compared");
     c.quantity_property = one(t.quantity_property, "the quantity compared");
     c.limit_role = one(t.limit_role, "whose limit it is compared with");
@@ -133,13 +146,13 @@ std::vector<Constraint> read_constraints(const knowledge::KnowledgeBase& kb, con
         throw KnowledgeError(fmt::format(
             "{}hard constraint {}: unknown participant role {} (airet:ObjectRole, GripperRole, "
             "ArmRole, TargetRole, RobotRole or BaseRole)",
-            where(kb, id, t.rdf_type, t.hard_constraint), kb.display(id), kb.display(role)));
+            where(kb, id), kb.display(id), kb.display(role)));
     if (c.comparator != t.at_most && c.comparator != t.at_least && c.comparator != t.less_than &&
         c.comparator != t.greater_than)
       throw KnowledgeError(fmt::format(
           "{}hard constraint {}: unknown comparator {} (airet:AtMost, AtLeast, LessThan or "
           "GreaterThan)",
-          where(kb, id, t.rdf_type, t.hard_constraint), kb.display(id), kb.display(c.comparator)));
+          where(kb, id), kb.display(id), kb.display(c.comparator)));
     out.push_back(std::move(c));
   }
   return out;
@@ -561,7 +574,10 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
                                 : network_probability(c, g, action_nodes, root_index, action_value,
                                                       values, observed);
   a.feasible = violations.empty();
-  a.prior = a.feasible ? a.reliability : c.options.infeasible_prior;
+  // Never below the infeasible value: the engine takes ln E, and a feasible action must not rank
+  // below an impossible one.
+  a.prior =
+      a.feasible ? std::max(a.reliability, c.options.infeasible_prior) : c.options.infeasible_prior;
   std::sort(ev.depends_on.begin(), ev.depends_on.end());
   ev.depends_on.erase(std::unique(ev.depends_on.begin(), ev.depends_on.end()), ev.depends_on.end());
   return ev;

@@ -102,6 +102,7 @@ struct Reasoner::Impl {
   };
   std::unordered_map<std::string, Entry> cache;
   std::unordered_map<std::string, Evaluation> last_by_action;  // for record_outcome
+  std::uint64_t evaluations = 0;
 
   Impl(knowledge::KnowledgeBase& k, Options o) : kb(k), options(o), terms(k) {
     subscription = kb.subscribe_all([this](const knowledge::Change& change) { on_change(change); });
@@ -193,6 +194,30 @@ struct Reasoner::Impl {
     return out;
   }
 
+  // A component is an individual: not a class or a property (which also have names and facts).
+  TermId resolve_component(std::string_view component) const {
+    const Impl& m = *this;
+    const TermId id = m.resolve(component, "component", {});
+    const TermId owl_property =
+        m.kb.find_iri(std::string(knowledge::vocab::owl) + "ObjectProperty");
+    const TermId rdf_property = m.kb.find_iri(std::string(knowledge::vocab::rdf) + "Property");
+    const bool is_term = m.kb.is_instance_of(id, m.terms.owl_class) ||
+                         !m.kb.subclasses(id).empty() ||
+                         (owl_property != kNoTerm && m.kb.is_instance_of(id, owl_property)) ||
+                         (rdf_property != kNoTerm && m.kb.is_instance_of(id, rdf_property));
+    if (!is_term) return id;
+    std::vector<std::string> parts;
+    for (TermId robot : m.kb.instances_of(m.terms.robot_class))
+      for (TermId part : m.kb.objects(robot, m.terms.has_part))
+        parts.emplace_back(m.kb.local_name(part));
+    auto suggestions = closest(component, parts);
+    throw QueryError(
+        fmt::format("'{}' is a class or property, not a component; closest components: "
+                    "{}",
+                    component, join(suggestions)),
+        std::string(component), suggestions);
+  }
+
   void refresh(Entry& entry) {
     if (constraints_dirty) {
       constraints = detail::read_constraints(kb, terms);
@@ -216,6 +241,7 @@ struct Reasoner::Impl {
       if (!entry.evaluation_dirty[i]) continue;
       entry.evaluations[i] = detail::evaluate(ctx, entry.candidates[i], entry.evidence);
       entry.evaluation_dirty[i] = false;
+      ++evaluations;
       last_by_action[entry.evaluations[i].action.id] = entry.evaluations[i];
     }
   }
@@ -225,6 +251,14 @@ Reasoner::Reasoner(knowledge::KnowledgeBase& kb, Options options)
     : impl_(std::make_unique<Impl>(kb, options)) {}
 
 Reasoner::~Reasoner() = default;
+
+void Reasoner::invalidate() {
+  impl_->invalidate_all();
+}
+
+std::uint64_t Reasoner::evaluations() const {
+  return impl_->evaluations;
+}
 
 const Options& Reasoner::options() const {
   return impl_->options;
@@ -296,14 +330,14 @@ TermId component_of(knowledge::KnowledgeBase& kb, const detail::Terms& t, TermId
 
 void Reasoner::report_fault(std::string_view component) {
   Impl& m = *impl_;
-  const TermId id = m.resolve(component, "component", {});
+  const TermId id = m.resolve_component(component);
   m.kb.set(component_of(m.kb, m.terms, id), m.terms.has_health,
            knowledge::Value::resource(m.terms.failed));
 }
 
 void Reasoner::report_repair(std::string_view component) {
   Impl& m = *impl_;
-  const TermId id = m.resolve(component, "component", {});
+  const TermId id = m.resolve_component(component);
   const TermId healthy = m.kb.iri(std::string(knowledge::vocab::airet) + "Healthy");
   m.kb.set(component_of(m.kb, m.terms, id), m.terms.has_health,
            knowledge::Value::resource(healthy));

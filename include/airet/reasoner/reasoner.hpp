@@ -130,6 +130,15 @@ class Reasoner {
   // prior nodes through the knowledge room. Returns false (and changes nothing) with learning off.
   bool record_outcome(std::string_view action_id, bool success);
 
+  // Forgets every cached answer. Updates through the knowledge room's update API are noticed by
+  // themselves (change notifications); loading more files into a live knowledge base is not
+  // notified, so call this after KnowledgeBase::load_paths / load_text.
+  void invalidate();
+
+  // How many candidate actions have been evaluated so far (cache misses): lets callers and tests
+  // see that a change recomputes only the actions that depend on it.
+  [[nodiscard]] std::uint64_t evaluations() const;
+
   [[nodiscard]] const Options& options() const;
   void set_options(const Options& options);  // clears the cache
 
