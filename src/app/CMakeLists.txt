@@ -26,5 +26,8 @@ ${_calls}}
 ")
 add_executable(airet ${_sources} ${CMAKE_CURRENT_BINARY_DIR}/registered_commands.cpp)
 target_include_directories(airet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Where the repository's data lives (scenarios/, trees/, worlds/, ontology/) for the commands that
+# run the bundled missions; each of them also takes explicit paths.
+target_compile_definitions(airet PRIVATE AIRET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(airet PRIVATE ${_rooms} CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                                     airet_build_flags)

@@ -23,14 +23,17 @@ Latency measure(const std::string& name, const std::function<void()>& fn, std::s
     const std::chrono::duration<double, std::micro> elapsed = Clock::now() - start;
     us.push_back(elapsed.count() / static_cast<double>(batch));
   }
+  return summarize(name, std::move(us));
+}
+
+Latency summarize(const std::string& name, std::vector<double> us) {
   std::sort(us.begin(), us.end());
   Latency result;
   result.name = name;
-  result.samples = samples;
+  result.samples = us.size();
   if (us.empty()) return result;
   auto at = [&](double q) {
-    return us[std::min(us.size() - 1,
-                       static_cast<std::size_t>(q * static_cast<double>(us.size())))];
+    return us[std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size())))];
   };
   result.p50_us = at(0.50);
   result.p99_us = at(0.99);

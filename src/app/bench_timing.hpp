@@ -24,6 +24,9 @@ struct Latency {
 Latency measure(const std::string& name, const std::function<void()>& fn,
                 std::size_t samples = 2000, std::size_t warmup = 100, std::size_t batch = 1);
 
+// Percentiles of samples measured elsewhere (microseconds each).
+Latency summarize(const std::string& name, std::vector<double> samples_us);
+
 // "CPU model, N cores, compiler, build type" — printed with every benchmark report.
 std::string machine_description();
 

@@ -1,0 +1,62 @@
+#pragma once
+// Case-study scenarios (thesis Table 6-1): a YAML file naming the framework, robot, task, tree,
+// world and knowledge, and the outcome the thesis reports. docs/scenarios.md describes the format.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "airet/agent/mission.hpp"
+
+namespace airet::agent {
+
+// An action the scenario expects, matched field by field (empty fields match anything).
+struct ExpectedAction {
+  std::string task, side, gripper_type, outcome;
+};
+
+struct Expectation {
+  std::optional<std::string> result;  // "success" | "fail"
+  std::optional<bool> irrecoverable;
+  std::optional<ExpectedAction> first_action;
+  std::optional<ExpectedAction> last_action;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string id;     // "1-A"
+  std::string title;
+  std::string task;   // "pick CerealBox1"
+  std::uint64_t seed = 1;
+  MissionConfig mission;
+  Expectation expect;
+};
+
+// Throws std::runtime_error "FILE:LINE: what" for a malformed scenario (unknown keys, missing
+// values, a framework or task that does not exist, files that are not there).
+Scenario load_scenario(const std::filesystem::path& file);
+// Every *.yaml in the folder, sorted by id.
+std::vector<Scenario> load_scenarios(const std::filesystem::path& folder);
+
+struct ScenarioOutcome {
+  const Scenario* scenario = nullptr;
+  MissionResult first;  // the first (seeded) trial, with its events
+  std::size_t trials = 0;
+  std::size_t successes = 0;
+  std::size_t irrecoverable = 0;
+  double success_rate = 0;
+  std::vector<std::string> mismatches;  // where the first trial differs from the expectation
+};
+
+// Runs `trials` seeded trials (seeds seed, seed+1, …) and compares the first with the expectation.
+ScenarioOutcome run_scenario(const Scenario& scenario, std::size_t trials);
+
+// The `airet cases --json` document (ARCHITECTURE/issue contract).
+nlohmann::ordered_json cases_json(const std::vector<ScenarioOutcome>& outcomes);
+// A readable version of Table 6-1.
+std::string cases_table(const std::vector<ScenarioOutcome>& outcomes);
+
+}  // namespace airet::agent

@@ -1,0 +1,30 @@
+#include "airet/agent/context.hpp"
+
+namespace airet::agent {
+
+const char* to_string(Mode mode) { return mode == Mode::Airet ? "airet" : "baseline"; }
+
+std::optional<Mode> parse_mode(std::string_view text) {
+  if (text == "airet") return Mode::Airet;
+  if (text == "baseline") return Mode::Baseline;
+  return std::nullopt;
+}
+
+nlohmann::ordered_json to_json(const ExecutedAction& a) {
+  nlohmann::ordered_json j = {{"task", a.task},           {"action", a.action_id},
+                              {"side", a.side},           {"arm", a.arm},
+                              {"gripper", a.gripper},     {"gripper_type", a.gripper_type},
+                              {"object", a.object},       {"target", a.target},
+                              {"outcome", a.outcome},     {"cause", a.cause},
+                              {"started_at", a.started_at}, {"ended_at", a.ended_at}};
+  return j;
+}
+
+void MissionLog::add(Event event) {
+  if (on_event) on_event(event);
+  if (keep_events_) events_.push_back(std::move(event));
+}
+
+void MissionLog::add_action(ExecutedAction action) { actions_.push_back(std::move(action)); }
+
+}  // namespace airet::agent

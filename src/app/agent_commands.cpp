@@ -1,0 +1,246 @@
+// `airet run`, `airet cases`, `airet sweep`, `airet demo` and `airet bench decide`: thin wrappers
+// around the agent room.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "airet/agent/demo.hpp"
+#include "airet/agent/mission.hpp"
+#include "airet/agent/scenario.hpp"
+#include "airet/agent/sweep.hpp"
+#include "bench_timing.hpp"
+#include "command.hpp"
+
+namespace airet::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path data_path(const std::string& relative) { return fs::path(AIRET_SOURCE_DIR) / relative; }
+
+// Writes JSON lines of every event, flushed per line so that a crash keeps what happened.
+class TraceFile {
+ public:
+  explicit TraceFile(const std::string& path) : out_(path) {
+    if (!out_) throw std::runtime_error(path + ": cannot open the trace file for writing");
+  }
+  void write(const agent::Event& e, std::uint64_t trial) {
+    nlohmann::ordered_json line = {{"trial", trial}, {"time", e.time}, {"kind", e.kind},
+                                   {"message", e.message}, {"data", e.data}};
+    out_ << line.dump() << '\n';
+    out_.flush();
+  }
+
+ private:
+  std::ofstream out_;
+};
+
+struct RunArgs {
+  std::string tree, world;
+  std::vector<std::string> kb;
+  std::string robot = "Tiago1", object, target, location, mode = "airet", trace, journal;
+  std::vector<std::string> baseline_order;
+  std::uint64_t seed = 1;
+  std::size_t trials = 1;
+  double time_budget = 300;
+  bool json = false, quiet = false;
+};
+
+void print_event(const agent::Event& e) {
+  if (e.kind == "decision" || e.kind == "skill" || e.kind == "reason" || e.kind == "fault" ||
+      e.kind == "knowledge" || e.kind == "mission")
+    std::cout << fmt::format("[{:7.1f} s] {:<9} {}\n", e.time, e.kind, e.message);
+}
+
+void run_mission_command(const RunArgs& args) {
+  agent::MissionConfig config;
+  config.tree = args.tree;
+  config.world = args.world;
+  for (const auto& k : args.kb) config.knowledge.emplace_back(k);
+  if (!args.journal.empty()) config.journal = args.journal;
+  config.robot = args.robot;
+  const auto mode = agent::parse_mode(args.mode);
+  if (!mode) throw CLI::ValidationError("--mode", "must be airet or baseline");
+  config.mode = *mode;
+  config.time_budget_s = args.time_budget;
+  if (!args.baseline_order.empty()) config.baseline_order = args.baseline_order;
+  if (!args.object.empty()) config.blackboard["object"] = args.object;
+  if (!args.target.empty()) config.blackboard["target"] = args.target;
+  if (!args.location.empty()) config.blackboard["location"] = args.location;
+  const agent::Mission mission(config);
+
+  std::unique_ptr<TraceFile> trace;
+  if (!args.trace.empty()) trace = std::make_unique<TraceFile>(args.trace);
+  std::size_t successes = 0, irrecoverable = 0;
+  nlohmann::ordered_json trials = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < std::max<std::size_t>(args.trials, 1); ++i) {
+    const std::uint64_t seed = args.seed + i;
+    const bool narrate = i == 0 && !args.json && !args.quiet;
+    auto on_event = [&](const agent::Event& e) {
+      if (narrate) print_event(e);
+      if (trace) trace->write(e, i);
+    };
+    const auto result = mission.run(seed, on_event, false);
+    successes += result.success ? 1 : 0;
+    irrecoverable += result.irrecoverable ? 1 : 0;
+    if (args.json && i < 100) trials.push_back(agent::to_json(result));
+  }
+  const std::size_t n = std::max<std::size_t>(args.trials, 1);
+  const double rate = static_cast<double>(successes) / static_cast<double>(n);
+  if (args.json) {
+    nlohmann::ordered_json doc = {{"mode", args.mode},
+                                  {"robot", args.robot},
+                                  {"trials", n},
+                                  {"success_rate", rate},
+                                  {"irrecoverable_rate",
+                                   static_cast<double>(irrecoverable) / static_cast<double>(n)},
+                                  {"runs", trials}};
+    std::cout << doc.dump(2) << '\n';
+  } else if (n > 1) {
+    std::cout << fmt::format("{} trials: success {:.1f}%, irrecoverable {:.1f}%\n", n, 100 * rate,
+                             100.0 * static_cast<double>(irrecoverable) / static_cast<double>(n));
+  }
+}
+
+struct CasesArgs {
+  std::string folder = data_path("scenarios").string();
+  std::size_t trials = 1;
+  bool json = false;
+  std::vector<std::string> only;
+};
+
+void run_cases(const CasesArgs& args) {
+  auto scenarios = agent::load_scenarios(args.folder);
+  if (!args.only.empty()) {
+    std::erase_if(scenarios, [&](const agent::Scenario& s) {
+      return std::find(args.only.begin(), args.only.end(), s.id) == args.only.end();
+    });
+  }
+  std::vector<agent::ScenarioOutcome> outcomes;
+  for (const auto& s : scenarios) outcomes.push_back(agent::run_scenario(s, args.trials));
+  if (args.json)
+    std::cout << agent::cases_json(outcomes).dump(2) << '\n';
+  else
+    std::cout << agent::cases_table(outcomes);
+}
+
+struct SweepArgs {
+  std::string figure = "4-7", svg, csv;
+  bool json = false;
+};
+
+void run_sweep(const SweepArgs& args) {
+  const auto figure = agent::parse_figure(args.figure);
+  if (!figure) throw CLI::ValidationError("--figure", "must be 4-6 or 4-7");
+  const auto sweep = agent::compute_sweep(*figure);
+  if (!args.svg.empty()) agent::write_file_atomically(args.svg, agent::sweep_svg(sweep));
+  if (!args.csv.empty()) agent::write_file_atomically(args.csv, agent::sweep_csv(sweep));
+  if (args.json)
+    std::cout << agent::sweep_json(sweep).dump(2) << '\n';
+  else
+    std::cout << agent::sweep_summary(sweep);
+}
+
+// One full decision is a tick in which the Reason node answers, the desired-state node runs
+// adaptive action selection and the tree propagates the result; each sample is the first tick of
+// a freshly started trial (its setup is not timed), so the reasoner's cache is cold, as it is the
+// first time a mission meets a task.
+std::vector<Latency> benchmark_decisions(const fs::path& root) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<Latency> results;
+  for (const char* id : {"1-B", "2-A", "3-A"}) {
+    const auto scenario = agent::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
+    const agent::Mission mission(scenario.mission);
+    std::vector<double> first_tick, warm_tick;
+    for (int i = 0; i < 300; ++i) {
+      auto trial = mission.start(scenario.seed, {}, false);
+      auto t0 = Clock::now();
+      trial->tick();
+      auto t1 = Clock::now();
+      first_tick.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      // The next tick decides again with the reasoner's answer cached (a skill may be running).
+      trial->advance();
+      t0 = Clock::now();
+      trial->tick();
+      t1 = Clock::now();
+      warm_tick.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    results.push_back(summarize(fmt::format("decision {} first tick (cold reasoner)", id), first_tick));
+    results.push_back(summarize(fmt::format("decision {} next tick (warm)", id), warm_tick));
+  }
+  for (const char* id : {"1-A", "1-B", "2-A", "3-A", "4-A", "4-B"}) {
+    const auto scenario = agent::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
+    const agent::Mission mission(scenario.mission);
+    std::uint64_t seed = scenario.seed;
+    results.push_back(measure(fmt::format("whole case-study run {} (incl. knowledge load)", id),
+                              [&] { (void)mission.run(seed++, {}, false); }, 100, 5));
+  }
+  return results;
+}
+
+}  // namespace
+
+void add_agent_commands(CLI::App& app, CLI::App& bench) {
+  auto run_args = std::make_shared<RunArgs>();
+  auto* run = app.add_subcommand("run", "Run a behaviour tree with the Airet nodes in the simulator");
+  run->add_option("--tree", run_args->tree, "BehaviorTree.CPP v4 XML")->required()->check(CLI::ExistingFile);
+  run->add_option("--world", run_args->world, "world file (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--kb", run_args->kb, "ontology and store files or folders (airet mode)");
+  run->add_option("--robot", run_args->robot, "robot individual")->capture_default_str();
+  run->add_option("--object", run_args->object, "sets {object} on the blackboard");
+  run->add_option("--target", run_args->target, "sets {target} on the blackboard");
+  run->add_option("--location", run_args->location, "sets {location} on the blackboard");
+  run->add_option("--mode", run_args->mode, "airet | baseline")->capture_default_str();
+  run->add_option("--baseline-order", run_args->baseline_order, "the baseline's arm order, e.g. right left");
+  run->add_option("--seed", run_args->seed, "seed of the first trial")->capture_default_str();
+  run->add_option("--trials", run_args->trials, "seeded Monte-Carlo repetitions")->capture_default_str();
+  run->add_option("--time-budget", run_args->time_budget, "simulated seconds")->capture_default_str();
+  run->add_option("--trace", run_args->trace, "write every event as JSON lines");
+  run->add_option("--journal", run_args->journal, "persist knowledge updates in this journal");
+  run->add_flag("--json", run_args->json, "print one JSON document");
+  run->add_flag("--quiet", run_args->quiet, "do not narrate the first trial");
+  run->callback([run_args] { run_mission_command(*run_args); });
+
+  auto cases_args = std::make_shared<CasesArgs>();
+  auto* cases = app.add_subcommand("cases", "Reproduce the thesis case studies (Table 6-1)");
+  cases->add_option("--scenarios", cases_args->folder, "folder of scenario files")->capture_default_str();
+  cases->add_option("--trials", cases_args->trials, "seeded trials per scenario")->capture_default_str();
+  cases->add_option("--only", cases_args->only, "scenario ids to run, e.g. 1-A 4-B");
+  cases->add_flag("--json", cases_args->json, "print one JSON document");
+  cases->callback([cases_args] { run_cases(*cases_args); });
+
+  auto sweep_args = std::make_shared<SweepArgs>();
+  auto* sweep = app.add_subcommand("sweep", "Recompute thesis Figures 4-6 and 4-7 with the engine");
+  sweep->add_option("--figure", sweep_args->figure, "4-6 | 4-7")->capture_default_str();
+  sweep->add_option("--svg", sweep_args->svg, "write the plot as SVG");
+  sweep->add_option("--csv", sweep_args->csv, "write the curves as CSV");
+  sweep->add_flag("--json", sweep_args->json, "print one JSON document");
+  sweep->callback([sweep_args] { run_sweep(*sweep_args); });
+
+  auto demo_json = std::make_shared<bool>(false);
+  auto* demo = app.add_subcommand("demo", "A stocking mission in the AIR-lab store (what `make demo` runs)");
+  demo->add_flag("--json", *demo_json, "print the mission's events as one JSON document");
+  demo->callback([demo_json] {
+    const auto result = agent::run_demo(fs::path(AIRET_SOURCE_DIR), *demo_json ? nullptr : &std::cout);
+    if (*demo_json) std::cout << agent::demo_json(result).dump(2) << '\n';
+    if (!result.completed) throw ExitStatus{1};
+  });
+
+  auto bench_json = std::make_shared<bool>(false);
+  auto* decide = bench.add_subcommand("decide", "Cost of one full decision and of a case-study run");
+  decide->add_flag("--json", *bench_json, "print one JSON document");
+  decide->callback([bench_json] {
+    print_latencies(benchmark_decisions(fs::path(AIRET_SOURCE_DIR)), *bench_json);
+  });
+}
+
+}  // namespace airet::app

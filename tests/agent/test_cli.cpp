@@ -1,0 +1,101 @@
+// `airet cases`, `airet run`, `airet sweep` and `airet demo` as a user calls them.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "support/run_cli.hpp"
+
+namespace {
+
+using airet::testing::read_file_text;
+using airet::testing::run_cli;
+using airet::testing::source_path;
+
+TEST(CasesCli, JsonFollowsTheContract) {
+  const auto r = run_cli({"cases", "--json", "--only", "1-B", "2-A", "--trials", "3"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  ASSERT_EQ(doc["scenarios"].size(), 2u);
+  const auto& s = doc["scenarios"][1];
+  EXPECT_EQ(s["id"], "2-A");
+  EXPECT_EQ(s["framework"], "airet");
+  EXPECT_EQ(s["robot"], "Tiago2");
+  EXPECT_EQ(s["task"], "pick CerealBox1");
+  EXPECT_EQ(s["result"], "success");
+  EXPECT_EQ(s["irrecoverable"], false);
+  EXPECT_EQ(s["trials"], 3);
+  ASSERT_FALSE(s["actions"].empty());
+  EXPECT_EQ(s["actions"][0]["task"], "pick");
+  EXPECT_EQ(s["actions"][0]["side"], "left");
+  EXPECT_EQ(s["actions"][0]["gripper_type"], "VacuumGripper");
+  EXPECT_EQ(doc["scenarios"][0]["actions"][0]["task"], "idle");
+}
+
+TEST(RunCli, NarratesAndReportsJson) {
+  const auto r = run_cli({"run", "--tree", source_path("trees/pick.xml"), "--world",
+                          source_path("worlds/airlab/world.yaml"), "--kb", source_path("ontology"),
+                          "--kb", source_path("worlds/airlab"), "--robot", "Tiago2", "--object",
+                          "CerealBox1", "--json", "--trials", "2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["trials"], 2);
+  EXPECT_EQ(doc["runs"].size(), 2u);
+  EXPECT_EQ(doc["runs"][0]["actions"].back()["gripper_type"], "VacuumGripper");
+}
+
+TEST(RunCli, WritesATraceOfJsonLines) {
+  const auto trace = std::filesystem::temp_directory_path() / "airet-trace-test.jsonl";
+  const auto r = run_cli({"run", "--tree", source_path("trees/pick.xml"), "--world",
+                          source_path("worlds/airlab/world.yaml"), "--kb", source_path("ontology"),
+                          "--kb", source_path("worlds/airlab"), "--object", "CerealBox1", "--quiet",
+                          "--trace", trace.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto text = read_file_text(trace);
+  std::filesystem::remove(trace);
+  ASSERT_FALSE(text.empty());
+  std::size_t lines = 0, reasons = 0;
+  for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+    const auto line = nlohmann::json::parse(text.substr(start, end - start));
+    ++lines;
+    if (line["kind"] == "reason") ++reasons;
+  }
+  EXPECT_GE(lines, 3u);
+  EXPECT_GE(reasons, 1u);
+}
+
+TEST(RunCli, BadInputExitsWithTheRightStatus) {
+  EXPECT_EQ(run_cli({"run", "--tree", "/no/such.xml", "--world", "/no/such.yaml"}).status, 2);
+  const auto bad = run_cli({"run", "--tree", source_path("scenarios/1-A.yaml"), "--world",
+                            source_path("worlds/airlab/world.yaml"), "--mode", "baseline"});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("1-A.yaml"), std::string::npos) << bad.err;
+  EXPECT_EQ(run_cli({"run", "--tree", source_path("trees/pick.xml"), "--world",
+                     source_path("worlds/airlab/world.yaml"), "--mode", "magic"})
+                .status,
+            2);
+}
+
+TEST(SweepCli, WritesTheSvgAndReportsTheCrossing) {
+  const auto svg = std::filesystem::temp_directory_path() / "airet-sweep-test.svg";
+  const auto r = run_cli({"sweep", "--figure", "4-7", "--svg", svg.string(), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(doc["crossing"].get<double>(), 0.37, 0.01);
+  EXPECT_NE(read_file_text(svg).find("</svg>"), std::string::npos);
+  std::filesystem::remove(svg);
+  EXPECT_EQ(run_cli({"sweep", "--figure", "9-9"}).status, 2);
+}
+
+TEST(DemoCli, StocksTheShelvesAdaptsAndDeclinesTheCerealBox) {
+  const auto r = run_cli({"demo", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(doc["completed"].get<bool>());
+  EXPECT_GE(doc["stocked"].size(), 3u);
+  EXPECT_EQ(doc["declined"], nlohmann::json::array({"CerealBox1"}));
+  EXPECT_FALSE(doc["adapted"].empty());
+  EXPECT_FALSE(doc["mission"]["irrecoverable"].get<bool>());
+}
+
+}  // namespace
