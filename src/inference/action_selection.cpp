@@ -364,9 +364,23 @@ Decision ActionSelector::decide_airet(const Goal& goal, const Observations& obs,
                   const std::set<std::size_t>& inhibited) -> std::optional<Found> {
     std::vector<double> Ecall = E;
     for (std::size_t a : inhibited) Ecall[a] = 0;
+
     const SnapshotEvaluation snap = evaluate_snapshot(domain_, layer, p_true_, Ecall, options_);
     out.q_pi = snap.q_pi;
     out.neg_efe = snap.neg_efe;
+    auto helps = [&](const ActionTemplate& t) {
+      for (const Literal& l : layer)
+        if (std::find(t.effects.begin(), t.effects.end(), l) != t.effects.end()) return true;
+      return false;
+    };
+    bool reachable = false;
+    for (std::size_t a = 0; a < domain_.actions.size(); ++a)
+      reachable = reachable || (Ecall[a] > 0 && helps(domain_.actions[a]));
+    if (!reachable) {
+      why = "no available action reaches {" + layer.front().predicate +
+            (layer.front().value ? "" : "=false") + "}";
+      return std::nullopt;
+    }
     std::vector<std::size_t> order(domain_.actions.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),

@@ -85,7 +85,7 @@ struct SelectorOptions {
   double preference = 1.0;      // C (nats) of a desired literal; pushed preconditions use the same
   double success_belief = 0.9;  // belief needed for SUCCESS / a satisfied precondition
   double observation_reliability = 0.95;  // P(observed value | true value)
-  double effect_probability = 0.3;        // per call, that the running action's effect happened
+  double effect_probability = 0.5;        // per call, that the running action's effect happened
   double drift = 0.02;                    // per call, that a predicate flips on its own
   std::size_t max_depth = 6;              // bound on nested pushed preconditions
   // Baseline flavour
