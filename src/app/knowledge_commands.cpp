@@ -362,7 +362,7 @@ void add_bench(CLI::App& bench) {
     const kn::TermId part = big.require("airet:hasPart");
     std::vector<kn::TermId> subjects;
     for (std::size_t i = 0; i < 1024; ++i)
-      subjects.push_back(big.require("lab:I" + std::to_string((i * 7) % 20000)));
+      subjects.push_back(big.require("lab:I" + std::to_string((i * 7) % (*triples / 6 + 1))));
     std::size_t at = 0;
     double sink = 0;
     results.push_back(measure(

@@ -40,6 +40,15 @@ struct IdHash {
 inline constexpr std::uint8_t kAsserted = 1;
 inline constexpr std::uint8_t kInferred = 2;
 
+// Lets the term tables be searched with a string_view (no allocation per lookup).
+struct StringHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const noexcept {
+    return std::hash<std::string_view>{}(s);
+  }
+};
+using TermTable = std::unordered_map<std::string, TermId, StringHash, std::equal_to<>>;
+
 struct CompactLocation {
   std::uint32_t file = 0;  // index into Impl::files + 1; 0 = unknown
   std::uint32_t line = 0;
@@ -64,7 +73,8 @@ struct Subscriber {
 struct Impl {
   // ---- terms
   std::deque<Term> terms;  // deque: stable addresses; index = TermId
-  std::unordered_map<std::string, TermId> iri_ids, blank_ids, literal_ids;
+  TermTable iri_ids, blank_ids, literal_ids;
+  std::string key_buffer;                                            // scratch for literal keys
   std::unordered_map<std::string, std::vector<TermId>> local_index;  // built lazily
   std::size_t local_indexed = 1;
   std::map<std::string, std::string> prefixes;  // prefix -> namespace IRI
@@ -81,7 +91,7 @@ struct Impl {
   // ---- entailment schema (recomputed from the asserted schema triples)
   std::unordered_map<TermId, std::vector<TermId>> class_supers, class_subs;  // strict, closed
   std::unordered_map<TermId, std::vector<TermId>> property_supers;           // strict, closed
-  std::unordered_map<TermId, std::vector<TermId>> property_subs;  // strict, closed
+  std::unordered_map<TermId, std::vector<TermId>> property_subs;             // strict, closed
   std::unordered_map<TermId, std::vector<TermId>> inverses, domains, ranges;
   std::unordered_map<TermId, std::vector<TermId>> domain_of_class, range_of_class;  // reverse
   std::unordered_set<TermId> transitive, symmetric;
@@ -110,6 +120,7 @@ struct Impl {
   TermId intern_blank(std::string_view label);
   TermId intern_literal(std::string_view lexical, TermId datatype, std::string_view language);
   TermId find_iri(std::string_view iri) const;
+  void reserve(std::size_t more_triples);
   const Term& term(TermId id) const { return terms[id]; }
   bool is_literal(TermId id) const { return terms[id].kind == TermKind::Literal; }
   void build_local_index();

@@ -67,7 +67,18 @@ Impl::~Impl() {
   if (journal_fd >= 0) ::close(journal_fd);
 }
 
+void Impl::reserve(std::size_t more_triples) {
+  // Entailment roughly doubles the graph; reserving avoids rehashing while loading.
+  facts.reserve(facts.size() + 2 * more_triples);
+  sp_index.reserve(sp_index.size() + more_triples);
+  po_index.reserve(po_index.size() + 2 * more_triples);
+  locations.reserve(locations.size() + more_triples);
+  iri_ids.reserve(iri_ids.size() + more_triples / 2);
+  literal_ids.reserve(literal_ids.size() + more_triples / 2);
+}
+
 TermId Impl::intern_iri(std::string_view iri) {
+  if (auto found = iri_ids.find(iri); found != iri_ids.end()) return found->second;
   auto [it, fresh] = iri_ids.try_emplace(std::string(iri), static_cast<TermId>(terms.size()));
   if (fresh) {
     Term t;
@@ -79,6 +90,7 @@ TermId Impl::intern_iri(std::string_view iri) {
 }
 
 TermId Impl::intern_blank(std::string_view label) {
+  if (auto found = blank_ids.find(label); found != blank_ids.end()) return found->second;
   auto [it, fresh] = blank_ids.try_emplace(std::string(label), static_cast<TermId>(terms.size()));
   if (fresh) {
     Term t;
@@ -91,13 +103,15 @@ TermId Impl::intern_blank(std::string_view label) {
 
 TermId Impl::intern_literal(std::string_view lexical, TermId datatype, std::string_view language) {
   if (datatype == kNoTerm) datatype = language.empty() ? wk.xsd_string : wk.rdf_lang_string;
-  std::string key;
-  key.reserve(lexical.size() + language.size() + 8);
+  std::string& key = key_buffer;
+  key.clear();
   key.append(reinterpret_cast<const char*>(&datatype), sizeof datatype);
   key += language;
   key += '\x1f';
   key += lexical;
-  auto [it, fresh] = literal_ids.try_emplace(std::move(key), static_cast<TermId>(terms.size()));
+  if (auto found = literal_ids.find(std::string_view(key)); found != literal_ids.end())
+    return found->second;
+  auto [it, fresh] = literal_ids.try_emplace(key, static_cast<TermId>(terms.size()));
   if (fresh) {
     Term t;
     t.kind = TermKind::Literal;
@@ -111,7 +125,7 @@ TermId Impl::intern_literal(std::string_view lexical, TermId datatype, std::stri
 }
 
 TermId Impl::find_iri(std::string_view iri) const {
-  auto it = iri_ids.find(std::string(iri));
+  auto it = iri_ids.find(iri);
   return it == iri_ids.end() ? kNoTerm : it->second;
 }
 

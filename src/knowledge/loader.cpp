@@ -541,6 +541,7 @@ static std::vector<ImportRequest> parse_text(Impl& impl, std::string_view text, 
                                              const LoadOptions& options,
                                              std::vector<std::string>* ontology_iris) {
   impl.files.emplace_back(name);
+  impl.reserve(text.size() / 40);  // ~40 bytes per triple in Turtle
   FileParse fp{impl,
                static_cast<std::uint32_t>(impl.files.size()),
                name,
