@@ -132,3 +132,16 @@ TEST(Requests, PreparedRequestsBehaveLikeNamedOnes) {
 TEST(Robots, UnknownRobotIsRejected) {
   EXPECT_THROW(Simulator(parse_world(tiny_world, "tiny.yaml"), "Tiago9"), std::invalid_argument);
 }
+
+TEST(Backend, TheSimulatorIsARobotBackend) {
+  Simulator sim = tiny_sim();
+  airet::skills::RobotBackend& robot = sim;
+  const auto id = robot.start(move_base("Tray"));  // 1 m: 2 s + 1 s settle
+  robot.wait(2.5);
+  EXPECT_DOUBLE_EQ(robot.now(), 2.5);
+  EXPECT_EQ(robot.status(id).state, SkillState::running);
+  robot.wait(0.5);
+  EXPECT_EQ(robot.status(id).state, SkillState::succeeded);
+  EXPECT_TRUE(robot.observe({Predicate::is_at, "Tray", ""}).value);
+  EXPECT_TRUE(robot.poll_fault_signals().empty());
+}

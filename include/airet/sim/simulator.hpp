@@ -1,13 +1,17 @@
 #pragma once
 // The retail-store simulator: one robot of a World acting in simulated time. It is the truth the
-// robot acts in; it implements the backend-agnostic skill, perception and fault-signal
-// interfaces, and offers noiseless truth queries for evaluating missions and for tests.
+// robot acts in; it implements skills::RobotBackend (skills, perception, fault signals, clock)
+// and offers noiseless truth queries for evaluating missions and for tests.
 //
-//   auto sim = airet::sim::Simulator::from_file("worlds/airlab/world.yaml", "Tiago1", /*seed*/ 7);
-//   auto id = sim.start(SkillRequest("pick").with("arm", "RightArmTiago1").with("object",
-//   "TomatoBox1")); sim.advance(1.0);                           // step simulated time; or
-//   sim.run(id) sim.status(id).state == SkillState::running; sim.observe({Predicate::is_holding,
-//   "TomatoBox1", ""}); for (auto& f : sim.poll_fault_signals()) ...
+//   auto sim = Simulator::from_file("worlds/airlab/world.yaml", "Tiago1", /*seed=*/7);
+//   auto id = sim.start(
+//       SkillRequest("pick").with("arm", "RightArmTiago1").with("object", "TomatoBox1"));
+//   sim.advance(1.0);  // step simulated time, or sim.run(id) to its end
+//   sim.status(id).state;  // running | succeeded | failed (with a cause) | cancelled
+//   sim.observe({Predicate::is_holding, "TomatoBox1", ""});
+//   for (auto& f : sim.poll_fault_signals()) { ... }
+//
+// Not thread-safe: drive one Simulator from one thread (run several for parallel Monte-Carlo).
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -19,6 +23,7 @@
 #include <vector>
 
 #include "airet/sim/world.hpp"
+#include "airet/skills/backend.hpp"
 #include "airet/skills/fault_signal.hpp"
 #include "airet/skills/perception.hpp"
 #include "airet/skills/skill.hpp"
@@ -50,9 +55,7 @@ struct PreparedQuery {
   bool argument_is_place = false;
 };
 
-class Simulator final : public skills::SkillExecutor,
-                        public skills::Perception,
-                        public skills::FaultSignalSource {
+class Simulator final : public skills::RobotBackend {
  public:
   // Throws std::invalid_argument if the world has no robot of that name. The seed defaults to
   // the world file's `seed`. Same world, same seed, same calls → same run.
@@ -64,8 +67,9 @@ class Simulator final : public skills::SkillExecutor,
   // the resolved names: cheap, for Monte-Carlo runs. Skill ids keep counting up.
   void reset(std::optional<std::uint64_t> seed = {});
 
-  // Simulated time, seconds since the start.
-  double now() const { return now_; }
+  // Simulated time, seconds since the start (skills::RobotBackend).
+  double now() const override { return now_; }
+  void wait(double seconds) override { advance(seconds); }
   void advance(double seconds);
   void advance_to(double time);
   // Advances until the skill is no longer running and returns its final status.
