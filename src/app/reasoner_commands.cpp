@@ -202,6 +202,7 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
           (void)r.reason(queries[next++ % queries.size()]);
         },
         n));
+    for (const auto& q : queries) (void)r.reason(q);  // every query cached once
     next = 0;
     results.push_back(measure(
         "generated store: random query (cached)",

@@ -23,12 +23,19 @@ std::string local(const knowledge::KnowledgeBase& kb, TermId id) {
 
 std::vector<TermId> sorted_by_name(const knowledge::KnowledgeBase& kb,
                                    std::span<const TermId> ids) {
-  std::vector<TermId> out(ids.begin(), ids.end());
-  std::sort(out.begin(), out.end(), [&](TermId a, TermId b) {
-    const auto la = kb.local_name(a), lb = kb.local_name(b);
-    return la != lb ? la < lb : kb.term(a).text < kb.term(b).text;
+  if (ids.size() <= 1) return {ids.begin(), ids.end()};
+  // Names looked up once each: local_name() scans the IRI.
+  std::vector<std::pair<std::string_view, TermId>> keyed;
+  keyed.reserve(ids.size());
+  for (TermId id : ids) keyed.emplace_back(kb.local_name(id), id);
+  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return kb.term(a.second).text < kb.term(b.second).text;
   });
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  std::vector<TermId> out;
+  out.reserve(keyed.size());
+  for (const auto& [name, id] : keyed)
+    if (out.empty() || out.back() != id) out.push_back(id);
   return out;
 }
 
@@ -323,13 +330,16 @@ double network_probability(const Context& c, const Graph& g, std::size_t action_
   std::vector<bayes::VariableId> root_vars;
   for (int r : roots) root_vars.push_back(var[static_cast<std::size_t>(r)]);
   const bayes::VariableId action = and_of(std::move(root_vars), action_value, and_of, std::nullopt);
-  (void)action_nodes;
   std::vector<bayes::Observation> evidence;
   for (const auto& [node, works] : observed)
     evidence.push_back({var[static_cast<std::size_t>(node)], works ? 1u : 0u});
-  const bayes::Observation query{action, 1};
+  // "The action works" is the same event as "every node reachable from it works" (each node
+  // needs all its sub-factors); stating it as that conjunction lets elimination fix those
+  // variables instead of summing them out. Only nodes outside it (evidence) are eliminated.
+  std::vector<bayes::Observation> query{{action, 1}};
+  for (std::size_t i = 0; i < action_nodes; ++i) query.push_back({var[i], 1});
   try {
-    return bayes::probability(net, {&query, 1}, evidence);
+    return bayes::probability(net, query, evidence);
   } catch (const bayes::ImpossibleEvidence&) {
     throw std::runtime_error(
         "the observed components cannot be in the states given: their priors rule it out");

@@ -96,6 +96,7 @@ struct Reasoner::Impl {
     std::vector<detail::NodeEvidence> evidence;
     std::vector<TermId> depends_on;  // what the list of candidates depends on
     bool dirty = true;
+    std::uint64_t generation = 0;
     std::vector<Candidate> candidates;
     std::vector<Evaluation> evaluations;
     std::vector<bool> evaluation_dirty;
@@ -108,9 +109,12 @@ struct Reasoner::Impl {
     subscription = kb.subscribe_all([this](const knowledge::Change& change) { on_change(change); });
   }
 
+  // Every entry older than this generation is recomputed on its next use (O(1) invalidation).
+  std::uint64_t generation = 0;
+
   void invalidate_all() {
     constraints_dirty = true;
-    for (auto& [key, entry] : cache) entry.dirty = true;
+    ++generation;
   }
 
   // A change to a class, a constraint or a type can alter any answer; any other change only the
@@ -130,7 +134,7 @@ struct Reasoner::Impl {
       return;
     }
     for (auto& [key, entry] : cache) {
-      if (entry.dirty) continue;
+      if (entry.dirty || entry.generation != generation) continue;
       if (std::binary_search(entry.depends_on.begin(), entry.depends_on.end(), change.subject)) {
         entry.dirty = true;
         continue;
@@ -224,7 +228,8 @@ struct Reasoner::Impl {
       constraints_dirty = false;
     }
     const auto ctx = context();
-    if (entry.dirty) {
+    if (entry.dirty || entry.generation != generation) {
+      entry.generation = generation;
       entry.candidates =
           detail::candidates(ctx, entry.task, entry.robot, entry.object, entry.target);
       entry.depends_on = {entry.robot};
