@@ -9,6 +9,10 @@
 
 #include "airet/bt/factory.hpp"
 #include "airet/bt/loggers.hpp"
+#ifdef AIRET_BT_HAS_GROOT2
+#include "airet/bt/groot2.hpp"
+#endif
+#include <thread>
 #include "bench_timing.hpp"
 #include "command.hpp"
 
@@ -24,6 +28,8 @@ struct RunOptions {
   bool exactly_once = false;
   std::string log_json;
   std::string btlog;
+  unsigned groot2_port = 0;
+  int period_ms = 0;
 };
 
 void checkFile(const std::string& file) {
@@ -63,6 +69,12 @@ void runFile(const RunOptions& opt) {
     json_logger = std::make_unique<JsonLinesLogger>(tree, *json_log_file);
   }
   if (!opt.btlog.empty()) file_logger = std::make_unique<FileLogger2>(tree, opt.btlog);
+#ifdef AIRET_BT_HAS_GROOT2
+  std::unique_ptr<Groot2Publisher> groot2;
+  if (opt.groot2_port) groot2 = std::make_unique<Groot2Publisher>(tree, opt.groot2_port);
+#else
+  if (opt.groot2_port) throw RuntimeError("this airet was built without cppzmq: no Groot2 monitor");
+#endif
 
   NodeStatus status = NodeStatus::IDLE;
   int ticks = 0;
@@ -70,6 +82,8 @@ void runFile(const RunOptions& opt) {
     do {
       status = opt.exactly_once ? tree.tickExactlyOnce() : tree.tickOnce();
       ++ticks;
+      if (opt.period_ms > 0 && status == NodeStatus::RUNNING)
+        std::this_thread::sleep_for(std::chrono::milliseconds(opt.period_ms));
     } while (status == NodeStatus::RUNNING && ticks < opt.max_ticks);
   } catch (const std::exception& e) {
     if (opt.json) {
@@ -174,6 +188,10 @@ void add_bt_commands(CLI::App& app, CLI::App& bench) {
                 "tickOnce, which re-ticks at once when a node asked to be woken up");
   run->add_option("--log-json", opt->log_json, "write every status transition as JSON lines");
   run->add_option("--btlog", opt->btlog, "write a Groot2 FileLogger2 .btlog file");
+  run->add_option("--groot2", opt->groot2_port,
+                  "serve the Groot2 live monitor on this port (REP) and the next (PUB)");
+  run->add_option("--period-ms", opt->period_ms,
+                  "sleep between ticks (to watch a run in Groot2; default 0)");
   run->callback([opt] { runFile(*opt); });
 
   auto* nodes =
