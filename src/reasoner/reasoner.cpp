@@ -160,7 +160,7 @@ struct Reasoner::Impl {
                  std::initializer_list<TermId> expected) const {
     const TermId id = kb.resolve(name);
     if (id != kNoTerm && kb.term(id).kind == knowledge::TermKind::Iri &&
-        !kb.facts_about(id).empty())
+        (!kb.types(id).empty() || !kb.facts_about(id).empty()))  // types(): cheap, usual
       return id;
     auto suggestions = closest(name, local_names_of(expected));
     if (suggestions.empty()) suggestions = kb.closest_names(name);
