@@ -957,8 +957,9 @@ class LoopNode : public DecoratorNode {
     }
     if (!child_running_) {
       if (!static_queue_) {
+        const std::string raw = getRawPortValue("queue");  // keep alive: key views into it
         std::string_view key;
-        isBlackboardPointer(getRawPortValue("queue"), &key);
+        isBlackboardPointer(raw, &key);
         if (key == "=") key = "queue";
         auto entry = config().blackboard->getEntry(std::string(key));
         if (entry && !entry->value.empty()) {
