@@ -37,8 +37,10 @@ sanitize: deps
 
 # libFuzzer targets (clang), each run for FUZZ_SECONDS.
 FUZZ_SECONDS ?= 30
+FUZZ_ROOMS   ?= knowledge;bt
 fuzz: deps
 	CXX=clang++ cmake -S . -B build-fuzz $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAIRET_FUZZ=ON \
+	  -DAIRET_ROOMS="$(FUZZ_ROOMS)" \
 	  -DAIRET_BUILD_TESTS=OFF -DAIRET_BUILD_BENCH=OFF
 	cmake --build build-fuzz -j$(JOBS)
 	bash scripts/run-fuzzers.sh build-fuzz/fuzz $(FUZZ_SECONDS)

@@ -8,7 +8,7 @@ robot: Tiago1
 task: pick CerealBox1
 tree: ../trees/pick.xml
 world: ../worlds/airlab/world.yaml
-knowledge: [../ontology, ../worlds/airlab]
+knowledge: [../ontology/airet.ttl, ../ontology/airet-constraints.ttl, ../worlds/airlab]
 seed: 1
 time_budget: 90
 expect:

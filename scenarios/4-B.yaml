@@ -9,7 +9,7 @@ robot: Tiago1
 task: pick TomatoBox1
 tree: ../trees/pick-left-then-right.xml
 world: ../worlds/airlab/world-left-servomotor-fault.yaml
-knowledge: [../ontology, ../worlds/airlab]
+knowledge: [../ontology/airet.ttl, ../ontology/airet-constraints.ttl, ../worlds/airlab]
 seed: 1
 time_budget: 90
 expect:

@@ -2,7 +2,9 @@
 
 namespace airet::agent {
 
-const char* to_string(Mode mode) { return mode == Mode::Airet ? "airet" : "baseline"; }
+const char* to_string(Mode mode) {
+  return mode == Mode::Airet ? "airet" : "baseline";
+}
 
 std::optional<Mode> parse_mode(std::string_view text) {
   if (text == "airet") return Mode::Airet;
@@ -11,12 +13,11 @@ std::optional<Mode> parse_mode(std::string_view text) {
 }
 
 nlohmann::ordered_json to_json(const ExecutedAction& a) {
-  nlohmann::ordered_json j = {{"task", a.task},           {"action", a.action_id},
-                              {"side", a.side},           {"arm", a.arm},
-                              {"gripper", a.gripper},     {"gripper_type", a.gripper_type},
-                              {"object", a.object},       {"target", a.target},
-                              {"outcome", a.outcome},     {"cause", a.cause},
-                              {"started_at", a.started_at}, {"ended_at", a.ended_at}};
+  nlohmann::ordered_json j = {
+      {"task", a.task},     {"action", a.action_id},      {"side", a.side},
+      {"arm", a.arm},       {"gripper", a.gripper},       {"gripper_type", a.gripper_type},
+      {"object", a.object}, {"target", a.target},         {"outcome", a.outcome},
+      {"cause", a.cause},   {"started_at", a.started_at}, {"ended_at", a.ended_at}};
   return j;
 }
 
@@ -25,6 +26,8 @@ void MissionLog::add(Event event) {
   if (keep_events_) events_.push_back(std::move(event));
 }
 
-void MissionLog::add_action(ExecutedAction action) { actions_.push_back(std::move(action)); }
+void MissionLog::add_action(ExecutedAction action) {
+  actions_.push_back(std::move(action));
+}
 
 }  // namespace airet::agent

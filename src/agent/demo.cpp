@@ -31,7 +31,8 @@ MissionConfig demo_mission(const std::filesystem::path& root) {
   MissionConfig c;
   c.tree = root / "trees/stock-shelves.xml";
   c.world = root / "worlds/airlab/world-demo.yaml";
-  c.knowledge = {root / "ontology", root / "worlds/airlab"};
+  c.knowledge = {root / "ontology/airet.ttl", root / "ontology/airet-constraints.ttl",
+                 root / "worlds/airlab"};
   c.robot = "Tiago1";
   c.mode = Mode::Airet;
   c.time_budget_s = 900;
@@ -42,9 +43,10 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
   const auto started = std::chrono::steady_clock::now();
   const Mission mission(demo_mission(root));
   if (progress != nullptr) {
-    *progress << "Airet demo: Tiago1 stocks the AIR-lab shelves from the table.\n"
-                 "Knowledge: ontology/ + worlds/airlab/*.ttl; world: worlds/airlab/world-demo.yaml;"
-                 " tree: trees/stock-shelves.xml\n\n";
+    *progress
+        << "Airet demo: Tiago1 stocks the AIR-lab shelves from the table.\n"
+           "Knowledge: ontology/*.ttl + worlds/airlab/*.ttl; world: worlds/airlab/world-demo.yaml;"
+           " tree: trees/stock-shelves.xml\n\n";
   }
   auto on_event = [progress](const Event& e) {
     if (progress != nullptr) narrate(*progress, e);
@@ -55,12 +57,14 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
   for (const auto& a : result.mission.actions) {
     if (a.task == "place" && a.outcome == "success") result.stocked.push_back(a.object);
     if (a.task == "idle" && a.outcome == "declined" &&
-        std::find(result.declined.begin(), result.declined.end(), a.object) == result.declined.end())
+        std::find(result.declined.begin(), result.declined.end(), a.object) ==
+            result.declined.end())
       result.declined.push_back(a.object);
   }
   for (const auto& e : result.mission.events)
     if (e.kind == "knowledge") result.adapted.push_back(e.message);
-  result.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  result.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 
   if (progress != nullptr) {
     auto list = [](const std::vector<std::string>& v) {
@@ -87,8 +91,9 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
 nlohmann::ordered_json demo_json(const DemoResult& r) {
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const auto& e : r.mission.events)
-    events.push_back({{"time", e.time}, {"kind", e.kind}, {"message", e.message}, {"data", e.data}});
-  return {{"completed", r.completed}, {"stocked", r.stocked},       {"declined", r.declined},
+    events.push_back(
+        {{"time", e.time}, {"kind", e.kind}, {"message", e.message}, {"data", e.data}});
+  return {{"completed", r.completed}, {"stocked", r.stocked},          {"declined", r.declined},
           {"adapted", r.adapted},     {"mission", to_json(r.mission)}, {"events", events}};
 }
 

@@ -77,7 +77,8 @@ DesireDomain build_desire_domain(const DesireSpec& spec, const ActionPriors* pri
            {{"isHolding", true, {}}, {"isAt", true, {}}},
            {{"isPlacedAt", true, {}}, {"isHolding", false, {}}},
            1.0},
-          {"place", c, skills::SkillRequest("place").with("arm", c.arm).with("target", spec.target)});
+          {"place", c,
+           skills::SkillRequest("place").with("arm", c.arm).with("target", spec.target)});
     }
   } else if (spec.predicate == "isAt") {
     require(spec.target, "target (the location)", spec);

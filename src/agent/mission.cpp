@@ -31,9 +31,9 @@ constexpr double tick_period_s = 0.5;
 nlohmann::ordered_json to_json(const MissionResult& r) {
   nlohmann::ordered_json actions = nlohmann::ordered_json::array();
   for (const auto& a : r.actions) actions.push_back(to_json(a));
-  return {{"status", r.status},       {"success", r.success}, {"irrecoverable", r.irrecoverable},
-          {"damaged", r.damaged},     {"sim_time", r.sim_time}, {"ticks", r.ticks},
-          {"seed", r.seed},           {"actions", actions}};
+  return {{"status", r.status},   {"success", r.success},   {"irrecoverable", r.irrecoverable},
+          {"damaged", r.damaged}, {"sim_time", r.sim_time}, {"ticks", r.ticks},
+          {"seed", r.seed},       {"actions", actions}};
 }
 
 Mission::Mission(MissionConfig config) : config_(std::move(config)) {
@@ -88,10 +88,11 @@ class SimulatedTrial final : public Trial {
     blackboard->set("robot", config.robot);
     for (const auto& [key, value] : config.blackboard) blackboard->set(key, value);
     tree_ = factory_.createTree("", blackboard);
-    context_.log.add({0.0, "mission",
-                      fmt::format("{} mode, robot {}, seed {}", to_string(config.mode),
-                                  config.robot, seed),
-                      {{"mode", to_string(config.mode)}, {"robot", config.robot}, {"seed", seed}}});
+    context_.log.add(
+        {0.0,
+         "mission",
+         fmt::format("{} mode, robot {}, seed {}", to_string(config.mode), config.robot, seed),
+         {{"mode", to_string(config.mode)}, {"robot", config.robot}, {"seed", seed}}});
   }
 
   bt::NodeStatus tick() override {
@@ -127,7 +128,8 @@ class SimulatedTrial final : public Trial {
       }
     }
     context_.log.add(
-        {sim_.now(), "mission",
+        {sim_.now(),
+         "mission",
          fmt::format("{} after {:.1f} s simulated, {} ticks{}", result.status, result.sim_time,
                      result.ticks,
                      result.irrecoverable ? ", irrecoverable: " + result.damaged.front() : ""),

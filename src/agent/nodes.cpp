@@ -103,7 +103,8 @@ class ReasonNode : public bt::SyncActionNode {
   static bool changed(const ActionPriors& a, const ActionPriors& b) {
     if (a.candidates.size() != b.candidates.size() || a.idle_prior != b.idle_prior) return true;
     for (std::size_t i = 0; i < a.candidates.size(); ++i)
-      if (a.candidates[i].prior != b.candidates[i].prior || a.candidates[i].id != b.candidates[i].id)
+      if (a.candidates[i].prior != b.candidates[i].prior ||
+          a.candidates[i].id != b.candidates[i].id)
         return true;
     return false;
   }
@@ -117,13 +118,17 @@ class ReasonNode : public bt::SyncActionNode {
     for (const auto& c : priors.candidates) {
       summary += fmt::format("{}{} E={:.4g}{}", summary.empty() ? "" : ", ", c.id, c.prior,
                              c.feasible ? "" : " (infeasible: " + c.why + ")");
-      actions.push_back({{"id", c.id}, {"prior", c.prior}, {"feasible", c.feasible}, {"why", c.why}});
+      actions.push_back(
+          {{"id", c.id}, {"prior", c.prior}, {"feasible", c.feasible}, {"why", c.why}});
     }
-    e.message = fmt::format("{} {} {}: {}; idle E={:.3g}", priors.task, priors.object,
-                            priors.target, summary.empty() ? "no candidate action" : summary,
-                            priors.idle_prior);
-    e.data = {{"task", priors.task}, {"object", priors.object}, {"target", priors.target},
-              {"actions", actions}, {"idle_prior", priors.idle_prior}};
+    e.message = fmt::format("{} {}{}: {}; idle E={:.3g}", priors.task, priors.object,
+                            priors.target.empty() ? "" : " → " + priors.target,
+                            summary.empty() ? "no candidate action" : summary, priors.idle_prior);
+    e.data = {{"task", priors.task},
+              {"object", priors.object},
+              {"target", priors.target},
+              {"actions", actions},
+              {"idle_prior", priors.idle_prior}};
     if (priors.answer) e.data["answer"] = reasoner::to_json(*priors.answer, false);
     context_.log.add(std::move(e));
   }
@@ -193,8 +198,8 @@ class DesiredStateNode : public bt::StatefulActionNode {
     if (!selector_ || domain.domain.actions.size() != selector_->domain().actions.size() ||
         !same_actions(domain.domain, selector_->domain())) {
       auto options = context_.selector;
-      options.flavour = context_.mode == Mode::Airet ? inference::Flavour::Airet
-                                                     : inference::Flavour::Baseline;
+      options.flavour =
+          context_.mode == Mode::Airet ? inference::Flavour::Airet : inference::Flavour::Baseline;
       selector_.emplace(domain.domain, options);
     }
 
@@ -282,9 +287,9 @@ class DesiredStateNode : public bt::StatefulActionNode {
     Event e;
     e.time = context_.now();
     e.kind = "skill";
-    e.message = fmt::format("{} {} {}{}", a.action_id, success ? "succeeded" : "failed",
-                            a.side.empty() ? "" : "(" + a.side + " arm) ",
-                            success ? "" : "because " + a.cause);
+    e.message = fmt::format("{} {}{}{}", a.action_id, success ? "succeeded" : "failed",
+                            a.side.empty() ? "" : " (" + a.side + " arm)",
+                            success ? "" : " because " + a.cause);
     e.data = to_json(a);
     context_.log.add(std::move(e));
     context_.log.add_action(std::move(a));
@@ -314,7 +319,9 @@ class DesiredStateNode : public bt::StatefulActionNode {
   void report(const detail::DesireDomain& domain, const inference::Decision& decision,
               const nlohmann::ordered_json& observed, const std::vector<double>& E) {
     const std::string chosen = decision.action ? domain.domain.actions[*decision.action].name : "";
-    // Only decisions that start something or change the outcome are worth a line of the story.
+    // Only decisions that start something or change the outcome are worth a line of the story;
+    // a FAILURE is told by decline().
+    if (decision.status == inference::Status::Failure) return;
     if (decision.status == inference::Status::Running && chosen == last_choice_) return;
     last_choice_ = chosen;
     Event e;
@@ -322,8 +329,8 @@ class DesiredStateNode : public bt::StatefulActionNode {
     e.kind = "decision";
     e.message = fmt::format("{}({}{}) → {} [{}] {}", spec_.predicate, spec_.object,
                             spec_.target.empty() ? "" : ", " + spec_.target,
-                            chosen.empty() ? "nothing" : chosen, inference::to_string(decision.status),
-                            decision.reason);
+                            chosen.empty() ? "nothing" : chosen,
+                            inference::to_string(decision.status), decision.reason);
     nlohmann::ordered_json actions = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < domain.domain.actions.size(); ++i) {
       nlohmann::ordered_json a = {{"action", domain.domain.actions[i].name}, {"E", E[i]}};
@@ -440,7 +447,8 @@ void register_agent_nodes(bt::BehaviorTreeFactory& factory, AgentContext& contex
       factory, context, "DesiredState",
       "Encoded desire reached by active inference with the reasoner's priors");
   register_with_context<UpdateKnowledgeNode>(
-      factory, context, "UpdateKnowledge", "Fault reports from fault detection → knowledge updates");
+      factory, context, "UpdateKnowledge",
+      "Fault reports from fault detection → knowledge updates");
   register_condition(factory, context, "IsHolding", skills::Predicate::is_holding, "object", "arm");
   register_condition(factory, context, "IsReachable", skills::Predicate::is_reachable, "object",
                      "arm");

@@ -30,7 +30,8 @@ class ScenarioReader {
       if (!allowed.contains(key)) {
         std::string list;
         for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
-        fail(kv.first, fmt::format("unknown key '{}' in {} (expected one of: {})", key, where, list));
+        fail(kv.first,
+             fmt::format("unknown key '{}' in {} (expected one of: {})", key, where, list));
       }
     }
   }
@@ -119,7 +120,9 @@ Scenario load_scenario(const fs::path& file) {
   s.title = reader.text(root, "title", false);
   const auto framework = reader.text(root, "framework");
   const auto mode = parse_mode(framework);
-  if (!mode) reader.fail(root["framework"], "framework must be 'airet' or 'baseline', not '" + framework + "'");
+  if (!mode)
+    reader.fail(root["framework"],
+                "framework must be 'airet' or 'baseline', not '" + framework + "'");
   s.mission.mode = *mode;
   s.mission.robot = reader.text(root, "robot");
   s.task = reader.text(root, "task");
@@ -127,14 +130,16 @@ Scenario load_scenario(const fs::path& file) {
   std::string verb, object, target;
   words >> verb >> object >> target;
   if ((verb != "pick" && verb != "place" && verb != "move") || object.empty())
-    reader.fail(root["task"], "task must be 'pick OBJECT', 'place OBJECT TARGET' or 'move LOCATION'");
+    reader.fail(root["task"],
+                "task must be 'pick OBJECT', 'place OBJECT TARGET' or 'move LOCATION'");
   s.mission.blackboard["object"] = object;
   if (!target.empty()) s.mission.blackboard["target"] = target;
   s.mission.tree = reader.existing(root["tree"], reader.text(root, "tree"));
   s.mission.world = reader.existing(root["world"], reader.text(root, "world"));
   if (const auto kb = root["knowledge"]) {
     if (!kb.IsSequence()) reader.fail(kb, "'knowledge' must be a list of files or folders");
-    for (const auto& entry : kb) s.mission.knowledge.push_back(reader.existing(entry, entry.as<std::string>()));
+    for (const auto& entry : kb)
+      s.mission.knowledge.push_back(reader.existing(entry, entry.as<std::string>()));
   }
   if (s.mission.mode == Mode::Airet && s.mission.knowledge.empty())
     reader.fail(root, "an airet scenario needs 'knowledge' (the ontology and the store)");
@@ -148,19 +153,22 @@ Scenario load_scenario(const fs::path& file) {
     s.mission.baseline_order.clear();
     for (const auto& side : order) {
       const auto v = side.as<std::string>();
-      if (v != "left" && v != "right") reader.fail(side, "a side is 'left' or 'right', not '" + v + "'");
+      if (v != "left" && v != "right")
+        reader.fail(side, "a side is 'left' or 'right', not '" + v + "'");
       s.mission.baseline_order.push_back(v);
     }
   }
   if (const auto bb = root["blackboard"]) {
     if (!bb.IsMap()) reader.fail(bb, "'blackboard' must be a mapping of keys to values");
-    for (const auto& kv : bb) s.mission.blackboard[kv.first.as<std::string>()] = kv.second.as<std::string>();
+    for (const auto& kv : bb)
+      s.mission.blackboard[kv.first.as<std::string>()] = kv.second.as<std::string>();
   }
   if (const auto expect = root["expect"]) {
     reader.only_keys(expect, {"result", "irrecoverable", "first_action", "last_action"}, "expect");
     if (expect["result"]) {
       const auto r = reader.text(expect, "result");
-      if (r != "success" && r != "fail") reader.fail(expect["result"], "result is 'success' or 'fail'");
+      if (r != "success" && r != "fail")
+        reader.fail(expect["result"], "result is 'success' or 'fail'");
       s.expect.result = r;
     }
     s.expect.irrecoverable = reader.scalar<bool>(expect, "irrecoverable");
@@ -175,7 +183,8 @@ std::vector<Scenario> load_scenarios(const fs::path& folder) {
   std::vector<Scenario> out;
   for (const auto& entry : fs::directory_iterator(folder))
     if (entry.path().extension() == ".yaml") out.push_back(load_scenario(entry.path()));
-  std::sort(out.begin(), out.end(), [](const Scenario& a, const Scenario& b) { return a.id < b.id; });
+  std::sort(out.begin(), out.end(),
+            [](const Scenario& a, const Scenario& b) { return a.id < b.id; });
   return out;
 }
 
@@ -198,8 +207,8 @@ ScenarioOutcome run_scenario(const Scenario& scenario, std::size_t trials) {
   if (e.result && *e.result != result)
     o.mismatches.push_back(fmt::format("result {} (expected {})", result, *e.result));
   if (e.irrecoverable && *e.irrecoverable != o.first.irrecoverable)
-    o.mismatches.push_back(fmt::format("irrecoverable {} (expected {})", o.first.irrecoverable,
-                                       *e.irrecoverable));
+    o.mismatches.push_back(
+        fmt::format("irrecoverable {} (expected {})", o.first.irrecoverable, *e.irrecoverable));
   if (e.first_action && (actions.empty() || !matches(*e.first_action, *actions.front())))
     o.mismatches.push_back(fmt::format("first action {} (expected {})",
                                        actions.empty() ? "none" : describe(*actions.front()),
@@ -251,14 +260,14 @@ std::string cases_table(const std::vector<ScenarioOutcome>& outcomes) {
                                           : fmt::format("{} {}{}", a->task, a->side,
                                                         a->gripper_type == "VacuumGripper" ? "/vac"
                                                         : a->gripper_type.empty()          ? ""
-                                                                                   : "/servo");
+                                                                                  : "/servo");
       one += a->outcome == "success" ? "✓" : a->outcome == "declined" ? "" : "✗";
       actions += (actions.empty() ? "" : ", ") + one;
     }
     if (actions.size() > 44) actions = actions.substr(0, 41) + "...";
     const std::string consequence = o.first.irrecoverable ? "irrecoverable"
-                                    : o.first.success      ? "task done"
-                                                           : "safe";
+                                    : o.first.success     ? "task done"
+                                                          : "safe";
     out += fmt::format("{:<5} {:<9} {:<7} {:<22} {:<44} {:<8} {:<14} {:>6.1f}% {}\n", s.id,
                        to_string(s.mission.mode), s.mission.robot, s.task, actions,
                        o.first.success ? "success" : "fail", consequence, 100.0 * o.success_rate,

@@ -27,8 +27,11 @@ struct Snapshot {
       if (n == "place") place = i;
     }
   }
+  // Idle keeps the baseline's habit 1.01, so that placing (which cannot make the robot hold
+  // anything) always ranks just below idle, "by design" as thesis §4-3 says.
   std::vector<double> habits(double e_left, double e_right) const {
     std::vector<double> E(domain.actions.size(), 1.0);
+    E[idle] = 1.01;
     E[left] = e_left;
     E[right] = e_right;
     return E;
@@ -83,22 +86,30 @@ Sweep compute_sweep(Figure figure, const inference::SelectorOptions& options) {
         .q_pi;
   };
   if (figure == Figure::Together4_7) {
-    out.crossing = bisect([&](double e) { auto p = q(e, e); return std::max(p[s.left], p[s.right]) - p[s.idle]; },
-                          0.0, 1.0);
+    out.crossing = bisect(
+        [&](double e) {
+          auto p = q(e, e);
+          return std::max(p[s.left], p[s.right]) - p[s.idle];
+        },
+        0.0, 1.0);
     out.crossing_label = "idle and picking are equally probable";
   } else {
-    out.crossing = bisect([&](double e) { auto p = q(e, 1.0 - e); return p[s.left] - p[s.right]; },
-                          0.0, 1.0);
+    out.crossing = bisect(
+        [&](double e) {
+          auto p = q(e, 1.0 - e);
+          return p[s.left] - p[s.right];
+        },
+        0.0, 1.0);
     out.crossing_label = "picking left and right are equally probable";
   }
   return out;
 }
 
 std::string sweep_summary(const Sweep& sweep) {
-  std::string out = fmt::format("Figure {}: policy posterior while E of the picks {}\n",
-                                sweep.figure == Figure::Together4_7 ? "4-7" : "4-6",
-                                sweep.figure == Figure::Together4_7 ? "rises together"
-                                                                    : "moves in opposite directions");
+  std::string out = fmt::format(
+      "Figure {}: policy posterior while E of the picks {}\n",
+      sweep.figure == Figure::Together4_7 ? "4-7" : "4-6",
+      sweep.figure == Figure::Together4_7 ? "rises together" : "moves in opposite directions");
   out += fmt::format("{:>5} {:>7} {:>7}", "iter", "E_left", "E_right");
   for (const auto& a : sweep.actions) out += fmt::format(" {:>10}", a);
   out += "  chosen\n";
@@ -129,7 +140,7 @@ std::string sweep_csv(const Sweep& sweep) {
 
 std::string sweep_svg(const Sweep& sweep) {
   // A plain line plot: x = iteration (E × 100), y = q(π) in [0, 1].
-  const double W = 720, H = 440, left = 70, right = 170, top = 40, bottom = 60;
+  const double W = 820, H = 440, left = 70, right = 270, top = 40, bottom = 60;
   const double pw = W - left - right, ph = H - top - bottom;
   auto X = [&](double i) { return left + pw * i / kIterations; };
   auto Y = [&](double q) { return top + ph * (1.0 - q); };
@@ -139,9 +150,10 @@ std::string sweep_svg(const Sweep& sweep) {
       "font-family=\"sans-serif\" font-size=\"13\">\n<rect width=\"100%\" height=\"100%\" "
       "fill=\"white\"/>\n",
       W, H);
-  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\">Figure {}: policy posterior q(π) vs "
-                     "prior over plans E of the picks</text>\n",
-                     left, sweep.figure == Figure::Together4_7 ? "4-7" : "4-6");
+  svg += fmt::format(
+      "<text x=\"{}\" y=\"22\" font-size=\"15\">Figure {}: policy posterior q(π) vs "
+      "prior over plans E of the picks</text>\n",
+      left, sweep.figure == Figure::Together4_7 ? "4-7" : "4-6");
   for (int t = 0; t <= 10; ++t) {  // grid and ticks
     const double gx = X(t * 10.0), gy = Y(t / 10.0);
     svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#eee\"/>\n", gx,
@@ -153,34 +165,39 @@ std::string sweep_svg(const Sweep& sweep) {
     svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.1f}</text>\n", left - 6,
                        gy + 4, t / 10.0);
   }
-  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
-                     "stroke=\"black\"/>\n",
-                     left, top, pw, ph);
-  svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">iteration (E of pick-left × "
-                     "100{})</text>\n",
-                     left + pw / 2, H - 18,
-                     sweep.figure == Figure::Opposite4_6 ? "; E of pick-right = 1 − E" : "");
-  svg += fmt::format("<text transform=\"translate(20,{}) rotate(-90)\" text-anchor=\"middle\">"
-                     "q(π)</text>\n",
-                     top + ph / 2);
+  svg += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
+      "stroke=\"black\"/>\n",
+      left, top, pw, ph);
+  svg += fmt::format(
+      "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">iteration (E of pick-left × "
+      "100{})</text>\n",
+      left + pw / 2, H - 18,
+      sweep.figure == Figure::Opposite4_6 ? "; E of pick-right = 1 − E" : "");
+  svg += fmt::format(
+      "<text transform=\"translate(20,{}) rotate(-90)\" text-anchor=\"middle\">"
+      "q(π)</text>\n",
+      top + ph / 2);
   for (std::size_t a = 0; a < sweep.actions.size(); ++a) {
     std::string points;
     for (std::size_t i = 0; i < sweep.q_pi.size(); ++i)
       points += fmt::format("{:.2f},{:.2f} ", X(static_cast<double>(i)), Y(sweep.q_pi[i][a]));
     const char* colour = colours[a % 5];
-    svg += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\"{} points=\"{}\"/>\n",
-                       colour, a % 2 == 1 ? " stroke-dasharray=\"6 3\"" : "", points);
+    svg +=
+        fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"2\"{} points=\"{}\"/>\n",
+                    colour, a % 2 == 1 ? " stroke-dasharray=\"6 3\"" : "", points);
     const double ly = top + 20 + 22.0 * static_cast<double>(a);
-    svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" "
-                       "stroke-width=\"2\"/><text x=\"{4}\" y=\"{5}\">{6}</text>\n",
-                       left + pw + 15, ly, left + pw + 45, colour, left + pw + 52, ly + 4,
-                       sweep.actions[a]);
+    svg += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" "
+        "stroke-width=\"2\"/><text x=\"{4}\" y=\"{5}\">{6}</text>\n",
+        left + pw + 15, ly, left + pw + 45, colour, left + pw + 52, ly + 4, sweep.actions[a]);
   }
   if (sweep.crossing) {
     const double cx = X(*sweep.crossing * kIterations);
-    svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#555\" "
-                       "stroke-dasharray=\"2 3\"/>\n<text x=\"{3}\" y=\"{4}\">✱ E = {5:.2f}</text>\n",
-                       cx, top, top + ph, cx + 5, top + 14, *sweep.crossing);
+    svg += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#555\" "
+        "stroke-dasharray=\"2 3\"/>\n<text x=\"{3}\" y=\"{4}\">✱ E = {5:.2f}</text>\n",
+        cx, top, top + ph, cx + 5, top + 14, *sweep.crossing);
     svg += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\">{}</text>\n", left + pw + 15,
                        top + 20 + 22.0 * static_cast<double>(sweep.actions.size()) + 10,
                        "✱ " + sweep.crossing_label);
@@ -220,7 +237,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error(path.string() + ": fsync failed");
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error(path.string() + ": fsync failed");
   std::filesystem::rename(temporary, path);
 }
 

@@ -15,17 +15,21 @@
 
 #include "airet/agent/demo.hpp"
 #include "airet/agent/mission.hpp"
+#include "airet/agent/nodes.hpp"
 #include "airet/agent/scenario.hpp"
 #include "airet/agent/sweep.hpp"
 #include "bench_timing.hpp"
 #include "command.hpp"
+#include "node_palette.hpp"
 
 namespace airet::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path data_path(const std::string& relative) { return fs::path(AIRET_SOURCE_DIR) / relative; }
+fs::path data_path(const std::string& relative) {
+  return fs::path(AIRET_SOURCE_DIR) / relative;
+}
 
 // Writes JSON lines of every event, flushed per line so that a crash keeps what happened.
 class TraceFile {
@@ -34,8 +38,11 @@ class TraceFile {
     if (!out_) throw std::runtime_error(path + ": cannot open the trace file for writing");
   }
   void write(const agent::Event& e, std::uint64_t trial) {
-    nlohmann::ordered_json line = {{"trial", trial}, {"time", e.time}, {"kind", e.kind},
-                                   {"message", e.message}, {"data", e.data}};
+    nlohmann::ordered_json line = {{"trial", trial},
+                                   {"time", e.time},
+                                   {"kind", e.kind},
+                                   {"message", e.message},
+                                   {"data", e.data}};
     out_ << line.dump() << '\n';
     out_.flush();
   }
@@ -97,13 +104,13 @@ void run_mission_command(const RunArgs& args) {
   const std::size_t n = std::max<std::size_t>(args.trials, 1);
   const double rate = static_cast<double>(successes) / static_cast<double>(n);
   if (args.json) {
-    nlohmann::ordered_json doc = {{"mode", args.mode},
-                                  {"robot", args.robot},
-                                  {"trials", n},
-                                  {"success_rate", rate},
-                                  {"irrecoverable_rate",
-                                   static_cast<double>(irrecoverable) / static_cast<double>(n)},
-                                  {"runs", trials}};
+    nlohmann::ordered_json doc = {
+        {"mode", args.mode},
+        {"robot", args.robot},
+        {"trials", n},
+        {"success_rate", rate},
+        {"irrecoverable_rate", static_cast<double>(irrecoverable) / static_cast<double>(n)},
+        {"runs", trials}};
     std::cout << doc.dump(2) << '\n';
   } else if (n > 1) {
     std::cout << fmt::format("{} trials: success {:.1f}%, irrecoverable {:.1f}%\n", n, 100 * rate,
@@ -174,15 +181,17 @@ std::vector<Latency> benchmark_decisions(const fs::path& root) {
       t1 = Clock::now();
       warm_tick.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     }
-    results.push_back(summarize(fmt::format("decision {} first tick (cold reasoner)", id), first_tick));
+    results.push_back(
+        summarize(fmt::format("decision {} first tick (cold reasoner)", id), first_tick));
     results.push_back(summarize(fmt::format("decision {} next tick (warm)", id), warm_tick));
   }
   for (const char* id : {"1-A", "1-B", "2-A", "3-A", "4-A", "4-B"}) {
     const auto scenario = agent::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
     const agent::Mission mission(scenario.mission);
     std::uint64_t seed = scenario.seed;
-    results.push_back(measure(fmt::format("whole case-study run {} (incl. knowledge load)", id),
-                              [&] { (void)mission.run(seed++, {}, false); }, 100, 5));
+    results.push_back(measure(
+        fmt::format("whole case-study run {} (incl. knowledge load)", id),
+        [&] { (void)mission.run(seed++, {}, false); }, 100, 5));
   }
   return results;
 }
@@ -190,20 +199,32 @@ std::vector<Latency> benchmark_decisions(const fs::path& root) {
 }  // namespace
 
 void add_agent_commands(CLI::App& app, CLI::App& bench) {
+  node_palette().push_back([](bt::BehaviorTreeFactory& factory) {
+    static agent::AgentContext listing_only;  // the nodes are only listed or checked, never ticked
+    agent::register_agent_nodes(factory, listing_only);
+  });
   auto run_args = std::make_shared<RunArgs>();
-  auto* run = app.add_subcommand("run", "Run a behaviour tree with the Airet nodes in the simulator");
-  run->add_option("--tree", run_args->tree, "BehaviorTree.CPP v4 XML")->required()->check(CLI::ExistingFile);
-  run->add_option("--world", run_args->world, "world file (YAML)")->required()->check(CLI::ExistingFile);
+  auto* run =
+      app.add_subcommand("run", "Run a behaviour tree with the Airet nodes in the simulator");
+  run->add_option("--tree", run_args->tree, "BehaviorTree.CPP v4 XML")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--world", run_args->world, "world file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   run->add_option("--kb", run_args->kb, "ontology and store files or folders (airet mode)");
   run->add_option("--robot", run_args->robot, "robot individual")->capture_default_str();
   run->add_option("--object", run_args->object, "sets {object} on the blackboard");
   run->add_option("--target", run_args->target, "sets {target} on the blackboard");
   run->add_option("--location", run_args->location, "sets {location} on the blackboard");
   run->add_option("--mode", run_args->mode, "airet | baseline")->capture_default_str();
-  run->add_option("--baseline-order", run_args->baseline_order, "the baseline's arm order, e.g. right left");
+  run->add_option("--baseline-order", run_args->baseline_order,
+                  "the baseline's arm order, e.g. right left");
   run->add_option("--seed", run_args->seed, "seed of the first trial")->capture_default_str();
-  run->add_option("--trials", run_args->trials, "seeded Monte-Carlo repetitions")->capture_default_str();
-  run->add_option("--time-budget", run_args->time_budget, "simulated seconds")->capture_default_str();
+  run->add_option("--trials", run_args->trials, "seeded Monte-Carlo repetitions")
+      ->capture_default_str();
+  run->add_option("--time-budget", run_args->time_budget, "simulated seconds")
+      ->capture_default_str();
   run->add_option("--trace", run_args->trace, "write every event as JSON lines");
   run->add_option("--journal", run_args->journal, "persist knowledge updates in this journal");
   run->add_flag("--json", run_args->json, "print one JSON document");
@@ -212,8 +233,10 @@ void add_agent_commands(CLI::App& app, CLI::App& bench) {
 
   auto cases_args = std::make_shared<CasesArgs>();
   auto* cases = app.add_subcommand("cases", "Reproduce the thesis case studies (Table 6-1)");
-  cases->add_option("--scenarios", cases_args->folder, "folder of scenario files")->capture_default_str();
-  cases->add_option("--trials", cases_args->trials, "seeded trials per scenario")->capture_default_str();
+  cases->add_option("--scenarios", cases_args->folder, "folder of scenario files")
+      ->capture_default_str();
+  cases->add_option("--trials", cases_args->trials, "seeded trials per scenario")
+      ->capture_default_str();
   cases->add_option("--only", cases_args->only, "scenario ids to run, e.g. 1-A 4-B");
   cases->add_flag("--json", cases_args->json, "print one JSON document");
   cases->callback([cases_args] { run_cases(*cases_args); });
@@ -227,16 +250,19 @@ void add_agent_commands(CLI::App& app, CLI::App& bench) {
   sweep->callback([sweep_args] { run_sweep(*sweep_args); });
 
   auto demo_json = std::make_shared<bool>(false);
-  auto* demo = app.add_subcommand("demo", "A stocking mission in the AIR-lab store (what `make demo` runs)");
+  auto* demo =
+      app.add_subcommand("demo", "A stocking mission in the AIR-lab store (what `make demo` runs)");
   demo->add_flag("--json", *demo_json, "print the mission's events as one JSON document");
   demo->callback([demo_json] {
-    const auto result = agent::run_demo(fs::path(AIRET_SOURCE_DIR), *demo_json ? nullptr : &std::cout);
+    const auto result =
+        agent::run_demo(fs::path(AIRET_SOURCE_DIR), *demo_json ? nullptr : &std::cout);
     if (*demo_json) std::cout << agent::demo_json(result).dump(2) << '\n';
     if (!result.completed) throw ExitStatus{1};
   });
 
   auto bench_json = std::make_shared<bool>(false);
-  auto* decide = bench.add_subcommand("decide", "Cost of one full decision and of a case-study run");
+  auto* decide =
+      bench.add_subcommand("decide", "Cost of one full decision and of a case-study run");
   decide->add_flag("--json", *bench_json, "print one JSON document");
   decide->callback([bench_json] {
     print_latencies(benchmark_decisions(fs::path(AIRET_SOURCE_DIR)), *bench_json);

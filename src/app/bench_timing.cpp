@@ -33,7 +33,8 @@ Latency summarize(const std::string& name, std::vector<double> us) {
   result.samples = us.size();
   if (us.empty()) return result;
   auto at = [&](double q) {
-    return us[std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size())))];
+    return us[std::min(us.size() - 1,
+                       static_cast<std::size_t>(q * static_cast<double>(us.size())))];
   };
   result.p50_us = at(0.50);
   result.p99_us = at(0.99);

@@ -15,6 +15,7 @@
 #include <thread>
 #include "bench_timing.hpp"
 #include "command.hpp"
+#include "node_palette.hpp"
 
 namespace airet::app {
 namespace {
@@ -34,6 +35,7 @@ struct RunOptions {
 
 void checkFile(const std::string& file) {
   BehaviorTreeFactory factory;
+  register_palette(factory);
   factory.registerBehaviorTreeFromFile(file);
   const auto ids = factory.registeredBehaviorTrees();
   size_t nodes = 0;
@@ -198,6 +200,7 @@ void add_bt_commands(CLI::App& app, CLI::App& bench) {
       bt->add_subcommand("nodes", "Print the TreeNodesModel XML of every registered node");
   nodes->callback([] {
     BehaviorTreeFactory factory;
+    register_palette(factory);
     std::cout << writeTreeNodesModelXML(factory, true);
   });
 

@@ -31,7 +31,8 @@ std::vector<ExecutedAction> picks(const airet::agent::MissionResult& r) {
 TEST(CaseStudies, EveryScenarioMatchesTable6_1) {
   for (const char* id : {"1-A", "1-B", "2-A", "3-A", "4-A", "4-B"}) {
     const auto o = run(id);
-    EXPECT_TRUE(o.mismatches.empty()) << id << ": " << (o.mismatches.empty() ? "" : o.mismatches[0]);
+    EXPECT_TRUE(o.mismatches.empty())
+        << id << ": " << (o.mismatches.empty() ? "" : o.mismatches[0]);
   }
 }
 

@@ -33,10 +33,11 @@ TEST(CasesCli, JsonFollowsTheContract) {
 }
 
 TEST(RunCli, NarratesAndReportsJson) {
-  const auto r = run_cli({"run", "--tree", source_path("trees/pick.xml"), "--world",
-                          source_path("worlds/airlab/world.yaml"), "--kb", source_path("ontology"),
-                          "--kb", source_path("worlds/airlab"), "--robot", "Tiago2", "--object",
-                          "CerealBox1", "--json", "--trials", "2"});
+  const auto r = run_cli(
+      {"run", "--tree", source_path("trees/pick.xml"), "--world",
+       source_path("worlds/airlab/world.yaml"), "--kb", source_path("ontology/airet.ttl"), "--kb",
+       source_path("ontology/airet-constraints.ttl"), "--kb", source_path("worlds/airlab"),
+       "--robot", "Tiago2", "--object", "CerealBox1", "--json", "--trials", "2"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc["trials"], 2);
@@ -46,16 +47,18 @@ TEST(RunCli, NarratesAndReportsJson) {
 
 TEST(RunCli, WritesATraceOfJsonLines) {
   const auto trace = std::filesystem::temp_directory_path() / "airet-trace-test.jsonl";
-  const auto r = run_cli({"run", "--tree", source_path("trees/pick.xml"), "--world",
-                          source_path("worlds/airlab/world.yaml"), "--kb", source_path("ontology"),
-                          "--kb", source_path("worlds/airlab"), "--object", "CerealBox1", "--quiet",
-                          "--trace", trace.string()});
+  const auto r = run_cli(
+      {"run", "--tree", source_path("trees/pick.xml"), "--world",
+       source_path("worlds/airlab/world.yaml"), "--kb", source_path("ontology/airet.ttl"), "--kb",
+       source_path("ontology/airet-constraints.ttl"), "--kb", source_path("worlds/airlab"),
+       "--object", "CerealBox1", "--quiet", "--trace", trace.string()});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto text = read_file_text(trace);
   std::filesystem::remove(trace);
   ASSERT_FALSE(text.empty());
   std::size_t lines = 0, reasons = 0;
-  for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+  for (std::size_t start = 0, end; (end = text.find('\n', start)) != std::string::npos;
+       start = end + 1) {
     const auto line = nlohmann::json::parse(text.substr(start, end - start));
     ++lines;
     if (line["kind"] == "reason") ++reasons;
@@ -96,6 +99,23 @@ TEST(DemoCli, StocksTheShelvesAdaptsAndDeclinesTheCerealBox) {
   EXPECT_EQ(doc["declined"], nlohmann::json::array({"CerealBox1"}));
   EXPECT_FALSE(doc["adapted"].empty());
   EXPECT_FALSE(doc["mission"]["irrecoverable"].get<bool>());
+}
+
+}  // namespace
+
+namespace {
+
+TEST(BtCli, ChecksTheMissionTreesAndListsTheAiretNodes) {
+  for (const char* tree : {"trees/pick.xml", "trees/pick-left-then-right.xml",
+                           "trees/pick-and-place.xml", "trees/stock-shelves.xml"}) {
+    const auto r = run_cli({"bt", "check", source_path(tree)});
+    EXPECT_EQ(r.status, 0) << tree << ": " << r.err;
+  }
+  const auto nodes = run_cli({"bt", "nodes"});
+  ASSERT_EQ(nodes.status, 0);
+  for (const char* id :
+       {"ID=\"Reason\"", "ID=\"DesiredState\"", "ID=\"UpdateKnowledge\"", "ID=\"IsHolding\""})
+    EXPECT_NE(nodes.out.find(id), std::string::npos) << id;
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ MissionConfig config(const std::string& tree, Mode mode = Mode::Airet) {
   MissionConfig c;
   c.tree = source_path(tree);
   c.world = source_path("worlds/airlab/world.yaml");
-  c.knowledge = {source_path("ontology"), source_path("worlds/airlab")};
+  c.knowledge = {source_path("ontology/airet.ttl"), source_path("ontology/airet-constraints.ttl"),
+                 source_path("worlds/airlab")};
   c.mode = mode;
   c.time_budget_s = 120;
   return c;

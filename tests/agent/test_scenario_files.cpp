@@ -14,10 +14,12 @@ using airet::testing::source_path;
 
 std::string error_of(const std::string& yaml) {
   const fs::path dir = source_path("scenarios");
-  const fs::path file = fs::temp_directory_path() / ("airet-scenario-" + std::to_string(::getpid()) + ".yaml");
+  const fs::path file =
+      fs::temp_directory_path() / ("airet-scenario-" + std::to_string(::getpid()) + ".yaml");
   // Paths in the scenario are relative to its file: point them at the repository.
   std::string text = yaml;
-  for (std::size_t at; (at = text.find("@DIR@")) != std::string::npos;) text.replace(at, 5, dir.string());
+  for (std::size_t at; (at = text.find("@DIR@")) != std::string::npos;)
+    text.replace(at, 5, dir.string());
   std::ofstream(file) << text;
   try {
     (void)airet::agent::load_scenario(file);
@@ -34,7 +36,9 @@ const std::string kValid =
     "tree: @DIR@/../trees/pick.xml\nworld: @DIR@/../worlds/airlab/world.yaml\n"
     "knowledge: [@DIR@/../ontology, @DIR@/../worlds/airlab]\n";
 
-TEST(ScenarioFiles, AValidFileLoads) { EXPECT_EQ(error_of(kValid), ""); }
+TEST(ScenarioFiles, AValidFileLoads) {
+  EXPECT_EQ(error_of(kValid), "");
+}
 
 TEST(ScenarioFiles, UnknownKeyIsNamedWithItsLine) {
   const auto e = error_of(kValid + "colour: blue\n");

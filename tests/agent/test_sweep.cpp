@@ -20,8 +20,8 @@ TEST(Sweep, IdleAndPickingCrossNearTheThesisThreshold_4_7) {
   ASSERT_TRUE(s.crossing.has_value());
   EXPECT_NEAR(*s.crossing, 0.37, 0.01);  // the thesis's purple asterisk
   const auto idle = index_of(s, "idle");
-  EXPECT_EQ(s.chosen[10], idle);   // E = 0.10: stay idle
-  EXPECT_NE(s.chosen[90], idle);   // E = 0.90: pick
+  EXPECT_EQ(s.chosen[10], idle);  // E = 0.10: stay idle
+  EXPECT_NE(s.chosen[90], idle);  // E = 0.90: pick
 }
 
 TEST(Sweep, PlaceIsNeverPreferredToIdle) {
@@ -48,7 +48,8 @@ TEST(Sweep, PicksSwapHalfWay_4_6) {
 TEST(Sweep, SvgHasAxesLegendAndTheCrossing) {
   const auto svg = airet::agent::sweep_svg(compute_sweep(Figure::Together4_7));
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
-  for (const char* text : {"q(π)", "iteration", "idle", "pickLeft", "pickRight", "place", "✱ E = 0.37"})
+  for (const char* text :
+       {"q(π)", "iteration", "idle", "pickLeft", "pickRight", "place", "✱ E = 0.37"})
     EXPECT_NE(svg.find(text), std::string::npos) << text;
   const auto csv = airet::agent::sweep_csv(compute_sweep(Figure::Together4_7));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 102);  // header + 101 points

@@ -76,10 +76,11 @@ struct AgentContext {
   skills::FaultSignalSource* faults = nullptr;
   std::function<double()> clock;  // backend time, seconds
 
-  std::vector<ArmDescription> arms;          // the robot's arms, as the backend knows them
-  std::vector<std::string> baseline_order = {"right", "left"};  // the baseline's fixed template order
-  inference::SelectorOptions selector;       // flavour is set from `mode`
-  std::size_t max_skill_attempts = 50;       // per desired-state activation: a guard, not a policy
+  std::vector<ArmDescription> arms;  // the robot's arms, as the backend knows them
+  std::vector<std::string> baseline_order = {"right",
+                                             "left"};  // the baseline's fixed template order
+  inference::SelectorOptions selector;                 // flavour is set from `mode`
+  std::size_t max_skill_attempts = 50;  // per desired-state activation: a guard, not a policy
 
   MissionLog log;
   // Which arm holds which object, as the agent believes from its own successful picks.

@@ -21,13 +21,13 @@
 namespace airet::agent {
 
 struct MissionConfig {
-  std::filesystem::path tree;                 // BehaviorTree.CPP v4 XML
-  std::filesystem::path world;                // simulator truth (YAML)
+  std::filesystem::path tree;                    // BehaviorTree.CPP v4 XML
+  std::filesystem::path world;                   // simulator truth (YAML)
   std::vector<std::filesystem::path> knowledge;  // ontology + store (Airet mode)
   std::optional<std::filesystem::path> journal;  // persist knowledge updates here (Airet mode)
   std::string robot = "Tiago1";
   Mode mode = Mode::Airet;
-  double time_budget_s = 300;   // simulated seconds
+  double time_budget_s = 300;  // simulated seconds
   std::size_t max_ticks = 100000;
   std::map<std::string, std::string> blackboard;  // initial root blackboard (robot is added)
   std::vector<std::string> baseline_order = {"right", "left"};

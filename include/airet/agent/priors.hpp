@@ -18,7 +18,7 @@ struct CandidateAction {
   std::string gripper_type;  // "VacuumGripper", "ServoElectricGripper", ...
   double prior = 1.0;        // E as the engine receives it
   bool feasible = true;
-  std::string why;           // first violation message, or "" when feasible
+  std::string why;  // first violation message, or "" when feasible
 };
 
 struct ActionPriors {

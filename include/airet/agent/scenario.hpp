@@ -27,9 +27,9 @@ struct Expectation {
 
 struct Scenario {
   std::filesystem::path file;
-  std::string id;     // "1-A"
+  std::string id;  // "1-A"
   std::string title;
-  std::string task;   // "pick CerealBox1"
+  std::string task;  // "pick CerealBox1"
   std::uint64_t seed = 1;
   MissionConfig mission;
   Expectation expect;

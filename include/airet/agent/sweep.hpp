@@ -18,8 +18,8 @@ std::optional<Figure> parse_figure(std::string_view text);  // "4-6" | "4-7"
 
 struct Sweep {
   Figure figure = Figure::Together4_7;
-  std::vector<std::string> actions;      // idle, pickLeft, pickRight, place
-  std::vector<double> E_left, E_right;   // per iteration (0..100)
+  std::vector<std::string> actions;       // idle, pickLeft, pickRight, place
+  std::vector<double> E_left, E_right;    // per iteration (0..100)
   std::vector<std::vector<double>> q_pi;  // [iteration][action]
   std::vector<std::size_t> chosen;        // per iteration
   // 4-7: the E at which idle and the best pick are equally probable (the thesis found 0.37);
