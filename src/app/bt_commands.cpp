@@ -156,7 +156,7 @@ void benchBt(bool json, size_t samples) {
     results.push_back(per_node);
     results.push_back(measure(
         fmt::format("bt load 1000-node tree ({})", label),
-        [&] {
+        [&xml = xml] {  // an init-capture: clang 14 cannot capture a structured binding
           BehaviorTreeFactory f;
           auto t = f.createTreeFromText(xml);
         },

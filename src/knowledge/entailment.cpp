@@ -94,7 +94,8 @@ void Impl::rebuild_schema() {
   // the characteristic; but equivalent properties share it.
   for (const auto& [p, supers] : property_supers)
     for (TermId q : supers) {
-      const bool equivalent = [&] {
+      // (an init-capture: clang 14 cannot capture a structured binding)
+      const bool equivalent = [&, p = p] {
         auto it = property_supers.find(q);
         return it != property_supers.end() &&
                std::find(it->second.begin(), it->second.end(), p) != it->second.end();
