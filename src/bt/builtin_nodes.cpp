@@ -12,10 +12,15 @@ using Clock = std::chrono::steady_clock;
 
 // ---------------- controls ----------------
 
-class SequenceNode : public ControlNode {
+// Sequence (stops at the first FAILURE) and Fallback (stops at the first SUCCESS), with their
+// asynchronous variants, which yield with a wake-up signal after each child that finished at once.
+class ShortCircuitNode : public ControlNode {
  public:
-  SequenceNode(const std::string& n, const NodeConfig& c, bool async)
-      : ControlNode(n, c), async_(async) {}
+  ShortCircuitNode(const std::string& n, const NodeConfig& c, bool async, NodeStatus stop_on)
+      : ControlNode(n, c),
+        async_(async),
+        stop_on_(stop_on),
+        go_on_(stop_on == NodeStatus::FAILURE ? NodeStatus::SUCCESS : NodeStatus::FAILURE) {}
 
  protected:
   NodeStatus tick() override {
@@ -29,23 +34,24 @@ class SequenceNode : public ControlNode {
       switch (s) {
         case NodeStatus::RUNNING:
           return NodeStatus::RUNNING;
-        case NodeStatus::FAILURE:
-          resetChildren();
-          current_ = 0;
-          return s;
-        case NodeStatus::SUCCESS:
-          ++current_;
-          if (async_ && requiresWakeUp() && prev == NodeStatus::IDLE && current_ < count) {
-            emitWakeUpSignal();
-            return NodeStatus::RUNNING;
-          }
-          break;
         case NodeStatus::SKIPPED:
           ++current_;
           ++skipped_;
           break;
         case NodeStatus::IDLE:
           throw LogicError("[" + name() + "]: A children should not return IDLE");
+        default:
+          if (s == stop_on_) {
+            resetChildren();
+            current_ = 0;
+            return s;
+          }
+          ++current_;
+          if (async_ && requiresWakeUp() && prev == NodeStatus::IDLE && current_ < count) {
+            emitWakeUpSignal();
+            return NodeStatus::RUNNING;
+          }
+          break;
       }
     }
     const bool all_skipped = skipped_ == count;
@@ -54,7 +60,7 @@ class SequenceNode : public ControlNode {
       current_ = 0;
       skipped_ = 0;
     }
-    return all_skipped ? NodeStatus::SKIPPED : NodeStatus::SUCCESS;
+    return all_skipped ? NodeStatus::SKIPPED : go_on_;
   }
   void halt() override {
     current_ = 0;
@@ -64,6 +70,8 @@ class SequenceNode : public ControlNode {
 
  private:
   bool async_;
+  NodeStatus stop_on_;
+  NodeStatus go_on_;
   size_t current_ = 0;
   size_t skipped_ = 0;
 };
@@ -109,62 +117,6 @@ class SequenceWithMemoryNode : public ControlNode {
   void halt() override { ControlNode::halt(); }  // memory survives a halt, as in BT.CPP
 
  private:
-  size_t current_ = 0;
-  size_t skipped_ = 0;
-};
-
-class FallbackNode : public ControlNode {
- public:
-  FallbackNode(const std::string& n, const NodeConfig& c, bool async)
-      : ControlNode(n, c), async_(async) {}
-
- protected:
-  NodeStatus tick() override {
-    const size_t count = children_.size();
-    if (!isStatusActive(status())) skipped_ = 0;
-    setStatus(NodeStatus::RUNNING);
-    while (current_ < count) {
-      TreeNode* child = children_[current_];
-      const NodeStatus prev = child->status();
-      const NodeStatus s = child->executeTick();
-      switch (s) {
-        case NodeStatus::RUNNING:
-          return s;
-        case NodeStatus::SUCCESS:
-          resetChildren();
-          current_ = 0;
-          return s;
-        case NodeStatus::FAILURE:
-          ++current_;
-          if (async_ && requiresWakeUp() && prev == NodeStatus::IDLE && current_ < count) {
-            emitWakeUpSignal();
-            return NodeStatus::RUNNING;
-          }
-          break;
-        case NodeStatus::SKIPPED:
-          ++current_;
-          ++skipped_;
-          break;
-        case NodeStatus::IDLE:
-          throw LogicError("[" + name() + "]: A children should not return IDLE");
-      }
-    }
-    const bool all_skipped = skipped_ == count;
-    if (current_ == count) {
-      resetChildren();
-      current_ = 0;
-      skipped_ = 0;
-    }
-    return all_skipped ? NodeStatus::SKIPPED : NodeStatus::FAILURE;
-  }
-  void halt() override {
-    current_ = 0;
-    skipped_ = 0;
-    ControlNode::halt();
-  }
-
- private:
-  bool async_;
   size_t current_ = 0;
   size_t skipped_ = 0;
 };
@@ -1203,12 +1155,12 @@ bool builtinChildCount(const std::string& id, size_t& min_children, size_t& max_
 void registerBuiltinNodes(BehaviorTreeFactory& f) {
   const auto C = NodeType::CONTROL, D = NodeType::DECORATOR, A = NodeType::ACTION,
              K = NodeType::CONDITION;
-  add<SequenceNode>(f, "Sequence", C, {}, false);
-  add<SequenceNode>(f, "AsyncSequence", C, {}, true);
+  add<ShortCircuitNode>(f, "Sequence", C, {}, false, NodeStatus::FAILURE);
+  add<ShortCircuitNode>(f, "AsyncSequence", C, {}, true, NodeStatus::FAILURE);
   add<SequenceWithMemoryNode>(f, "SequenceWithMemory", C, {});
   add<ReactiveNode>(f, "ReactiveSequence", C, {}, true);
-  add<FallbackNode>(f, "Fallback", C, {}, false);
-  add<FallbackNode>(f, "AsyncFallback", C, {}, true);
+  add<ShortCircuitNode>(f, "Fallback", C, {}, false, NodeStatus::SUCCESS);
+  add<ShortCircuitNode>(f, "AsyncFallback", C, {}, true, NodeStatus::SUCCESS);
   add<ReactiveNode>(f, "ReactiveFallback", C, {}, false);
   add<ParallelNode>(f, "Parallel", C, ParallelNode::providedPorts());
   add<ParallelAllNode>(f, "ParallelAll", C, ParallelAllNode::providedPorts());
