@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Every build goes through ccache when it is installed (scripts/install-deps.sh installs it).
+find_program(AIRET_CCACHE ccache)
+if(AIRET_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${AIRET_CCACHE})
+endif()
 
 option(AIRET_WERROR "Treat compiler warnings as errors" OFF)
 option(AIRET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
