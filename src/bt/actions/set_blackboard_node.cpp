@@ -1,0 +1,36 @@
+#include "actions/set_blackboard_node.hpp"
+
+namespace airet::bt {
+
+NodeStatus SetBlackboardNode::tick() {
+  std::string key = getRawPortValue("output_key");
+  std::string_view stripped;
+  if (isBlackboardPointer(key, &stripped)) key = std::string(stripped);
+  if (key.empty()) throw RuntimeError("missing port [output_key]");
+  const std::string value_text = getRawPortValue("value");
+  auto& bb = *config().blackboard;
+  auto dst = bb.getEntry(key);
+  Any out;
+  if (isBlackboardPointer(value_text, &stripped)) {
+    auto src = bb.getEntry(std::string(stripped));
+    if (!src) throw RuntimeError("Can't find the port referred by [value]");
+    if (!dst) dst = bb.createEntry(key, src->info);
+    out = src->value;
+  } else {
+    out = Any(value_text);
+  }
+  if (out.empty()) return NodeStatus::FAILURE;
+  if (dst && dst->info.type() != typeid(std::string) && dst->info.isStronglyTyped() &&
+      out.isString()) {
+    try {
+      out = dst->info.parseString(out.cast<std::string>());
+    } catch (const std::exception& e) {
+      throw LogicError("Can't convert string [" + out.cast<std::string>() + "] to type [" +
+                       dst->info.typeName() + "]: " + e.what());
+    }
+  }
+  bb.set(key, out);
+  return NodeStatus::SUCCESS;
+}
+
+}  // namespace airet::bt

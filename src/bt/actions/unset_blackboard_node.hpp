@@ -1,0 +1,18 @@
+#pragma once
+// UnsetBlackboard: removes an entry.
+#include "airet/bt/node.hpp"
+
+namespace airet::bt {
+
+class UnsetBlackboardNode : public SyncActionNode {
+ public:
+  using SyncActionNode::SyncActionNode;
+  static PortsList providedPorts() {
+    return {InputPort<std::string>("key", "Key of the entry to remove")};
+  }
+
+ protected:
+  NodeStatus tick() override;
+};
+
+}  // namespace airet::bt
