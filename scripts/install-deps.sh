@@ -12,6 +12,7 @@ packages=(
   konclude
   clang clang-format libclang-rt-14-dev
   raptor2-utils
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -1,0 +1,212 @@
+"""airet.Agent: pymdp 0.0.7.1's `Agent` (numpy API, VANILLA inference) on Airet's C++ engine.
+
+Same constructor arguments, methods and attributes; the numpy attributes (A, B, C, D, E, pA, pB,
+pD, policies, gamma, ...) stay the truth as in pymdp: assign or modify them between calls and the
+engine notices (it compares the arrays with its own copy on each call). Differences from pymdp
+are listed in docs/python.md; options the engine does not implement raise NotImplementedError
+naming the option, invalid models raise ValueError (airet.ModelError) naming the array and index.
+"""
+import itertools
+
+import numpy as np
+
+from ._core import _AgentCore
+
+_VANILLA_DEFAULTS = {"num_iter": 10, "dF": 1.0, "dF_tol": 0.001}
+
+
+def _model_array(value, name, required=False):
+    """pymdp's to_obj_array, keeping the caller's object when it is already float64."""
+    if value is None:
+        if required:
+            raise TypeError(f"{name} is required")
+        return None
+    if isinstance(value, np.ndarray) and value.dtype != object:
+        out = np.empty(1, dtype=object)
+        out[0] = np.ascontiguousarray(value, dtype=float)
+        return out
+    if not isinstance(value, (np.ndarray, list, tuple)):
+        raise TypeError(f"{name} must be a numpy object array (or a list) of arrays")
+    items = [np.ascontiguousarray(v, dtype=float) for v in value]
+    if isinstance(value, np.ndarray) and all(a is v for a, v in zip(items, value)):
+        return value
+    out = np.empty(len(items), dtype=object)
+    for i, a in enumerate(items):
+        out[i] = a
+    return out
+
+
+def construct_policies(num_controls, policy_len=1):
+    """Every control sequence, in pymdp's itertools.product order."""
+    x = list(num_controls) * policy_len
+    return [np.array(p).reshape(policy_len, len(num_controls))
+            for p in itertools.product(*[range(n) for n in x])]
+
+
+class Agent:
+    """Active-inference agent with pymdp 0.0.7.1's interface (see the module docstring)."""
+
+    def __init__(self, A, B, C=None, D=None, E=None, pA=None, pB=None, pD=None,
+                 num_controls=None, policy_len=1, inference_horizon=1, control_fac_idx=None,
+                 policies=None, gamma=16.0, alpha=16.0, use_utility=True,
+                 use_states_info_gain=True, use_param_info_gain=False,
+                 action_selection="deterministic", sampling_mode="marginal",
+                 inference_algo="VANILLA", inference_params=None, modalities_to_learn="all",
+                 lr_pA=1.0, factors_to_learn="all", lr_pB=1.0, lr_pD=1.0, use_BMA=True,
+                 policy_sep_prior=False, save_belief_hist=False, *, info_gain="joint", seed=0):
+        if inference_algo != "VANILLA":
+            raise NotImplementedError(
+                f"inference_algo={inference_algo!r}: airet.Agent implements VANILLA (fixed-point "
+                "iteration) only, not marginal message passing")
+        if action_selection not in ("deterministic", "stochastic"):
+            raise ValueError(f"action_selection must be 'deterministic' or 'stochastic', "
+                             f"not {action_selection!r}")
+        if sampling_mode not in ("marginal", "full"):
+            raise ValueError(f"sampling_mode must be 'marginal' or 'full', not {sampling_mode!r}")
+
+        self.A = _model_array(A, "A", required=True)
+        self.B = _model_array(B, "B", required=True)
+        self.num_obs = [a.shape[0] for a in self.A]
+        self.num_modalities = len(self.num_obs)
+        for f, b in enumerate(self.B):
+            if b.ndim != 3:
+                raise ValueError(f"B[{f}]: has {b.ndim} dimensions, expected 3 "
+                                 "(next state, state, control)")
+        self.num_states = [b.shape[0] for b in self.B]
+        self.num_factors = len(self.num_states)
+        inferred_controls = [b.shape[2] for b in self.B]
+        if num_controls is not None and list(num_controls) != inferred_controls:
+            raise ValueError(f"num_controls {list(num_controls)} does not match the shapes of "
+                             f"B {inferred_controls}")
+        self.num_controls = inferred_controls
+        if control_fac_idx is None:
+            control_fac_idx = [f for f in range(self.num_factors) if self.num_controls[f] > 1]
+        for f in control_fac_idx:
+            if not 0 <= f < self.num_factors:
+                raise ValueError(f"control_fac_idx: factor {f} out of range")
+            if self.num_controls[f] <= 1:
+                raise ValueError(f"control_fac_idx: factor {f} has a single control "
+                                 "(B[{f}].shape[2] == 1)")
+        self.control_fac_idx = list(control_fac_idx)
+
+        self.policy_len = policy_len
+        self.policies = construct_policies(self.num_controls, policy_len) \
+            if policies is None else list(policies)
+        if policies is not None:
+            self.policy_len = np.asarray(self.policies[0]).shape[0]
+
+        self.pA = _model_array(pA, "pA")
+        self.pB = _model_array(pB, "pB")
+        self.pD = _model_array(pD, "pD")
+        if C is None:
+            C = [np.zeros(n) for n in self.num_obs]
+        self.C = _model_array(C, "C")
+        if D is None:
+            D = [p / p.sum() for p in self.pD] if self.pD is not None \
+                else [np.ones(n) / n for n in self.num_states]
+        self.D = _model_array(D, "D")
+        self.E = np.ones(len(self.policies)) / len(self.policies) if E is None \
+            else np.ascontiguousarray(E, dtype=float)
+
+        self.gamma = gamma
+        self.alpha = alpha
+        self.use_utility = use_utility
+        self.use_states_info_gain = use_states_info_gain
+        self.use_param_info_gain = use_param_info_gain
+        self.info_gain = info_gain
+        self.action_selection = action_selection
+        self.sampling_mode = sampling_mode
+        self.inference_algo = inference_algo
+        # pymdp 0.0.7.1 ignores the inference_params argument (its __init__ always installs the
+        # defaults); assign agent.inference_params afterwards to change them, as there.
+        self.inference_params = dict(_VANILLA_DEFAULTS)
+        self.inference_horizon = inference_horizon
+        self.edge_handling_params = {"use_BMA": use_BMA, "policy_sep_prior": policy_sep_prior}
+        self.modalities_to_learn = modalities_to_learn
+        self.factors_to_learn = factors_to_learn
+        self.lr_pA = lr_pA
+        self.lr_pB = lr_pB
+        self.lr_pD = lr_pD
+        self.save_belief_hist = save_belief_hist
+        self.seed = seed
+
+        self.qs = None
+        self.q_pi = None
+        self.G = None
+        self.action = None
+        self.prev_actions = None
+        self.prev_obs = []
+        self.curr_timestep = 0
+        self._core = _AgentCore(self)  # validates the model: ValueError naming the array
+        self.reset()
+        if save_belief_hist:
+            self.qs_hist = []
+            self.q_pi_hist = []
+
+    # -- the loop ------------------------------------------------------------------------------
+    def reset(self, init_qs=None):
+        """Back to uniform beliefs (or init_qs) at time 0; the last action is kept, as in pymdp."""
+        self.curr_timestep = 0
+        self._core.reset(self, init_qs)
+        return self.qs
+
+    def step_time(self):
+        if self.prev_actions is None:
+            self.prev_actions = [self.action]
+        else:
+            self.prev_actions.append(self.action)
+        self.curr_timestep += 1
+        return self.curr_timestep
+
+    def infer_states(self, observation, distr_obs=False):
+        """Posterior over hidden states given one observation index per modality."""
+        if distr_obs:
+            raise NotImplementedError("distr_obs=True: airet.Agent takes observation indices")
+        qs = self._core.infer_states(self, observation)
+        if self.save_belief_hist:
+            self.qs_hist.append(qs)
+        return qs
+
+    def infer_policies(self):
+        """(q_pi, G): the policy posterior and pymdp's G (negative expected free energy)."""
+        q_pi, G = self._core.infer_policies(self)
+        if self.save_belief_hist:
+            self.q_pi_hist.append(q_pi)
+        return q_pi, G
+
+    def sample_action(self):
+        """The next action (float array, one entry per factor); advances time."""
+        action = self._core.sample_action(self)
+        self.step_time()
+        return action
+
+    # -- learning ----------------------------------------------------------------------------
+    def update_A(self, obs):
+        """Dirichlet update of pA from obs and the current qs; A = E[pA]. Returns qA."""
+        return self._core.update_A(self, obs)
+
+    def update_B(self, qs_prev):
+        """Dirichlet update of pB for the last action (call after infer_states, before
+        sample_action, as pymdp's docs say). Returns qB."""
+        return self._core.update_B(self, qs_prev)
+
+    def update_D(self, qs_t0=None):
+        """Dirichlet update of pD from the first posterior. Returns qD."""
+        if qs_t0 is None:
+            if not self.save_belief_hist or not self.qs_hist:
+                raise ValueError("update_D: pass qs_t0 or construct the agent with "
+                                 "save_belief_hist=True")
+            qs_t0 = self.qs_hist[0]
+        return self._core.update_D(self, qs_t0)
+
+    # -- what pymdp has and we do not ------------------------------------------------------------
+    def get_future_qs(self):
+        raise NotImplementedError("get_future_qs: marginal message passing (MMP) is not supported")
+
+    def set_latest_beliefs(self, last_belief=None):
+        raise NotImplementedError("set_latest_beliefs: marginal message passing (MMP) is not "
+                                  "supported")
+
+    def __repr__(self):
+        return (f"airet.Agent(num_states={self.num_states}, num_obs={self.num_obs}, "
+                f"num_controls={self.num_controls}, policies={len(self.policies)})")

@@ -1,0 +1,148 @@
+#include "arrays.hpp"
+
+#include <cmath>
+
+namespace py = pybind11;
+
+namespace airet::python {
+namespace {
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+[[noreturn]] void shape_error(const std::string& name, const std::string& what) {
+  throw inference::ModelError(name + ": " + what);
+}
+
+}  // namespace
+
+py::array_t<double> float_array(const py::handle& h, const std::string& name) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
+  if (!a) shape_error(name, "is not a numeric array");
+  return a;
+}
+
+std::vector<py::array_t<double>> sub_arrays(const py::handle& obj, const char* name) {
+  std::vector<py::array_t<double>> out;
+  if (py::isinstance<py::array>(obj) &&
+      py::reinterpret_borrow<py::array>(obj).dtype().kind() != 'O') {
+    out.push_back(float_array(obj, name));
+    return out;
+  }
+  if (!py::isinstance<py::sequence>(obj) && !py::isinstance<py::array>(obj))
+    throw py::type_error(std::string(name) + " must be a numpy object array (or a list) of arrays");
+  std::size_t i = 0;
+  for (py::handle item : obj) {
+    out.push_back(float_array(item, std::string(name) + "[" + std::to_string(i) + "]"));
+    ++i;
+  }
+  return out;
+}
+
+Matrix A_from_numpy(const py::array_t<double>& a, const std::string& name) {
+  if (a.ndim() < 2) shape_error(name, "needs at least 2 dimensions (outcomes, states...)");
+  const auto rows = a.shape(0);
+  const auto cols = a.size() / (rows ? rows : 1);
+  return Eigen::Map<const RowMajor>(a.data(), rows, cols);
+}
+
+std::vector<Matrix> B_from_numpy(const py::array_t<double>& b, const std::string& name) {
+  if (b.ndim() != 3)
+    shape_error(name, "has " + std::to_string(b.ndim()) +
+                          " dimensions, expected 3 (next state, state, control)");
+  const auto n = b.shape(0), nc = b.shape(2);
+  if (b.shape(1) != n) shape_error(name, "is not square in its first two dimensions");
+  std::vector<Matrix> out(static_cast<std::size_t>(nc), Matrix(n, n));
+  auto r = b.unchecked<3>();
+  for (py::ssize_t u = 0; u < nc; ++u)
+    for (py::ssize_t i = 0; i < n; ++i)
+      for (py::ssize_t j = 0; j < n; ++j) out[static_cast<std::size_t>(u)](i, j) = r(i, j, u);
+  return out;
+}
+
+Matrix C_from_numpy(const py::array_t<double>& c, const std::string& name) {
+  if (c.ndim() == 1) return Eigen::Map<const Vector>(c.data(), c.shape(0));
+  if (c.ndim() == 2) return Eigen::Map<const RowMajor>(c.data(), c.shape(0), c.shape(1));
+  shape_error(name, "must have 1 or 2 dimensions (outcomes[, time])");
+}
+
+Vector vector_from_numpy(const py::array_t<double>& v, const std::string& name) {
+  if (v.ndim() != 1) shape_error(name, "must be 1-dimensional");
+  return Eigen::Map<const Vector>(v.data(), v.shape(0));
+}
+
+std::vector<Vector> vectors_from_python(const py::handle& obj, const char* name) {
+  std::vector<Vector> out;
+  std::size_t i = 0;
+  for (auto& a : sub_arrays(obj, name))
+    out.push_back(vector_from_numpy(a, std::string(name) + "[" + std::to_string(i++) + "]"));
+  return out;
+}
+
+std::vector<int> ints_from_python(const py::handle& obj, const char* name) {
+  std::vector<int> out;
+  auto one = [&](const py::handle& x, std::size_t i) {
+    if (py::isinstance<py::array>(x) && py::reinterpret_borrow<py::array>(x).ndim() > 0)
+      throw py::type_error(std::string(name) + "[" + std::to_string(i) +
+                           "]: one-hot or distributional entries are not supported "
+                           "(give the index)");
+    const double d = py::cast<double>(x);
+    if (d != std::floor(d))
+      throw py::value_error(std::string(name) + "[" + std::to_string(i) +
+                            "]: " + std::to_string(d) + " is not an index");
+    out.push_back(static_cast<int>(d));
+  };
+  if (PyNumber_Check(obj.ptr()) && !py::isinstance<py::array>(obj)) {
+    one(obj, 0);
+    return out;
+  }
+  std::size_t i = 0;
+  for (py::handle x : obj) one(x, i++);
+  return out;
+}
+
+py::array_t<double> to_numpy(const Vector& v) {
+  py::array_t<double> out(v.size());
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+  return out;
+}
+
+py::array_t<double> A_to_numpy(const Matrix& A, int num_obs, const std::vector<int>& num_states) {
+  std::vector<py::ssize_t> shape{num_obs};
+  shape.insert(shape.end(), num_states.begin(), num_states.end());
+  py::array_t<double> out(shape);
+  Eigen::Map<RowMajor>(out.mutable_data(), A.rows(), A.cols()) = A;
+  return out;
+}
+
+py::array_t<double> B_to_numpy(const std::vector<Matrix>& B) {
+  const auto n = B.front().rows();
+  const auto nc = static_cast<py::ssize_t>(B.size());
+  py::array_t<double> out({n, n, nc});
+  auto w = out.mutable_unchecked<3>();
+  for (py::ssize_t u = 0; u < nc; ++u)
+    for (py::ssize_t i = 0; i < n; ++i)
+      for (py::ssize_t j = 0; j < n; ++j) w(i, j, u) = B[static_cast<std::size_t>(u)](i, j);
+  return out;
+}
+
+py::array object_array(const std::vector<py::object>& items) {
+  static const py::dtype* object_dtype = new py::dtype("O");  // leaked: lives with the module
+  py::array out(*object_dtype, std::vector<py::ssize_t>{static_cast<py::ssize_t>(items.size())});
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    // A new object array's slots are NULL (or None): release what is there, store a new reference.
+    PyObject** slot = static_cast<PyObject**>(out.mutable_data()) + i;
+    PyObject* old = *slot;
+    *slot = items[i].inc_ref().ptr();
+    Py_XDECREF(old);
+  }
+  return out;
+}
+
+py::array object_array_of(const std::vector<Vector>& vs) {
+  std::vector<py::object> items;
+  items.reserve(vs.size());
+  for (const Vector& v : vs) items.push_back(to_numpy(v));
+  return object_array(items);
+}
+
+}  // namespace airet::python

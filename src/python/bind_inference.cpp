@@ -1,0 +1,601 @@
+// The engine under airet.Agent (python/airet/agent.py): `_AgentCore` runs pymdp 0.0.7.1's
+// VANILLA loop on the C++ engine (src/inference) while the Agent's numpy attributes stay the
+// truth, as in pymdp: users assign agent.D[0] = ..., agent.C[1][1] = 3.0 or agent.gamma = 4 between
+// calls. Each call compares the model arrays with the copy the engine holds (a memcmp of float64
+// buffers) and rebuilds the engine's model only when something changed.
+// Also: the thesis's textbook EFE terms (risk, ambiguity) and the `airet aif` runner.
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "airet/inference/agent.hpp"
+#include "airet/inference/benchmarks.hpp"
+#include "airet/inference/control.hpp"
+#include "airet/inference/inference.hpp"
+#include "airet/inference/io.hpp"
+#include "airet/inference/learning.hpp"
+#include "arrays.hpp"
+#include "bindings.hpp"
+
+namespace py = pybind11;
+namespace inf = airet::inference;
+
+namespace airet::python {
+namespace {
+
+using inf::GenerativeModel;
+using inf::Params;
+using inf::Policy;
+
+// Policies at least this many are evaluated with the GIL released (below it, releasing costs
+// more than it frees).
+constexpr std::size_t kReleaseGilPolicies = 64;
+
+// The model attributes of an Agent, in the order the engine reads them.
+constexpr const char* kArrays[] = {"A", "B", "C", "D", "E", "pA", "pB", "pD"};
+constexpr std::size_t kNumArrays = sizeof(kArrays) / sizeof(kArrays[0]);
+
+// The float64 contents of one model attribute (A, B, ...) as last seen, to notice changes.
+struct Snapshot {
+  bool present = false;
+  std::vector<std::vector<py::ssize_t>> shapes;
+  std::vector<std::vector<double>> data;
+
+  // True when `obj` still holds exactly these arrays (fast path: C-contiguous float64 buffers).
+  bool same_as(const py::handle& obj) const {
+    if (obj.is_none()) return !present;
+    if (!present) return false;
+    const bool bare = py::isinstance<py::array>(obj) &&
+                      py::reinterpret_borrow<py::array>(obj).dtype().kind() != 'O';
+    auto compare = [&](const py::handle& item, std::size_t i) {
+      if (!py::array_t<double, py::array::c_style>::check_(item)) return false;
+      auto a = py::reinterpret_borrow<py::array_t<double>>(item);
+      if (static_cast<std::size_t>(a.ndim()) != shapes[i].size()) return false;
+      for (py::ssize_t d = 0; d < a.ndim(); ++d)
+        if (a.shape(d) != shapes[i][static_cast<std::size_t>(d)]) return false;
+      return std::memcmp(a.data(), data[i].data(), data[i].size() * sizeof(double)) == 0;
+    };
+    if (bare) return shapes.size() == 1 && compare(obj, 0);
+    const auto n = PyObject_Length(obj.ptr());
+    if (n < 0) {
+      PyErr_Clear();
+      return false;
+    }
+    if (static_cast<std::size_t>(n) != shapes.size()) return false;
+    std::size_t i = 0;
+    for (py::handle item : obj)
+      if (!compare(item, i++)) return false;
+    return true;
+  }
+
+  void take(const std::vector<py::array_t<double>>* arrays) {
+    present = arrays != nullptr;
+    shapes.clear();
+    data.clear();
+    if (!arrays) return;
+    for (const auto& a : *arrays) {
+      shapes.emplace_back(a.shape(), a.shape() + a.ndim());
+      data.emplace_back(a.data(), a.data() + a.size());
+    }
+  }
+};
+
+inf::ActionSelection parse_selection(const std::string& s) {
+  if (s == "deterministic") return inf::ActionSelection::Deterministic;
+  if (s == "stochastic") return inf::ActionSelection::Stochastic;
+  throw py::value_error("action_selection must be 'deterministic' or 'stochastic', not '" + s +
+                        "'");
+}
+inf::SamplingMode parse_sampling(const std::string& s) {
+  if (s == "marginal") return inf::SamplingMode::Marginal;
+  if (s == "full") return inf::SamplingMode::Full;
+  throw py::value_error("sampling_mode must be 'marginal' or 'full', not '" + s + "'");
+}
+inf::InfoGain parse_info_gain(const std::string& s) {
+  if (s == "joint") return inf::InfoGain::Joint;
+  if (s == "per_modality") return inf::InfoGain::PerModality;
+  throw py::value_error("info_gain must be 'joint' or 'per_modality', not '" + s + "'");
+}
+
+// "all" or a list of indices -> the set of indices kept for learning.
+std::vector<bool> selection(const py::handle& which, std::size_t n, const char* name) {
+  std::vector<bool> out(n, true);
+  if (py::isinstance<py::str>(which)) {
+    if (which.cast<std::string>() != "all")
+      throw py::value_error(std::string(name) + " must be 'all' or a list of indices");
+    return out;
+  }
+  std::fill(out.begin(), out.end(), false);
+  for (py::handle i : which) {
+    const auto k = i.cast<long long>();
+    if (k < 0 || static_cast<std::size_t>(k) >= n)
+      throw py::value_error(std::string(name) + ": index " + std::to_string(k) + " out of range");
+    out[static_cast<std::size_t>(k)] = true;
+  }
+  return out;
+}
+
+class AgentCore {
+ public:
+  explicit AgentCore(const py::handle& agent) : rng_(agent.attr("seed").cast<std::uint64_t>()) {
+    read_params(agent);
+    read_policies(agent);
+    rebuild_model(agent);
+  }
+
+  py::object infer_states(const py::handle& agent, const py::handle& observation) {
+    sync(agent);
+    read_inference_params(agent);
+    const std::vector<int> obs = ints_from_python(observation, "observation");
+    const auto prev = current_qs(agent);
+    const auto action = current_action(agent);
+    const std::vector<inf::Vector> prior =
+        action ? inf::predict_states(model_.B, prev, *action) : model_.D;
+    inf::StateBelief belief =
+        inf::infer_states(inf::log_likelihood(model_, obs), model_.num_states, prior, params_);
+    qs_ = std::move(belief.qs);
+    qs_obj_ = object_array_of(qs_);
+    agent.attr("qs") = qs_obj_;
+    return qs_obj_;
+  }
+
+  py::tuple infer_policies(const py::handle& agent) {
+    sync(agent);
+    read_policy_params(agent);
+    const auto qs = current_qs(agent);
+    inf::PolicyPosterior post;
+    if (policies_.size() >= kReleaseGilPolicies) {
+      py::gil_scoped_release release;
+      post = evaluator_->evaluate(qs);
+    } else {
+      post = evaluator_->evaluate(qs);
+    }
+    q_pi_ = post.q_pi;
+    q_pi_obj_ = to_numpy(post.q_pi);
+    py::object G = to_numpy(post.neg_efe);
+    agent.attr("q_pi") = q_pi_obj_;
+    agent.attr("G") = G;
+    return py::make_tuple(q_pi_obj_, G);
+  }
+
+  py::object sample_action(const py::handle& agent) {
+    params_.alpha = agent.attr("alpha").cast<double>();
+    params_.action_selection = parse_selection(agent.attr("action_selection").cast<std::string>());
+    params_.sampling_mode = parse_sampling(agent.attr("sampling_mode").cast<std::string>());
+    py::object q_pi_attr = agent.attr("q_pi");
+    if (q_pi_attr.is_none())
+      throw py::value_error("sample_action: call infer_policies() first (q_pi is None)");
+    if (!q_pi_attr.is(q_pi_obj_)) {
+      q_pi_ = vector_from_numpy(float_array(q_pi_attr, "q_pi"), "q_pi");
+      q_pi_obj_ = q_pi_attr;
+    }
+    if (static_cast<std::size_t>(q_pi_.size()) != policies_.size())
+      throw inf::ModelError("q_pi: has " + std::to_string(q_pi_.size()) + " entries, expected " +
+                            std::to_string(policies_.size()) + " (one per policy)");
+    const inf::ActionChoice choice =
+        inf::select_action(q_pi_, policies_, model_.num_controls, params_, rng_);
+    action_ = choice.action;
+    py::array_t<double> a(static_cast<py::ssize_t>(choice.action.size()));
+    for (std::size_t f = 0; f < choice.action.size(); ++f) a.mutable_data()[f] = choice.action[f];
+    action_obj_ = a;
+    agent.attr("action") = action_obj_;
+    return action_obj_;
+  }
+
+  void reset(const py::handle& agent, const py::handle& init_qs) {
+    if (init_qs.is_none()) {
+      qs_.clear();
+      for (int n : model_.num_states) qs_.push_back(inf::Vector::Constant(n, 1.0 / n));
+    } else {
+      qs_ = vectors_from_python(init_qs, "init_qs");
+    }
+    qs_obj_ = init_qs.is_none() ? py::object(object_array_of(qs_))
+                                : py::reinterpret_borrow<py::object>(init_qs);
+    agent.attr("qs") = qs_obj_;
+  }
+
+  py::object update_A(const py::handle& agent, const py::handle& observation) {
+    sync(agent);
+    if (!model_.pA) throw py::value_error("update_A: the agent has no pA (Dirichlet prior over A)");
+    const std::vector<int> obs = ints_from_python(observation, "obs");
+    if (obs.size() != model_.num_modalities())
+      throw inf::ModelError("obs: has " + std::to_string(obs.size()) + " entries, expected " +
+                            std::to_string(model_.num_modalities()));
+    const auto learn = selection(agent.attr("modalities_to_learn"), model_.num_modalities(),
+                                 "modalities_to_learn");
+    const auto A0 = model_.A;
+    const auto pA0 = *model_.pA;
+    inf::learn_A(model_, obs, current_qs(agent), agent.attr("lr_pA").cast<double>());
+    for (std::size_t m = 0; m < learn.size(); ++m)
+      if (!learn[m]) {
+        model_.A[m] = A0[m];
+        (*model_.pA)[m] = pA0[m];
+      }
+    std::vector<py::object> A, pA;
+    for (std::size_t m = 0; m < model_.num_modalities(); ++m) {
+      A.push_back(A_to_numpy(model_.A[m], model_.num_obs[m], model_.num_states));
+      pA.push_back(A_to_numpy((*model_.pA)[m], model_.num_obs[m], model_.num_states));
+    }
+    return publish_learnt(agent, "A", object_array(A), "pA", object_array(pA));
+  }
+
+  py::object update_B(const py::handle& agent, const py::handle& qs_prev) {
+    sync(agent);
+    if (!model_.pB) throw py::value_error("update_B: the agent has no pB (Dirichlet prior over B)");
+    const auto action = current_action(agent);
+    if (!action) throw py::value_error("update_B: no action yet (agent.action is None)");
+    const auto learn =
+        selection(agent.attr("factors_to_learn"), model_.num_factors(), "factors_to_learn");
+    const auto B0 = model_.B;
+    const auto pB0 = *model_.pB;
+    inf::learn_B(model_, *action, current_qs(agent), vectors_from_python(qs_prev, "qs_prev"),
+                 agent.attr("lr_pB").cast<double>());
+    for (std::size_t f = 0; f < learn.size(); ++f)
+      if (!learn[f]) {
+        model_.B[f] = B0[f];
+        (*model_.pB)[f] = pB0[f];
+      }
+    std::vector<py::object> B, pB;
+    for (std::size_t f = 0; f < model_.num_factors(); ++f) {
+      B.push_back(B_to_numpy(model_.B[f]));
+      pB.push_back(B_to_numpy((*model_.pB)[f]));
+    }
+    return publish_learnt(agent, "B", object_array(B), "pB", object_array(pB));
+  }
+
+  py::object update_D(const py::handle& agent, const py::handle& qs_t0) {
+    sync(agent);
+    if (!model_.pD) throw py::value_error("update_D: the agent has no pD (Dirichlet prior over D)");
+    const auto learn =
+        selection(agent.attr("factors_to_learn"), model_.num_factors(), "factors_to_learn");
+    const auto D0 = model_.D;
+    const auto pD0 = *model_.pD;
+    inf::learn_D(model_, vectors_from_python(qs_t0, "qs_t0"), agent.attr("lr_pD").cast<double>());
+    for (std::size_t f = 0; f < learn.size(); ++f)
+      if (!learn[f]) {
+        model_.D[f] = D0[f];
+        (*model_.pD)[f] = pD0[f];
+      }
+    return publish_learnt(agent, "D", object_array_of(model_.D), "pD", object_array_of(*model_.pD));
+  }
+
+  std::size_t rebuilds() const { return rebuilds_; }
+
+ private:
+  void sync(const py::handle& agent) {
+    py::object policies = agent.attr("policies");
+    if (!policies.is(policies_obj_)) {
+      read_policies(agent);
+      rebuild_model(agent);
+      return;
+    }
+    for (std::size_t i = 0; i < kNumArrays; ++i)
+      if (!snapshots_[i].same_as(agent.attr(kArrays[i]))) {
+        rebuild_model(agent);
+        return;
+      }
+  }
+
+  void read_params(const py::handle& agent) {
+    params_.policy_len = agent.attr("policy_len").cast<int>();
+    params_.alpha = agent.attr("alpha").cast<double>();
+    params_.action_selection = parse_selection(agent.attr("action_selection").cast<std::string>());
+    params_.sampling_mode = parse_sampling(agent.attr("sampling_mode").cast<std::string>());
+    read_policy_params_into(agent, params_);
+    read_inference_params(agent);
+  }
+
+  static void read_policy_params_into(const py::handle& agent, Params& p) {
+    p.gamma = agent.attr("gamma").cast<double>();
+    p.use_utility = agent.attr("use_utility").cast<bool>();
+    p.use_states_info_gain = agent.attr("use_states_info_gain").cast<bool>();
+    p.use_param_info_gain = agent.attr("use_param_info_gain").cast<bool>();
+    p.info_gain = parse_info_gain(agent.attr("info_gain").cast<std::string>());
+  }
+
+  // The evaluator holds its parameters: a change of gamma or of an EFE switch rebuilds it.
+  void read_policy_params(const py::handle& agent) {
+    Params p = params_;
+    read_policy_params_into(agent, p);
+    if (p.gamma != params_.gamma || p.use_utility != params_.use_utility ||
+        p.use_states_info_gain != params_.use_states_info_gain ||
+        p.use_param_info_gain != params_.use_param_info_gain || p.info_gain != params_.info_gain) {
+      params_ = p;
+      evaluator_ = std::make_unique<inf::PolicyEvaluator>(model_, policies_, params_);
+    }
+  }
+
+  void read_inference_params(const py::handle& agent) {
+    py::object ip = agent.attr("inference_params");
+    if (ip.is_none()) return;
+    py::dict d = ip.cast<py::dict>();
+    for (auto [key, value] : d) {
+      const std::string k = key.cast<std::string>();
+      if (k == "num_iter")
+        params_.num_iter = value.cast<int>();
+      else if (k == "dF")
+        params_.dF = value.cast<double>();
+      else if (k == "dF_tol")
+        params_.dF_tol = value.cast<double>();
+      else
+        throw py::type_error("inference_params: '" + k +
+                             "' is not a VANILLA parameter (num_iter, dF, dF_tol)");
+    }
+  }
+
+  void read_policies(const py::handle& agent) {
+    policies_obj_ = agent.attr("policies");
+    policies_.clear();
+    std::size_t i = 0;
+    for (py::handle p : policies_obj_) {
+      auto a = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(p);
+      const std::string name = "policies[" + std::to_string(i++) + "]";
+      if (!a) throw inf::ModelError(name + ": is not an integer array");
+      if (a.ndim() != 2)
+        throw inf::ModelError(name + ": must be a 2-D array (policy_len, num_factors)");
+      Policy policy(static_cast<std::size_t>(a.shape(0)),
+                    std::vector<int>(static_cast<std::size_t>(a.shape(1))));
+      auto r = a.unchecked<2>();
+      for (py::ssize_t t = 0; t < a.shape(0); ++t)
+        for (py::ssize_t f = 0; f < a.shape(1); ++f)
+          policy[static_cast<std::size_t>(t)][static_cast<std::size_t>(f)] =
+              static_cast<int>(r(t, f));
+      policies_.push_back(std::move(policy));
+    }
+    if (policies_.empty()) throw inf::ModelError("policies: empty");
+  }
+
+  // Reads every model array, validates it (ModelError names the array and the index) and
+  // rebuilds the evaluator.
+  void rebuild_model(const py::handle& agent) {
+    std::vector<std::vector<py::array_t<double>>> arrays(kNumArrays);
+    std::vector<bool> present(kNumArrays);
+    for (std::size_t i = 0; i < kNumArrays; ++i) {
+      py::object obj = agent.attr(kArrays[i]);
+      present[i] = !obj.is_none();
+      if (!present[i]) continue;
+      if (std::string(kArrays[i]) == "E")
+        arrays[i].push_back(float_array(obj, "E"));
+      else
+        arrays[i] = sub_arrays(obj, kArrays[i]);
+    }
+    GenerativeModel m;
+    const auto name = [](const char* base, std::size_t i) {
+      return std::string(base) + "[" + std::to_string(i) + "]";
+    };
+    if (!present[0] || !present[1]) throw inf::ModelError("A and B are required");
+    for (std::size_t f = 0; f < arrays[1].size(); ++f) {
+      m.B.push_back(B_from_numpy(arrays[1][f], name("B", f)));
+      m.num_states.push_back(static_cast<int>(m.B.back().front().rows()));
+      m.num_controls.push_back(static_cast<int>(m.B.back().size()));
+    }
+    for (std::size_t k = 0; k < arrays[0].size(); ++k) {
+      const auto& a = arrays[0][k];
+      std::vector<int> state_shape(a.shape() + (a.ndim() ? 1 : 0), a.shape() + a.ndim());
+      if (state_shape != m.num_states)
+        throw inf::ModelError(name("A", k) +
+                              ": state dimensions do not match the factors of B (num_states)");
+      m.A.push_back(A_from_numpy(a, name("A", k)));
+      m.num_obs.push_back(static_cast<int>(a.shape(0)));
+    }
+    if (present[2])
+      for (std::size_t k = 0; k < arrays[2].size(); ++k)
+        m.C.push_back(C_from_numpy(arrays[2][k], name("C", k)));
+    if (present[3])
+      for (std::size_t f = 0; f < arrays[3].size(); ++f)
+        m.D.push_back(vector_from_numpy(arrays[3][f], name("D", f)));
+    if (present[4]) m.E = vector_from_numpy(arrays[4][0], "E");
+    if (present[5]) {
+      m.pA.emplace();
+      for (std::size_t k = 0; k < arrays[5].size(); ++k)
+        m.pA->push_back(A_from_numpy(arrays[5][k], name("pA", k)));
+    }
+    if (present[6]) {
+      m.pB.emplace();
+      for (std::size_t f = 0; f < arrays[6].size(); ++f)
+        m.pB->push_back(B_from_numpy(arrays[6][f], name("pB", f)));
+    }
+    if (present[7]) {
+      m.pD.emplace();
+      for (std::size_t f = 0; f < arrays[7].size(); ++f)
+        m.pD->push_back(vector_from_numpy(arrays[7][f], name("pD", f)));
+    }
+    inf::validate_policies(m, policies_);
+    inf::complete_and_validate(m, params_, policies_.size());
+    model_ = std::move(m);
+    for (std::size_t i = 0; i < kNumArrays; ++i)
+      snapshots_[i].take(present[i] ? &arrays[i] : nullptr);
+    evaluator_ = std::make_unique<inf::PolicyEvaluator>(model_, policies_, params_);
+    if (qs_.empty() || qs_.size() != model_.num_factors()) {
+      qs_.clear();
+      for (int n : model_.num_states) qs_.push_back(inf::Vector::Constant(n, 1.0 / n));
+    }
+    ++rebuilds_;
+  }
+
+  // Writes learnt arrays back to the agent and takes them as the engine's model.
+  py::object publish_learnt(const py::handle& agent, const char* name, py::object value,
+                            const char* prior_name, py::object prior) {
+    agent.attr(name) = value;
+    agent.attr(prior_name) = prior;
+    for (std::size_t i = 0; i < kNumArrays; ++i) {
+      const std::string n = kArrays[i];
+      if (n == name || n == prior_name) {
+        auto arrays = sub_arrays(n == name ? value : prior, kArrays[i]);
+        snapshots_[i].take(&arrays);
+      }
+    }
+    evaluator_->refresh(model_);
+    return prior;
+  }
+
+  // agent.qs as the engine's vectors: ours unless the user assigned another object.
+  const std::vector<inf::Vector>& current_qs(const py::handle& agent) {
+    py::object qs = agent.attr("qs");
+    if (!qs.is(qs_obj_)) {
+      qs_ = vectors_from_python(qs, "qs");
+      if (qs_.size() != model_.num_factors())
+        throw inf::ModelError("qs: has " + std::to_string(qs_.size()) + " factors, expected " +
+                              std::to_string(model_.num_factors()));
+      for (std::size_t f = 0; f < qs_.size(); ++f)
+        if (qs_[f].size() != model_.num_states[f])
+          throw inf::ModelError("qs[" + std::to_string(f) + "]: has " +
+                                std::to_string(qs_[f].size()) + " entries, expected " +
+                                std::to_string(model_.num_states[f]));
+      qs_obj_ = qs;
+    }
+    return qs_;
+  }
+
+  // agent.action as ints, or nullopt when None.
+  std::optional<std::vector<int>> current_action(const py::handle& agent) {
+    py::object a = agent.attr("action");
+    if (a.is_none()) return std::nullopt;
+    if (!a.is(action_obj_)) {
+      std::vector<int> action = ints_from_python(a, "action");
+      if (action.size() != model_.num_factors())
+        throw inf::ModelError("action: has " + std::to_string(action.size()) +
+                              " entries, expected one per factor (" +
+                              std::to_string(model_.num_factors()) + ")");
+      for (std::size_t f = 0; f < action.size(); ++f)
+        if (action[f] < 0 || action[f] >= model_.num_controls[f])
+          throw inf::ModelError("action[" + std::to_string(f) + "]: control " +
+                                std::to_string(action[f]) + " out of range (factor has " +
+                                std::to_string(model_.num_controls[f]) + ")");
+      action_ = action;
+      action_obj_ = a;
+    }
+    return action_;
+  }
+
+  GenerativeModel model_;
+  Params params_;
+  std::vector<Policy> policies_;
+  py::object policies_obj_;
+  std::unique_ptr<inf::PolicyEvaluator> evaluator_;
+  std::mt19937_64 rng_;
+  Snapshot snapshots_[kNumArrays];
+  std::vector<inf::Vector> qs_;
+  py::object qs_obj_;
+  std::optional<std::vector<int>> action_;
+  py::object action_obj_;
+  inf::Vector q_pi_;
+  py::object q_pi_obj_;
+  std::size_t rebuilds_ = 0;
+};
+
+// The models of `airet bench aif`, by name, for bench/python.
+GenerativeModel benchmark_model(const std::string& name) {
+  if (name == "retail") return inf::retail_benchmark_model();
+  if (name == "factorial2") return inf::factorial_benchmark_model(2);
+  if (name == "factorial3") return inf::factorial_benchmark_model(3);
+  throw py::value_error("benchmark model must be 'retail', 'factorial2' or 'factorial3'");
+}
+
+// The observation of step k in `airet bench aif`: k mod num_obs per modality.
+std::vector<int> benchmark_obs(const GenerativeModel& m, std::size_t k) {
+  std::vector<int> obs;
+  for (int n : m.num_obs) obs.push_back(static_cast<int>(k % static_cast<std::size_t>(n)));
+  return obs;
+}
+
+}  // namespace
+
+void bind_inference(py::module_& m) {
+  py::class_<AgentCore>(m, "_AgentCore", "The C++ engine behind airet.Agent (internal)")
+      .def(py::init<py::handle>(), py::arg("agent"))
+      .def("infer_states", &AgentCore::infer_states)
+      .def("infer_policies", &AgentCore::infer_policies)
+      .def("sample_action", &AgentCore::sample_action)
+      .def("reset", &AgentCore::reset)
+      .def("update_A", &AgentCore::update_A)
+      .def("update_B", &AgentCore::update_B)
+      .def("update_D", &AgentCore::update_D)
+      .def_property_readonly("rebuilds", &AgentCore::rebuilds,
+                             "How often the model was (re)read from the agent's arrays");
+
+  m.def("risk", &inf::risk, py::arg("qo"), py::arg("preferences"),
+        py::arg("eps") = inf::kLogEpsilon,
+        "Textbook risk qo . (ln(qo + eps) - ln(C + eps)), C as probabilities (thesis Eq. 2-32)");
+  m.def("ambiguity", &inf::ambiguity, py::arg("A"), py::arg("qs"),
+        py::arg("eps") = inf::kLogEpsilon,
+        "Textbook ambiguity H . qs with H = -diag(A^T ln(A + eps))");
+  m.def(
+      "softmax", [](const inf::Vector& x) { return inf::softmax(x); }, py::arg("x"));
+  m.def(
+      "spm_log", [](const inf::Vector& x) { return inf::spm_log(x); }, py::arg("x"),
+      "ln(x + 1e-16)");
+  m.def(
+      "run_model_json",
+      [](const std::string& text) {
+        inf::ModelFile file = inf::parse_model(nlohmann::json::parse(text));
+        inf::RunResult result;
+        {
+          py::gil_scoped_release release;
+          result = inf::run(file);
+        }
+        return inf::to_json(result).dump();
+      },
+      py::arg("model"),
+      "Runs an `airet aif` model document (a JSON string) and returns the report (JSON string).");
+
+  m.def(
+      "_benchmark_model",
+      [](const std::string& name) {
+        const GenerativeModel g = benchmark_model(name);
+        std::vector<py::object> A, B, C, D;
+        for (std::size_t k = 0; k < g.num_modalities(); ++k) {
+          A.push_back(A_to_numpy(g.A[k], g.num_obs[k], g.num_states));
+          C.push_back(to_numpy(g.C.empty() ? inf::Vector(inf::Vector::Zero(g.num_obs[k]))
+                                           : inf::Vector(g.C[k].col(0))));
+        }
+        for (std::size_t f = 0; f < g.num_factors(); ++f) {
+          B.push_back(B_to_numpy(g.B[f]));
+          D.push_back(to_numpy(g.D.empty() ? inf::Vector(inf::Vector::Constant(
+                                                 g.num_states[f], 1.0 / g.num_states[f]))
+                                           : g.D[f]));
+        }
+        py::dict d;
+        d["A"] = object_array(A);
+        d["B"] = object_array(B);
+        d["C"] = object_array(C);
+        d["D"] = object_array(D);
+        return d;
+      },
+      py::arg("name"), "A model of `airet bench aif` as pymdp arrays (A, B, C, D).");
+  m.def(
+      "_benchmark_obs",
+      [](const std::string& name, std::size_t k) {
+        return benchmark_obs(benchmark_model(name), k);
+      },
+      py::arg("name"), py::arg("step"));
+  m.def(
+      "_time_cpp_steps",
+      [](const std::string& name, int policy_len, std::size_t steps) {
+        Params p;
+        p.policy_len = policy_len;
+        inf::Agent agent(benchmark_model(name), p);
+        const GenerativeModel& g = agent.model();
+        py::gil_scoped_release release;
+        for (std::size_t k = 0; k < std::max<std::size_t>(steps / 10, 1); ++k)
+          agent.step(benchmark_obs(g, k));  // warm-up
+        agent.reset();
+        const auto t0 = std::chrono::steady_clock::now();
+        for (std::size_t k = 0; k < steps; ++k) agent.step(benchmark_obs(g, k));
+        const std::chrono::duration<double, std::micro> dt = std::chrono::steady_clock::now() - t0;
+        return dt.count() / static_cast<double>(steps);
+      },
+      py::arg("name"), py::arg("policy_len"), py::arg("steps"),
+      "Microseconds per step of the C++ Agent alone on a benchmark model (for bench/python).");
+}
+
+}  // namespace airet::python
