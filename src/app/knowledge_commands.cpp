@@ -1,9 +1,14 @@
 // `airet kb check|show|set|stats` and `airet bench kb`: parse, call the knowledge room, print.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -34,31 +39,86 @@ void add_kb_options(CLI::App* cmd, KbArgs& args, bool has_positionals = false) {
                              "Ontology/store files or folders (Turtle, N-Triples, RDF/XML); "
                              "repeat for several")
                  ->required();
-  if (has_positionals) kb->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  if (has_positionals)
+    kb->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--catalog", args.catalogs, "Protégé catalog-v001.xml for owl:imports");
   cmd->add_option("--journal", args.journal,
-                  "Update journal (default: <first --kb folder>/airet-updates.journal, or "
-                  "<first --kb file>.journal)");
+                  "Update journal (default: the journal of the --kb path that describes NAME: "
+                  "<folder>/airet-updates.journal or <file>.journal)");
   cmd->add_flag("--json", args.json, "Print one JSON document on stdout");
 }
 
-fs::path journal_of(const KbArgs& args) {
-  if (!args.journal.empty()) return args.journal;
-  const fs::path first = args.paths.front();
-  if (fs::is_directory(first)) return first / "airet-updates.journal";
-  return fs::path(first.string() + ".journal");
+// The journal that belongs to one --kb path.
+fs::path journal_beside(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return path / "airet-updates.journal";
+  return fs::path(path.string() + ".journal");
 }
 
-// Loads the knowledge base; replays the journal when it exists (or always, for updates).
-kn::KnowledgeBase load(const KbArgs& args, bool collect_errors, bool open_journal) {
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+// Loads the knowledge base and replays the journals that belong to it: --journal if given, else
+// the journal beside every --kb path, except `skip` (which the caller opens itself). Each replay
+// is announced on stderr, so a changed value never comes back silently.
+kn::KnowledgeBase load(const KbArgs& args, bool collect_errors,
+                       const std::optional<fs::path>& skip = std::nullopt) {
   kn::LoadOptions options;
   for (const auto& c : args.catalogs) options.catalogs.emplace_back(c);
   options.throw_on_error = !collect_errors;
   std::vector<fs::path> paths(args.paths.begin(), args.paths.end());
   auto kb = kn::KnowledgeBase::load(paths, options);
-  const fs::path journal = journal_of(args);
-  if (open_journal || fs::exists(journal)) kb.open_journal(journal);
+  std::vector<fs::path> journals;
+  if (!args.journal.empty())
+    journals.emplace_back(args.journal);
+  else
+    for (const auto& p : paths) journals.push_back(journal_beside(p));
+  std::vector<fs::path> replayed;
+  for (const auto& journal : journals) {
+    if ((skip && same_file(journal, *skip)) ||
+        std::any_of(replayed.begin(), replayed.end(),
+                    [&](const fs::path& r) { return same_file(r, journal); }))
+      continue;
+    const std::size_t records = kb.replay_journal(journal);
+    replayed.push_back(journal);
+    if (records > 0)
+      std::cerr << "airet: replayed " << records << " update(s) from " << journal.string()
+                << " (delete it to return to the files as written)\n";
+  }
   return kb;
+}
+
+// Where `kb set` journals an update of `subject`: --journal, else the journal of the --kb path
+// that holds most of the subject's asserted triples (ties: the first path in name order), so the
+// result does not depend on the order of --kb and a store's update never lands in the
+// vocabulary folder.
+fs::path update_journal(const KbArgs& args, const kn::KnowledgeBase& kb, kn::TermId subject) {
+  if (!args.journal.empty()) return args.journal;
+  std::map<std::string, std::size_t> triples_in;  // --kb path -> asserted triples about subject
+  for (const auto& fact : kb.facts_about(subject)) {
+    if (fact.origin != kn::Origin::Asserted) continue;
+    const auto where = kb.location(fact.triple);
+    if (!where) continue;
+    const fs::path file = where->file;
+    for (const auto& p : args.paths) {
+      std::error_code ec;
+      const bool inside =
+          fs::is_directory(p, ec) ? same_file(file.parent_path(), p) : same_file(file, p);
+      if (inside) ++triples_in[p];
+    }
+  }
+  if (triples_in.empty()) {
+    if (args.paths.size() == 1) return journal_beside(args.paths.front());
+    throw kn::KnowledgeError(kb.display(subject) +
+                             " is not described in any --kb path, so the store it belongs to "
+                             "is unknown: give --journal FILE");
+  }
+  const auto best =
+      std::max_element(triples_in.begin(), triples_in.end(),
+                       [](const auto& a, const auto& b) { return a.second < b.second; });
+  return journal_beside(best->first);
 }
 
 std::string severity_name(kn::Severity s) {
@@ -96,7 +156,7 @@ void add_check(CLI::App& kb_cmd) {
   cmd->add_option("--konclude", *konclude, "Path of the Konclude binary");
   cmd->add_option("--timeout", *timeout_s, "Konclude timeout in seconds");
   cmd->callback([=] {
-    const auto kb = load(*args, true, false);
+    const auto kb = load(*args, true);
     auto diagnostics = kb.validate();
     kn::DlCheckResult dl;
     if (!*no_dl) {
@@ -116,12 +176,15 @@ void add_check(CLI::App& kb_cmd) {
                          {"diagnostics", nlohmann::json::array()}};
       for (const auto& f : kb.loaded_files()) doc["files"].push_back(f.string());
       for (const auto& d : diagnostics) doc["diagnostics"].push_back(diagnostic_json(d));
-      doc["dl"] = {{"checked", !*no_dl},
-                   {"reasoner_available", dl.reasoner_available},
-                   {"ran", dl.ran},
-                   {"consistent", dl.consistent},
-                   {"unsatisfiable_classes", dl.unsatisfiable_classes},
-                   {"elapsed_ms", dl.elapsed_ms}};
+      doc["dl"] = {
+          {"checked", !*no_dl},
+          {"reasoner_available", dl.reasoner_available},
+          {"ran", dl.ran},
+          {"consistent", dl.ran ? nlohmann::json(dl.consistent) : nlohmann::json()},
+          {"reason", dl.ran ? std::string()
+                            : (*no_dl ? std::string("skipped (--no-dl)") : dl.no_verdict_reason)},
+          {"unsatisfiable_classes", dl.unsatisfiable_classes},
+          {"elapsed_ms", dl.elapsed_ms}};
       std::cout << doc.dump(2) << '\n';
     } else {
       for (const auto& d : diagnostics) std::cerr << d.to_string() << '\n';
@@ -141,6 +204,8 @@ void add_check(CLI::App& kb_cmd) {
         std::cout << "; Konclude not installed, DL check skipped";
       else if (dl.ran)
         std::cout << (dl.consistent ? "; consistent (Konclude)" : "; INCONSISTENT (Konclude)");
+      else
+        std::cout << "; no DL verdict: " << dl.no_verdict_reason;
       std::cout << '\n';
     }
     if (failed) throw ExitStatus{1};
@@ -157,7 +222,7 @@ void add_show(CLI::App& kb_cmd) {
   add_kb_options(cmd, *args, true);
   cmd->add_option("NAME", *name, "Local name, prefixed name or full IRI")->required();
   cmd->callback([=] {
-    const auto kb = load(*args, false, false);
+    const auto kb = load(*args, false);
     const kn::TermId subject = kb.require(*name);
     auto facts = kb.facts_about(subject);
     std::sort(facts.begin(), facts.end(), [&](const kn::Fact& a, const kn::Fact& b) {
@@ -203,6 +268,43 @@ void add_show(CLI::App& kb_cmd) {
 
 // ---- kb set -----------------------------------------------------------------------------------
 
+// A decimal number as XSD writes it ([+-]digits[.digits][e[+-]digits]); never NaN, an infinity
+// or a hex float (which strtod also reads). nullopt when `text` is not written as a number.
+std::optional<double> finite_number(const std::string& text, const kn::KnowledgeBase& kb,
+                                    kn::TermId property) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - from;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  bool ok = mantissa > 0;
+  if (ok && i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    ok = digits() > 0;
+  }
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (!lower.empty() && (lower[0] == '+' || lower[0] == '-')) lower.erase(0, 1);
+  if (lower == "nan" || lower == "inf" || lower == "infinity")
+    throw kn::KnowledgeError("value '" + text + "' for " + kb.display(property) +
+                             " is not a finite number (NaN and infinities are never quantities)");
+  if (!ok || i != text.size()) return std::nullopt;
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (!std::isfinite(v))
+    throw kn::KnowledgeError("value '" + text + "' for " + kb.display(property) +
+                             " is out of the range of a double");
+  return v;
+}
+
 // The value for `property`: a resource for object properties (or a known name), else a literal
 // typed by the property's declared range, else a number or a string.
 kn::Value parse_value(const kn::KnowledgeBase& kb, kn::TermId property, const std::string& text) {
@@ -219,12 +321,12 @@ kn::Value parse_value(const kn::KnowledgeBase& kb, kn::TermId property, const st
     const std::string local = range.substr(xsd.size());
     if (local == "string") return kn::Value::text(text);
     if (local == "double" || local == "float" || local == "decimal") {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0')
+      const auto v = finite_number(text, kb, property);
+      if (!v)
         throw kn::KnowledgeError("value '" + text + "' for " + kb.display(property) +
                                  " is not a number (its range is " + kb.display(r) + ")");
-      return kn::Value::number(v);
+      if (local == "double") return kn::Value::number(*v);
+      return kn::Value::literal(text, range);
     }
     return kn::Value::literal(text, range);
   }
@@ -232,11 +334,21 @@ kn::Value parse_value(const kn::KnowledgeBase& kb, kn::TermId property, const st
     if (const kn::TermId known = kb.resolve(text);
         known != kn::kNoTerm && kb.term(known).kind != kn::TermKind::Literal)
       return kn::Value::resource(known);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (!text.empty() && *end == '\0') return kn::Value::number(v);
+  if (const auto v = finite_number(text, kb, property)) return kn::Value::number(*v);
   if (text == "true" || text == "false") return kn::Value::boolean(text == "true");
   return kn::Value::text(text);
+}
+
+// The errors of `after` that `before` does not have (same check and message).
+std::vector<kn::Diagnostic> new_errors(const std::vector<kn::Diagnostic>& before,
+                                       const std::vector<kn::Diagnostic>& after) {
+  std::set<std::pair<std::string, std::string>> known;
+  for (const auto& d : before)
+    if (d.severity == kn::Severity::Error) known.emplace(d.check, d.message);
+  std::vector<kn::Diagnostic> out;
+  for (const auto& d : after)
+    if (d.severity == kn::Severity::Error && !known.count({d.check, d.message})) out.push_back(d);
+  return out;
 }
 
 void add_set(CLI::App& kb_cmd) {
@@ -252,11 +364,57 @@ void add_set(CLI::App& kb_cmd) {
   add_kb_options(cmd, *args, true);
   cmd->add_option("NAME", *name, "Subject: local name, prefixed name or full IRI")->required();
   cmd->add_option("PROPERTY", *property, "Property: local, prefixed or full IRI")->required();
-  cmd->add_option("VALUE", *value, "A name for object properties, else a literal")->required();
+  // Not required: a VALUE such as "-inf" or "-nan" looks like the short option -i / -n to CLI11;
+  // hidden options catch those so that the value is refused as a value (exit 1), not as usage.
+  cmd->add_option("VALUE", *value, "A name for object properties, else a literal");
+  auto negative_word = std::make_shared<std::string>();
+  for (const char letter : {'i', 'I', 'n', 'N'})
+    cmd->add_option_function<std::string>(
+           std::string("-") + letter,
+           [negative_word, letter](const std::string& rest) {
+             *negative_word = std::string("-") + letter + rest;
+           },
+           "")
+        ->group("");
   cmd->add_flag("--add", *add_only, "Add the value, keeping the existing ones");
   cmd->add_flag("--remove", *remove, "Remove this value");
   cmd->callback([=] {
-    auto kb = load(*args, false, true);
+    if (value->empty()) *value = *negative_word;
+    if (value->empty() || (!negative_word->empty() && *value != *negative_word)) {
+      std::cerr << "airet kb set: expected NAME PROPERTY VALUE\n";
+      throw ExitStatus{2};
+    }
+    // One validation, before anything is journalled: the update is tried on a copy loaded
+    // without a journal open for writing, and refused if `kb check` would then report an error
+    // that it does not report today (the DL check is left to `kb check`: it takes seconds).
+    fs::path journal;
+    {
+      auto trial = load(*args, false);
+      const kn::TermId subject = trial.require(*name);
+      const kn::TermId prop = trial.require(*property);
+      const kn::Value v = parse_value(trial, prop, *value);
+      journal = update_journal(*args, trial, subject);
+      const auto before = trial.validate();
+      if (*remove)
+        (void)trial.remove(subject, prop, v);
+      else if (*add_only)
+        trial.add(subject, prop, v);
+      else
+        trial.set(subject, prop, v);
+      const auto refused = new_errors(before, trial.validate());
+      if (!refused.empty()) {
+        for (const auto& d : refused) std::cerr << d.to_string() << '\n';
+        std::cerr << "airet: refused: " << *name << ' ' << *property << ' ' << *value
+                  << " would make `airet kb check` fail; nothing was written\n";
+        throw ExitStatus{1};
+      }
+    }
+    auto kb = load(*args, false, journal);
+    const auto replayed_from = kb.version();
+    kb.open_journal(journal);
+    if (kb.version() > replayed_from)
+      std::cerr << "airet: replayed " << kb.version() - replayed_from << " update(s) from "
+                << journal.string() << " (delete it to return to the files as written)\n";
     const kn::TermId subject = kb.require(*name);
     const kn::TermId prop = kb.require(*property);
     const kn::Value v = parse_value(kb, prop, *value);
@@ -298,7 +456,7 @@ void add_stats(CLI::App& kb_cmd) {
       "stats", "Triples asserted and inferred, classes, properties, individuals, load time");
   add_kb_options(cmd, *args);
   cmd->callback([=] {
-    const auto kb = load(*args, false, false);
+    const auto kb = load(*args, false);
     const auto s = kb.stats();
     if (args->json) {
       nlohmann::json doc{{"files", s.files},

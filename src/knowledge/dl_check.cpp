@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -28,6 +29,7 @@ struct RunResult {
   bool started = false;
   bool timed_out = false;
   int status = -1;
+  int signal = 0;  // the signal that ended it, if one did (a crash)
   std::string log;
 };
 
@@ -66,6 +68,7 @@ RunResult run(const std::vector<std::string>& argv, const fs::path& log_path,
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (!result.timed_out && WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   std::ifstream in(log_path);
   result.log.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return result;
@@ -114,6 +117,27 @@ SourceLocation where_declared(const KnowledgeBase& kb, TermId subject) {
   return best;
 }
 
+std::string sigabbrev(int signal) {
+  switch (signal) {
+    case SIGSEGV:
+      return "SIGSEGV";
+    case SIGABRT:
+      return "SIGABRT";
+    case SIGKILL:
+      return "SIGKILL";
+    case SIGBUS:
+      return "SIGBUS";
+    case SIGFPE:
+      return "SIGFPE";
+    case SIGILL:
+      return "SIGILL";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return ::strsignal(signal);
+  }
+}
+
 std::string log_problem(const std::string& log) {
   for (const char* marker : {"not found", "failed", "Failed", "rror"}) {
     const auto at = log.find(marker);
@@ -135,6 +159,7 @@ DlCheckResult dl_check(const KnowledgeBase& kb, const DlCheckOptions& options) {
     result.diagnostics.push_back({severity, where.file, where.line, "dl", std::move(message)});
   };
   if (::access(options.konclude.c_str(), X_OK) != 0) {
+    result.no_verdict_reason = "Konclude is not installed";
     note(Severity::Note, "Konclude is not installed (" + options.konclude.string() +
                              "): OWL DL consistency was not checked; Airet's own checks ran");
     return result;
@@ -159,9 +184,14 @@ DlCheckResult dl_check(const KnowledgeBase& kb, const DlCheckOptions& options) {
           << term_nt(kb, f.triple.object) << " .\n";
       ++written;
     });
-    if (written == 0)  // Konclude would call an empty or missing file consistent
-      out << "<urn:airet:empty> <http://www.w3.org/1999/02/22-rdf-syntax-ns#type> "
-             "<http://www.w3.org/2002/07/owl#Ontology> .\n";
+    if (written == 0) {  // Konclude would call it consistent; nothing was checked
+      out.close();
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+      result.no_verdict_reason = "nothing was loaded";
+      note(Severity::Warning, "nothing was loaded: there is nothing for Konclude to check");
+      return result;
+    }
   }
   std::error_code ec;
   if (!fs::is_regular_file(input, ec) || fs::file_size(input, ec) == 0) {
@@ -175,10 +205,17 @@ DlCheckResult dl_check(const KnowledgeBase& kb, const DlCheckOptions& options) {
       run({konclude, "consistency", "-w", std::to_string(workers), "-i", input.string()},
           dir / "consistency.log", options.timeout);
   if (!consistency.started) {
+    result.no_verdict_reason = "cannot start " + konclude;
     note(Severity::Error, "cannot start " + konclude);
   } else if (consistency.timed_out) {
+    result.no_verdict_reason = "timed out after " + std::to_string(options.timeout.count()) + " ms";
     note(Severity::Warning, "Konclude did not finish the consistency check within " +
                                 std::to_string(options.timeout.count()) + " ms (killed)");
+  } else if (consistency.signal != 0) {
+    result.no_verdict_reason = "Konclude crashed with signal " +
+                               std::to_string(consistency.signal) + " (" +
+                               sigabbrev(consistency.signal) + ")";
+    note(Severity::Error, result.no_verdict_reason + ": no DL verdict");
   } else if (consistency.log.find("is inconsistent.") != std::string::npos) {
     result.ran = true;
     result.consistent = false;
@@ -190,8 +227,9 @@ DlCheckResult dl_check(const KnowledgeBase& kb, const DlCheckOptions& options) {
     result.ran = true;
   } else {
     const std::string problem = log_problem(consistency.log);
-    note(Severity::Error,
-         "Konclude gave no verdict" + (problem.empty() ? std::string() : ": " + problem));
+    result.no_verdict_reason =
+        "Konclude gave no verdict" + (problem.empty() ? std::string() : ": " + problem);
+    note(Severity::Error, result.no_verdict_reason);
   }
 
   if (result.ran && result.consistent && options.unsatisfiable_classes) {

@@ -2,7 +2,10 @@
 // catalogs. Both parsers have traps (docs/knowledge.md): serd crashes on very deep nesting and
 // reports an undefined prefix without a line, raptor resolves XML external entities by default and
 // loses line numbers on XML errors. So: nesting depth and NUL bytes are checked before parsing,
-// positions are tracked here, and raptor runs with entity loading, network and file access off.
+// positions are tracked here, and raptor runs with entity loading, network and file access off
+// (and libxml2's external entity loader replaced by one that refuses everything). What is
+// accepted and refused, and why, is in docs/knowledge.md; the byte-level checks in prescan.cpp.
+#include <libxml/parser.h>
 #include <raptor2/raptor2.h>
 #include <serd/serd.h>
 #include <tinyxml2.h>
@@ -11,12 +14,15 @@
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 
 #include "airet/knowledge/vocabulary.hpp"
 #include "impl.hpp"
+#include "prescan.hpp"
 
 namespace airet::knowledge {
 
@@ -46,7 +52,8 @@ struct FileParse {
   std::vector<std::string> ontology_iris;
   SerdEnv* env = nullptr;
   raptor_parser* raptor = nullptr;
-  unsigned fed_line = 1;  // raptor: line of the chunk being parsed
+  unsigned fed_line = 1;               // raptor: line of the chunk being parsed
+  std::uint64_t generated_blanks = 0;  // raptor: blank nodes without rdf:nodeID, per document
 
   void error(unsigned at_line, std::string message, Severity severity = Severity::Error) {
     if (severity == Severity::Error &&
@@ -56,9 +63,13 @@ struct FileParse {
     errors.push_back({severity, name, at_line, "syntax", std::move(message)});
   }
 
+  // Triples are kept until the whole document is read: a document that turns out to be an
+  // ontology already loaded (the .ttl beside its Protégé .owl) is then dropped as a whole.
+  std::vector<std::pair<Triple, unsigned>> parsed;
+
   void add(TermId s, TermId p, TermId o, unsigned at_line) {
     const Triple t{s, p, o};
-    impl.assert_triple(t, CompactLocation{file_number, at_line});
+    parsed.emplace_back(t, at_line);
     if (p == impl.wk.owl_imports && impl.term(o).kind == TermKind::Iri)
       imports.push_back({impl.term(o).text, at_line});
     if (p == impl.wk.rdf_type && o == impl.wk.owl_ontology && impl.term(s).kind == TermKind::Iri)
@@ -76,120 +87,24 @@ struct FileParse {
   }
 };
 
-// ---- pre-checks -----------------------------------------------------------------------------
+// ---- checks of what the parsers hand over -----------------------------------------------
 
-// Nesting depth of Turtle ([ ] and ( )) outside strings, IRIs and comments; NUL bytes.
-bool precheck_turtle(FileParse& fp, std::size_t max_depth) {
-  std::size_t depth = 0;
-  unsigned line = 1;
-  const std::string_view s = fp.text;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == '\n') {
-      ++line;
-    } else if (c == '\0') {
-      fp.error(line, "NUL byte in the file");
-      return false;
-    } else if (c == '#') {
-      while (i + 1 < s.size() && s[i + 1] != '\n') ++i;
-    } else if (c == '<') {
-      while (i + 1 < s.size() && s[i + 1] != '>' && s[i + 1] != '\n') ++i;
-    } else if (c == '"' || c == '\'') {
-      const bool long_string = i + 2 < s.size() && s[i + 1] == c && s[i + 2] == c;
-      if (long_string) {
-        i += 3;
-        while (i < s.size() && !(s[i] == c && i + 2 < s.size() && s[i + 1] == c && s[i + 2] == c)) {
-          if (s[i] == '\\') ++i;
-          if (i < s.size() && s[i] == '\n') ++line;
-          if (i < s.size() && s[i] == '\0') {
-            fp.error(line, "NUL byte in the file");
-            return false;
-          }
-          ++i;
-        }
-        i += 2;
-      } else {
-        ++i;
-        while (i < s.size() && s[i] != c && s[i] != '\n') {
-          if (s[i] == '\\') ++i;
-          ++i;
-        }
-      }
-    } else if (c == '[' || c == '(') {
-      if (++depth > max_depth) {
-        fp.error(line, "nesting deeper than " + std::to_string(max_depth) + " levels");
-        return false;
-      }
-    } else if ((c == ']' || c == ')') && depth > 0) {
-      --depth;
-    }
-  }
-  return true;
+// Every IRI, literal and language tag the parsers produce is valid UTF-8 (serd and raptor both
+// let overlong forms through, and escapes can produce surrogates) and every language tag is a
+// short BCP 47 tag; false (and an error) otherwise.
+bool valid_text(FileParse& fp, std::string_view text, const char* what, unsigned at_line) {
+  const std::string bad = detail::utf8_problem(text);
+  if (bad.empty()) return true;
+  fp.error(at_line, bad + " in " + what);
+  return false;
 }
 
-// Element nesting depth of XML, skipping comments, processing instructions, CDATA and DOCTYPE.
-bool precheck_xml(FileParse& fp, std::size_t max_depth) {
-  std::size_t depth = 0;
-  unsigned line = 1;
-  const std::string_view s = fp.text;
-  auto skip_to = [&](std::size_t& i, std::string_view end) {
-    const auto at = s.find(end, i);
-    const std::size_t stop = at == std::string_view::npos ? s.size() : at + end.size();
-    line += static_cast<unsigned>(std::count(s.begin() + static_cast<std::ptrdiff_t>(i),
-                                             s.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
-    i = stop - 1;
-  };
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (c == '\n') {
-      ++line;
-      continue;
-    }
-    if (c == '\0') {
-      fp.error(line, "NUL byte in the file");
-      return false;
-    }
-    if (c != '<' || i + 1 >= s.size()) continue;
-    const std::string_view rest = s.substr(i);
-    if (rest.rfind("<!--", 0) == 0) {
-      skip_to(i, "-->");
-    } else if (rest.rfind("<?", 0) == 0) {
-      skip_to(i, "?>");
-    } else if (rest.rfind("<![CDATA[", 0) == 0) {
-      skip_to(i, "]]>");
-    } else if (rest.rfind("<!", 0) == 0) {
-      // DOCTYPE, possibly with an internal subset [ ... ]
-      const auto bracket = s.find('[', i), close = s.find('>', i);
-      if (bracket != std::string_view::npos && bracket < close)
-        skip_to(i, "]>");
-      else
-        skip_to(i, ">");
-    } else if (s[i + 1] == '/') {
-      if (depth > 0) --depth;
-      skip_to(i, ">");
-    } else {
-      // start tag: find its end, honouring quoted attribute values
-      std::size_t j = i + 1;
-      char quote = 0;
-      for (; j < s.size(); ++j) {
-        if (s[j] == '\n') ++line;
-        if (quote) {
-          if (s[j] == quote) quote = 0;
-        } else if (s[j] == '"' || s[j] == '\'') {
-          quote = s[j];
-        } else if (s[j] == '>') {
-          break;
-        }
-      }
-      const bool self_closing = j < s.size() && s[j - 1] == '/';
-      if (!self_closing && ++depth > max_depth) {
-        fp.error(line, "XML nesting deeper than " + std::to_string(max_depth) + " levels");
-        return false;
-      }
-      i = j;
-    }
-  }
-  return true;
+bool valid_language(FileParse& fp, std::string_view tag, unsigned at_line) {
+  if (tag.empty()) return true;
+  const std::string bad = detail::language_tag_problem(tag);
+  if (bad.empty()) return true;
+  fp.error(at_line, bad);
+  return false;
 }
 
 // ---- serd -----------------------------------------------------------------------------------
@@ -250,8 +165,13 @@ SerdStatus serd_on_prefix(void* handle, const SerdNode* name, const SerdNode* ur
 // Expands a URI or CURIE node; kNoTerm (and an error) when the prefix is undefined.
 TermId serd_resource(FileParse& fp, const SerdNode* node) {
   if (node->type == SERD_BLANK)
-    return fp.impl.intern_blank(
-        fp.blank_prefix + std::string(reinterpret_cast<const char*>(node->buf), node->n_bytes));
+    return !valid_text(fp,
+                       std::string_view(reinterpret_cast<const char*>(node->buf), node->n_bytes),
+                       "a blank node label", fp.statement_line)
+               ? kNoTerm
+               : fp.impl.intern_blank(
+                     fp.blank_prefix +
+                     std::string(reinterpret_cast<const char*>(node->buf), node->n_bytes));
   SerdNode expanded = serd_env_expand_node(fp.env, node);
   if (!expanded.buf) {
     const std::string text(reinterpret_cast<const char*>(node->buf), node->n_bytes);
@@ -262,8 +182,9 @@ TermId serd_resource(FileParse& fp, const SerdNode* node) {
       fp.error(fp.statement_line, "cannot resolve IRI <" + text + ">");
     return kNoTerm;
   }
-  const TermId id = fp.impl.intern_iri(
-      std::string_view(reinterpret_cast<const char*>(expanded.buf), expanded.n_bytes));
+  const std::string_view iri(reinterpret_cast<const char*>(expanded.buf), expanded.n_bytes);
+  const TermId id =
+      valid_text(fp, iri, "an IRI", fp.statement_line) ? fp.impl.intern_iri(iri) : kNoTerm;
   serd_node_free(&expanded);
   return id;
 }
@@ -286,8 +207,11 @@ SerdStatus serd_on_statement(void* handle, SerdStatementFlags, const SerdNode*,
         language && language->buf
             ? std::string_view(reinterpret_cast<const char*>(language->buf), language->n_bytes)
             : std::string_view();
-    o = fp->impl.intern_literal(
-        std::string_view(reinterpret_cast<const char*>(object->buf), object->n_bytes), dt, lang);
+    const std::string_view lexical(reinterpret_cast<const char*>(object->buf), object->n_bytes);
+    if (!valid_text(*fp, lexical, "a literal", fp->statement_line) ||
+        !valid_language(*fp, lang, fp->statement_line))
+      return SERD_ERR_BAD_SYNTAX;
+    o = fp->impl.intern_literal(lexical, dt, lang);
   } else {
     o = serd_resource(*fp, object);
   }
@@ -320,18 +244,6 @@ void parse_serd(FileParse& fp, Syntax syntax, const std::string& base_uri) {
 
 // ---- raptor ---------------------------------------------------------------------------------
 
-// One raptor world for the process, created once and never freed: freeing worlds races inside
-// libxml2 (dependencies.md §3). Parsing is serialised by a mutex for the same reason.
-std::mutex raptor_mutex;
-raptor_world* raptor_world_instance() {
-  static raptor_world* world = [] {
-    raptor_world* w = raptor_new_world();
-    raptor_world_open(w);
-    return w;
-  }();
-  return world;
-}
-
 unsigned raptor_line(FileParse& fp) {
   if (fp.raptor) {
     const int l = raptor_locator_line(raptor_parser_get_locator(fp.raptor));
@@ -347,35 +259,76 @@ void raptor_on_log(void* user_data, raptor_log_message* message) {
   if (message->locator && message->locator->line > 0)
     at = static_cast<unsigned>(message->locator->line);
   std::string text = message->text ? message->text : "RDF/XML error";
-  if (message->level >= RAPTOR_LOG_LEVEL_ERROR)
-    fp->error(at, text);
-  else if (message->level == RAPTOR_LOG_LEVEL_WARN)
-    fp->error(at, text, Severity::Warning);
+  // What raptor only warns about is an error here: an unknown rdf: name (a typo such as
+  // rdf:abuot becomes a silent property), rdf:aboutEach (raptor then skips the rest of the
+  // file), elements without a namespace (a file that is not RDF/XML), a near-miss RDF namespace.
+  if (message->level >= RAPTOR_LOG_LEVEL_WARN) fp->error(at, text);
+}
+
+// The document being parsed by raptor (raptor_mutex is held): where the entity loader and the
+// blank node generator below report.
+FileParse* current_rdfxml = nullptr;
+
+// libxml2 loads external entities through one global loader: replaced by one that never opens
+// anything (raptor's own option does not cover external parameter entities). prescan_xml
+// refuses such documents first; this is the guarantee behind it.
+xmlParserInputPtr refuse_external_entity(const char* url, const char*, xmlParserCtxtPtr ctxt) {
+  if (current_rdfxml) {
+    const unsigned at = ctxt && ctxt->input && ctxt->input->line > 0
+                            ? static_cast<unsigned>(ctxt->input->line)
+                            : current_rdfxml->fed_line;
+    current_rdfxml->error(at, "refused to open the external entity <" +
+                                  std::string(url ? url : "") +
+                                  "> (Airet never opens a file or URL named inside a document)");
+  }
+  return nullptr;
+}
+
+// Labels for blank nodes without rdf:nodeID: a per-document counter (so the graph does not
+// depend on what was loaded before) written as digits, which no rdf:nodeID (an XML NCName) can
+// be, so a document's own nodeID="genid1" never meets a generated one.
+unsigned char* generate_blank_label(void*, unsigned char* user_label) {
+  if (user_label) return user_label;
+  const std::string label = std::to_string(current_rdfxml ? ++current_rdfxml->generated_blanks : 0);
+  auto* out = static_cast<unsigned char*>(std::malloc(label.size() + 1));
+  if (out) std::memcpy(out, label.c_str(), label.size() + 1);
+  return out;
+}
+
+TermId raptor_iri(FileParse& fp, raptor_uri* uri) {
+  std::size_t length = 0;
+  const auto* bytes = raptor_uri_as_counted_string(uri, &length);
+  const std::string_view iri(reinterpret_cast<const char*>(bytes), length);
+  return valid_text(fp, iri, "an IRI", raptor_line(fp)) ? fp.impl.intern_iri(iri) : kNoTerm;
 }
 
 TermId raptor_resource(FileParse& fp, raptor_term* term) {
   switch (term->type) {
     case RAPTOR_TERM_TYPE_URI:
-      return fp.impl.intern_iri(
-          reinterpret_cast<const char*>(raptor_uri_as_string(term->value.uri)));
-    case RAPTOR_TERM_TYPE_BLANK:
-      return fp.impl.intern_blank(
-          fp.blank_prefix + std::string(reinterpret_cast<const char*>(term->value.blank.string),
-                                        term->value.blank.string_len));
+      return raptor_iri(fp, term->value.uri);
+    case RAPTOR_TERM_TYPE_BLANK: {
+      const std::string_view label(reinterpret_cast<const char*>(term->value.blank.string),
+                                   term->value.blank.string_len);
+      if (!valid_text(fp, label, "a blank node label", raptor_line(fp))) return kNoTerm;
+      return fp.impl.intern_blank(fp.blank_prefix + std::string(label));
+    }
     case RAPTOR_TERM_TYPE_LITERAL: {
       TermId dt = kNoTerm;
-      if (term->value.literal.datatype)
-        dt = fp.impl.intern_iri(
-            reinterpret_cast<const char*>(raptor_uri_as_string(term->value.literal.datatype)));
+      if (term->value.literal.datatype) {
+        dt = raptor_iri(fp, term->value.literal.datatype);
+        if (dt == kNoTerm) return kNoTerm;
+      }
       const std::string_view lang =
           term->value.literal.language
               ? std::string_view(reinterpret_cast<const char*>(term->value.literal.language),
                                  term->value.literal.language_len)
               : std::string_view();
-      return fp.impl.intern_literal(
-          std::string_view(reinterpret_cast<const char*>(term->value.literal.string),
-                           term->value.literal.string_len),
-          dt, lang);
+      const std::string_view lexical(reinterpret_cast<const char*>(term->value.literal.string),
+                                     term->value.literal.string_len);
+      if (!valid_text(fp, lexical, "a literal", raptor_line(fp)) ||
+          !valid_language(fp, lang, raptor_line(fp)))
+        return kNoTerm;
+      return fp.impl.intern_literal(lexical, dt, lang);
     }
     case RAPTOR_TERM_TYPE_UNKNOWN:
       break;
@@ -401,12 +354,27 @@ void raptor_on_namespace(void* user_data, raptor_namespace* ns) {
                                   reinterpret_cast<const char*>(raptor_uri_as_string(uri)));
 }
 
+// One raptor world for the process, created once and never freed: freeing worlds races inside
+// libxml2 (dependencies.md §3). Parsing is serialised by a mutex for the same reason.
+std::mutex raptor_mutex;
+raptor_world* raptor_world_instance() {
+  static raptor_world* world = [] {
+    raptor_world* w = raptor_new_world();
+    raptor_world_open(w);
+    xmlSetExternalEntityLoader(refuse_external_entity);
+    raptor_world_set_generate_bnodeid_handler(w, nullptr, generate_blank_label);
+    return w;
+  }();
+  return world;
+}
+
 void parse_rdfxml(FileParse& fp, const std::string& base_uri) {
   std::lock_guard lock(raptor_mutex);
   raptor_world* world = raptor_world_instance();
   raptor_world_set_log_handler(world, &fp, raptor_on_log);
   raptor_parser* parser = raptor_new_parser(world, "rdfxml");
   fp.raptor = parser;
+  current_rdfxml = &fp;
   // Never fetch anything: no external entities, no network, no file access from inside a file.
   raptor_parser_set_option(parser, RAPTOR_OPTION_LOAD_EXTERNAL_ENTITIES, nullptr, 0);
   raptor_parser_set_option(parser, RAPTOR_OPTION_NO_NET, nullptr, 1);
@@ -436,6 +404,7 @@ void parse_rdfxml(FileParse& fp, const std::string& base_uri) {
   raptor_free_uri(base);
   raptor_free_parser(parser);
   fp.raptor = nullptr;
+  current_rdfxml = nullptr;
   raptor_world_set_log_handler(world, nullptr, nullptr);
 }
 
@@ -452,7 +421,18 @@ Syntax syntax_of(const fs::path& path, std::string_view text) {
       (text.substr(first, 5) == "<?xml" || text.find("<rdf:RDF") != std::string_view::npos ||
        text.substr(first, 2) == "<!" || text.find("<Ontology") != std::string_view::npos))
     return Syntax::RdfXml;
+  // .rdf and .xml are RDF/XML: any markup goes to raptor, which says what is wrong with it
+  if (first != std::string_view::npos && text[first] == '<' && (ext == ".rdf" || ext == ".xml"))
+    return Syntax::RdfXml;
   return Syntax::Turtle;
+}
+
+// .rdf and .xml files are RDF/XML; only .owl (Protégé saves any syntax under it) is sniffed.
+bool must_be_xml(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".rdf" || ext == ".xml";
 }
 
 bool is_loadable(const fs::path& path) {
@@ -495,24 +475,34 @@ void read_catalog(Catalog& catalog, const fs::path& path, std::vector<Diagnostic
                            std::string("malformed catalog: ") + doc.ErrorStr()});
     return;
   }
-  std::vector<const tinyxml2::XMLElement*> stack;
-  if (doc.RootElement()) stack.push_back(doc.RootElement());
-  while (!stack.empty()) {
-    const auto* el = stack.back();
-    stack.pop_back();
-    for (const auto* child = el->FirstChildElement(); child; child = child->NextSiblingElement())
-      stack.push_back(child);
-    if (std::string_view(el->Name()) != "uri") continue;
-    const char* name = el->Attribute("name");
-    const char* uri = el->Attribute("uri");
-    if (!name || !uri) continue;
-    std::string target = uri;
+  // xml:base (on <catalog>, <group> or the entry itself) is the folder entries are relative to.
+  auto local_path = [](std::string target) -> std::optional<std::string> {
     if (target.rfind("file://", 0) == 0)
       target = target.substr(7);
     else if (target.rfind("file:", 0) == 0)
       target = target.substr(5);
-    if (target.find("://") != std::string::npos) continue;  // never the network
-    fs::path file = fs::path(target).is_absolute() ? fs::path(target) : path.parent_path() / target;
+    if (target.find("://") != std::string::npos) return std::nullopt;  // never the network
+    return target;
+  };
+  std::vector<std::pair<const tinyxml2::XMLElement*, fs::path>> stack;
+  if (doc.RootElement()) stack.emplace_back(doc.RootElement(), path.parent_path());
+  while (!stack.empty()) {
+    auto [el, base] = stack.back();
+    stack.pop_back();
+    if (const char* xml_base = el->Attribute("xml:base")) {
+      const auto local = local_path(xml_base);
+      if (!local) continue;  // a base on the network: nothing under it is ever read
+      base = fs::path(*local).is_absolute() ? fs::path(*local) : base / *local;
+    }
+    for (const auto* child = el->FirstChildElement(); child; child = child->NextSiblingElement())
+      stack.emplace_back(child, base);
+    if (std::string_view(el->Name()) != "uri") continue;
+    const char* name = el->Attribute("name");
+    const char* uri = el->Attribute("uri");
+    if (!name || !uri) continue;
+    const auto target = local_path(uri);
+    if (!target) continue;
+    fs::path file = fs::path(*target).is_absolute() ? fs::path(*target) : base / *target;
     catalog.entries.try_emplace(trim_iri(name), file);
   }
 }
@@ -536,10 +526,11 @@ std::optional<fs::path> resolve_import(const Catalog& catalog, const std::string
 }  // namespace
 
 // Parses one text into the graph; returns the imports it asks for.
-static std::vector<ImportRequest> parse_text(Impl& impl, std::string_view text, Syntax syntax,
-                                             const std::string& name, const std::string& base_uri,
-                                             const LoadOptions& options,
-                                             std::vector<std::string>* ontology_iris) {
+static std::vector<ImportRequest> parse_text(
+    Impl& impl, std::string_view text, Syntax syntax, const std::string& name,
+    const std::string& base_uri, const LoadOptions& options,
+    std::vector<std::string>* ontology_iris,
+    std::unordered_map<std::string, std::string>* loaded_from) {
   impl.files.emplace_back(name);
   impl.reserve(text.size() / 40);  // ~40 bytes per triple in Turtle
   FileParse fp{impl,
@@ -555,24 +546,78 @@ static std::vector<ImportRequest> parse_text(Impl& impl, std::string_view text, 
                {},
                nullptr,
                nullptr,
-               1};
-  if (syntax == Syntax::Guess) syntax = syntax_of(name, text);
-  if (syntax == Syntax::RdfXml) {
+               1,
+               0,
+               {}};
+  const bool guessed = syntax == Syntax::Guess;
+  if (guessed) syntax = syntax_of(name, text);
+  const std::string unsupported = detail::unsupported_syntax(text);
+  std::string patched;  // the text with serd's long-string defect worked around, if needed
+  if (!unsupported.empty()) {
+    fp.error(1, unsupported);
+  } else if (guessed && syntax != Syntax::RdfXml && must_be_xml(name)) {
+    fp.error(1, "not XML: a " + fs::path(name).extension().string() +
+                    " file must be RDF/XML (Turtle belongs in a .ttl file)");
+  } else if (syntax == Syntax::RdfXml) {
     const auto first = text.find("<Ontology");
     if (first != std::string_view::npos && text.find("<rdf:RDF") == std::string_view::npos) {
       fp.error(static_cast<unsigned>(std::count(
                    text.begin(), text.begin() + static_cast<std::ptrdiff_t>(first), '\n')) +
                    1,
                "OWL/XML is not supported; save the ontology as RDF/XML or Turtle");
-    } else if (precheck_xml(fp, options.max_nesting_depth)) {
+    } else if (auto bad = detail::prescan_xml(
+                   text, options.max_nesting_depth,
+                   std::min(options.max_file_bytes, (std::size_t{1} << 20) + 16 * text.size()))) {
+      fp.error(bad->line, bad->message);
+    } else {
       parse_rdfxml(fp, base_uri);
     }
-  } else if (precheck_turtle(fp, options.max_nesting_depth)) {
-    parse_serd(fp, syntax, base_uri);
+  } else {
+    std::vector<std::size_t> quotes;
+    auto bad = detail::prescan_turtle(text, options.max_nesting_depth, &quotes);
+    if (!bad && syntax == Syntax::NTriples) bad = detail::prescan_ntriples(text);
+    if (bad) {
+      fp.error(bad->line, bad->message);
+    } else {
+      if (!quotes.empty()) {
+        patched.reserve(text.size() + quotes.size());
+        std::size_t from = 0;
+        for (std::size_t q : quotes) {
+          patched.append(text.substr(from, q - from)).push_back('\\');
+          from = q;
+        }
+        patched.append(text.substr(from));
+        fp.text = patched;
+      }
+      parse_serd(fp, syntax, base_uri);
+    }
   }
+  // The same ontology (by its owl:Ontology IRI) already loaded from another file: load it once.
+  if (loaded_from)
+    for (const auto& o : fp.ontology_iris) {
+      auto it = loaded_from->find(trim_iri(o));
+      if (it == loaded_from->end() || it->second == name) continue;
+      unsigned at = 1;
+      for (const auto& [t, at_line] : fp.parsed)
+        if (t.predicate == impl.wk.rdf_type && t.object == impl.wk.owl_ontology &&
+            impl.term(t.subject).text == o) {
+          at = at_line;
+          break;
+        }
+      impl.diagnostics.push_back(
+          {Severity::Warning, name, at, "import",
+           "ontology <" + o + "> is already loaded from " + it->second +
+               "; this file is skipped (the same ontology in two files, e.g. a .ttl beside its "
+               "Protégé .owl)"});
+      return {};
+    }
+  for (const auto& [t, at_line] : fp.parsed)
+    impl.assert_triple(t, CompactLocation{fp.file_number, at_line});
   for (auto& d : fp.errors) impl.diagnostics.push_back(std::move(d));
-  if (ontology_iris)
-    for (auto& o : fp.ontology_iris) ontology_iris->push_back(trim_iri(o));
+  for (auto& o : fp.ontology_iris) {
+    if (ontology_iris) ontology_iris->push_back(trim_iri(o));
+    if (loaded_from) loaded_from->try_emplace(trim_iri(o), name);
+  }
   return std::move(fp.imports);
 }
 
@@ -590,7 +635,7 @@ void KnowledgeBase::load_text(std::string_view text, Syntax syntax, const std::s
                               const LoadOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t first_diag = impl_->diagnostics.size();
-  (void)parse_text(*impl_, text, syntax, name, "file:///" + name, options, nullptr);
+  (void)parse_text(*impl_, text, syntax, name, "file:///" + name, options, nullptr, nullptr);
   (void)impl_->materialise_all();
   impl_->load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -631,6 +676,7 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
 
   std::unordered_set<std::string> loaded;
   std::vector<std::string> ontology_iris;
+  std::unordered_map<std::string, std::string> ontology_files;  // ontology IRI -> file
   struct PendingImport {
     std::string iri;
     fs::path from;
@@ -660,8 +706,9 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
       impl.diagnostics.push_back({Severity::Error, file.string(), 0, "syntax", "cannot read file"});
       continue;
     }
-    auto imports = parse_text(impl, text, Syntax::Guess, file.string(),
-                              file_uri(fs::absolute(file)), options, &ontology_iris);
+    auto imports =
+        parse_text(impl, text, Syntax::Guess, file.string(), file_uri(fs::absolute(file)), options,
+                   &ontology_iris, &ontology_files);
     if (!options.follow_imports) continue;
     for (auto& imp : imports) pending.push_back({imp.iri, file, imp.line});
     // Resolve what can be resolved now; the rest waits until every file has been read, since an

@@ -381,6 +381,28 @@ void KnowledgeBase::open_journal(const fs::path& path) {
   (void)records;
 }
 
+std::size_t KnowledgeBase::replay_journal(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) == 0) return 0;
+  Impl& impl = *impl_;
+  // open_journal() replays and then keeps the file for appending; keep the current one instead.
+  const int kept_fd = impl.journal_fd;
+  const auto kept_path = impl.journal;
+  impl.journal_fd = -1;
+  const std::uint64_t before = impl.version;
+  try {
+    open_journal(path);
+  } catch (...) {
+    impl.journal_fd = kept_fd;
+    impl.journal = kept_path;
+    throw;
+  }
+  if (impl.journal_fd >= 0) ::close(impl.journal_fd);
+  impl.journal_fd = kept_fd;
+  impl.journal = kept_path;
+  return static_cast<std::size_t>(impl.version - before);
+}
+
 std::optional<fs::path> KnowledgeBase::journal_path() const {
   return impl_->journal;
 }

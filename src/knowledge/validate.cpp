@@ -2,6 +2,7 @@
 // PMK ontology and the numeric mistakes a DL reasoner does not (or, with Konclude's datatype
 // incompleteness, cannot reliably) see.
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -70,6 +71,11 @@ struct Checker {
     for (const auto& [t, f] : impl.facts)
       if (f & detail::kAsserted) v.push_back(t);
     return v;
+  }
+
+  bool is_user_datatype(TermId range) const {
+    const TermId datatype = impl.find_iri(std::string(vocab::rdfs) + "Datatype");
+    return datatype != kNoTerm && impl.flags({range, impl.wk.rdf_type, datatype}) != 0;
   }
 
   bool ours(TermId id) const {
@@ -168,6 +174,12 @@ struct Checker {
               report(t, "datatype",
                      impl.display(t.predicate) + " of " + impl.display(t.subject) + " has range " +
                          impl.display(r) + " but the value is " + impl.display(t.object));
+          } else if (is_user_datatype(r)) {
+            // rdfs:Datatype (e.g. an owl:onDatatype restriction): a data range, not a class
+            if (o.kind != TermKind::Literal)
+              report(t, "datatype",
+                     impl.display(t.predicate) + " has the datatype " + impl.display(r) +
+                         " as range but the value " + impl.display(t.object) + " is not a literal");
           } else if (o.kind == TermKind::Literal && !builtin(range.text)) {
             report(t, "datatype",
                    impl.display(t.predicate) + " has the class " + impl.display(r) +
@@ -185,7 +197,11 @@ struct Checker {
       if (t.predicate == kNoTerm || (t.predicate != value && t.predicate != failed)) continue;
       const Term& o = impl.term(t.object);
       if (!o.has_number) continue;  // reported by datatypes()
-      if (!(o.number >= 0.0 && o.number <= 1.0))
+      if (!std::isfinite(o.number))
+        report(t, "prior-range",
+               impl.display(t.predicate) + " of " + impl.display(t.subject) + " is " + o.text +
+                   ": a prior must be a finite number in [0, 1]");
+      else if (!(o.number >= 0.0 && o.number <= 1.0))
         report(t, "prior-range",
                impl.display(t.predicate) + " of " + impl.display(t.subject) + " is " + o.text +
                    ", outside [0, 1]");
@@ -202,7 +218,11 @@ struct Checker {
     for (const auto& t : triples) {
       if (!quantities.count(t.predicate)) continue;
       const Term& o = impl.term(t.object);
-      if (o.has_number && o.number < 0)
+      if (o.has_number && !std::isfinite(o.number))
+        report(t, "dimension",
+               impl.display(t.predicate) + " of " + impl.display(t.subject) + " is " + o.text +
+                   ": a quantity must be a finite number");
+      else if (o.has_number && o.number < 0)
         report(t, "dimension",
                impl.display(t.predicate) + " of " + impl.display(t.subject) + " is negative (" +
                    o.text + ")");

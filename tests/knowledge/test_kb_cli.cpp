@@ -91,8 +91,8 @@ TEST(KbCli, SetIsPersisted) {
   const auto set = run_cli({"kb", "set", "--kb", store.path(), "CerealBox1", "width", "0.25"});
   ASSERT_EQ(set.status, 0) << set.err;
   EXPECT_TRUE(std::filesystem::exists(store.dir.path() / "airet-updates.journal"));
-  const auto health = run_cli({"kb", "set", "--add", "--kb", store.path(), "ServomotorLeftTiago2",
-                               "rdf:type", "airet:Gripper"});
+  const auto health = run_cli(
+      {"kb", "set", "--add", "--kb", store.path(), "ShelfB", "airet:adjacentTo", "lab:ShelfA"});
   ASSERT_EQ(health.status, 0) << health.err;
   const auto show = run_cli({"kb", "show", "--json", "--kb", store.path(), "CerealBox1"});
   ASSERT_EQ(show.status, 0) << show.err;

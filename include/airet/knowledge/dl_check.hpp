@@ -21,8 +21,11 @@ struct DlCheckOptions {
 
 struct DlCheckResult {
   bool reasoner_available = false;  // false: Konclude not installed (our own checks still run)
-  bool ran = false;                 // Konclude ran to completion
-  bool consistent = true;
+  bool ran = false;                 // Konclude ran to completion and gave a verdict
+  bool consistent = true;           // meaningful only when ran is true
+  // When ran is false: why there is no verdict ("nothing was loaded", "Konclude crashed with
+  // signal 11 (SIGSEGV)", "timed out after 30000 ms", "no verdict in its log", ...).
+  std::string no_verdict_reason;
   std::vector<std::string> unsatisfiable_classes;  // IRIs
   double elapsed_ms = 0;
   std::vector<Diagnostic> diagnostics;  // check "dl": inconsistency, unsatisfiable, failures

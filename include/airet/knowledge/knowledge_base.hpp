@@ -253,6 +253,9 @@ class KnowledgeBase {
   // ignored and cut off; corruption before the last record is an error. Format: docs/knowledge.md.
   void open_journal(const std::filesystem::path& path);
   [[nodiscard]] std::optional<std::filesystem::path> journal_path() const;
+  // Replays the journal at `path` if it exists, without appending to it (later updates go to the
+  // journal opened with open_journal(), if any). Returns the number of records replayed.
+  std::size_t replay_journal(const std::filesystem::path& path);
   // Writes the asserted graph as N-Triples-compatible Turtle, atomically (temp + fsync + rename).
   void save_turtle(const std::filesystem::path& path) const;
 
