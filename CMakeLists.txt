@@ -22,8 +22,12 @@ option(AIRET_BUILD_TESTS "Build the unit tests" ON)
 option(AIRET_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 # Rooms in dependency order. A developer may build a subset (-DAIRET_ROOMS="bt") while other
 # rooms are being written; the default is all of them.
-set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent)
+set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harness)
 set(AIRET_ROOMS "${AIRET_ALL_ROOMS}" CACHE STRING "Rooms to build (subset of ${AIRET_ALL_ROOMS})")
+# The harness room was split out of agent: a build configured before the split still gets it.
+if("agent" IN_LIST AIRET_ROOMS AND NOT "harness" IN_LIST AIRET_ROOMS)
+  list(APPEND AIRET_ROOMS harness)
+endif()
 
 include(cmake/AiretHelpers.cmake)
 include(cmake/AiretDependencies.cmake)

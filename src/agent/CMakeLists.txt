@@ -1,5 +1,6 @@
 airet_add_room(agent
-  SOURCES context.cpp priors.cpp desire_domain.cpp nodes.cpp mission.cpp scenario.cpp sweep.cpp demo.cpp
-  DEPS airet::knowledge airet::reasoner airet::inference airet::bt airet::skills airet::sim
+  SOURCES context.cpp robot.cpp selector.cpp strategy.cpp priors.cpp desire_domain.cpp nodes.cpp
+          agent.cpp
+  DEPS airet::knowledge airet::reasoner airet::inference airet::bt airet::skills
        nlohmann_json::nlohmann_json
-  PRIVATE_DEPS fmt::fmt yaml-cpp)
+  PRIVATE_DEPS fmt::fmt)

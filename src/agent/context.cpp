@@ -2,16 +2,6 @@
 
 namespace airet::agent {
 
-const char* to_string(Mode mode) {
-  return mode == Mode::Airet ? "airet" : "baseline";
-}
-
-std::optional<Mode> parse_mode(std::string_view text) {
-  if (text == "airet") return Mode::Airet;
-  if (text == "baseline") return Mode::Baseline;
-  return std::nullopt;
-}
-
 nlohmann::ordered_json to_json(const ExecutedAction& a) {
   nlohmann::ordered_json j = {
       {"task", a.task},     {"action", a.action_id},      {"side", a.side},

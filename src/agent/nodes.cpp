@@ -51,8 +51,8 @@ class ReasonNode : public bt::SyncActionNode {
     const std::string task = required_input(*this, "task");
     const std::string object = input_or(*this, "object");
     const std::string target = input_or(*this, "target");
-    auto priors = context_.mode == Mode::Airet ? reason(robot, task, object, target)
-                                               : baseline_habits(robot, task, object, target);
+    if (context_.strategy == nullptr) throw bt::RuntimeError("Reason: the agent has no strategy");
+    auto priors = context_.strategy->priors({robot, task, object, target});
     if (!last_ || changed(*last_, *priors)) report(*priors);
     last_ = priors;
     setOutput("priors", ActionPriorsPtr(priors));
@@ -60,46 +60,6 @@ class ReasonNode : public bt::SyncActionNode {
   }
 
  private:
-  std::shared_ptr<ActionPriors> reason(const std::string& robot, const std::string& task,
-                                       const std::string& object, const std::string& target) {
-    if (context_.reasoner == nullptr) throw bt::RuntimeError("Reason: Airet mode needs a reasoner");
-    reasoner::Query query;
-    query.robot = robot;
-    const auto parsed = reasoner::parse_task(task);
-    if (!parsed) throw bt::RuntimeError("Reason: unknown task '" + task + "' (pick, place, move)");
-    query.task = *parsed;
-    query.object = object;
-    if (!target.empty()) query.target = target;
-    auto answer = std::make_shared<const reasoner::Answer>(context_.reasoner->reason(query));
-    auto priors = std::make_shared<ActionPriors>(priors_from_answer(*answer));
-    priors->answer = std::move(answer);
-    return priors;
-  }
-
-  // The baseline has no reasoner: one template per arm, in its fixed order, with equal habits.
-  std::shared_ptr<ActionPriors> baseline_habits(const std::string& robot, const std::string& task,
-                                                const std::string& object,
-                                                const std::string& target) const {
-    auto priors = std::make_shared<ActionPriors>();
-    priors->robot = robot;
-    priors->task = task;
-    priors->object = object;
-    priors->target = target;
-    for (const auto& side : context_.baseline_order) {
-      for (const auto& arm : context_.arms) {
-        if (arm.side != side) continue;
-        CandidateAction c;
-        c.id = task + (side == "left" ? "Left" : "Right");
-        c.arm = arm.name;
-        c.side = arm.side;
-        c.gripper = arm.gripper;
-        c.gripper_type = arm.gripper_type;
-        priors->candidates.push_back(c);
-      }
-    }
-    return priors;
-  }
-
   static bool changed(const ActionPriors& a, const ActionPriors& b) {
     if (a.candidates.size() != b.candidates.size() || a.idle_prior != b.idle_prior) return true;
     for (std::size_t i = 0; i < a.candidates.size(); ++i)
@@ -169,9 +129,10 @@ class DesiredStateNode : public bt::StatefulActionNode {
   NodeStatus onRunning() override { return step(); }
 
   void onHalted() override {
+    stop_waiting();
     if (running_) {
-      context_.skills->cancel(running_->id);
-      finish_skill(context_.skills->status(running_->id));
+      backend().cancel(running_->id);
+      finish_skill(backend().status(running_->id));
     }
   }
 
@@ -182,31 +143,34 @@ class DesiredStateNode : public bt::StatefulActionNode {
     double started_at = 0;
   };
 
+  skills::RobotBackend& backend() const {
+    if (context_.backend == nullptr)
+      throw bt::RuntimeError("node [" + fullPath() + "] runs without a robot backend");
+    return *context_.backend;
+  }
+
   NodeStatus step() {
     if (running_) {
-      const auto status = context_.skills->status(running_->id);
-      if (status.state == skills::SkillState::running) {
-        note_wakeup(status.finishes_at);
-        return NodeStatus::RUNNING;
-      }
+      const auto status = backend().status(running_->id);
+      if (status.state == skills::SkillState::running) return NodeStatus::RUNNING;
       finish_skill(status);
     }
+    // An idle decision lasts until the next decision: it is re-taken on every tick.
+    stop_waiting();
+    if (context_.strategy == nullptr)
+      throw bt::RuntimeError("node [" + fullPath() + "] runs without a strategy");
 
     ActionPriorsPtr priors;
     if (auto p = getInput<ActionPriorsPtr>("priors")) priors = p.value();
     auto domain = detail::build_desire_domain(spec_, priors.get(), context_);
     if (!selector_ || domain.domain.actions.size() != selector_->domain().actions.size() ||
-        !same_actions(domain.domain, selector_->domain())) {
-      auto options = context_.selector;
-      options.flavour =
-          context_.mode == Mode::Airet ? inference::Flavour::Airet : inference::Flavour::Baseline;
-      selector_.emplace(domain.domain, options);
-    }
+        !same_actions(domain.domain, selector_->domain()))
+      selector_ = context_.strategy->make_selector(domain.domain);
 
     inference::Observations observations;
     nlohmann::ordered_json observed = nlohmann::ordered_json::object();
     for (const auto& o : domain.observed) {
-      const auto seen = context_.perception->observe({o.query, o.subject, o.argument});
+      const auto seen = backend().observe({o.query, o.subject, o.argument});
       observations[o.predicate] = seen.value;
       observed[o.predicate] = seen.value;
     }
@@ -229,7 +193,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     }
     const auto& binding = domain.bindings[*decision.action];
     if (binding.task == "idle") {
-      note_wakeup(context_.now() + idle_wait_s);
+      wait_idle();
       return NodeStatus::RUNNING;
     }
     if (++attempts_ > context_.max_skill_attempts) {
@@ -239,27 +203,33 @@ class DesiredStateNode : public bt::StatefulActionNode {
     RunningSkill skill;
     skill.binding = binding;
     skill.started_at = context_.now();
-    skill.id = context_.skills->start(binding.request);
+    skill.id = backend().start(binding.request);
     running_ = std::move(skill);
-    const auto status = context_.skills->status(running_->id);
+    const auto status = backend().status(running_->id);
     if (status.state != skills::SkillState::running) {
       finish_skill(status);
-      note_wakeup(context_.now() + idle_wait_s);
-    } else {
-      note_wakeup(status.finishes_at);
+      wait_idle();  // a skill refused at once: wait a little before deciding again
     }
     return NodeStatus::RUNNING;
+  }
+
+  // Waiting is the backend's job: idling is a skill the robot executes, so the backend knows
+  // when the agent wants to decide again (RobotBackend::next_skill_end).
+  void wait_idle() {
+    stop_waiting();
+    waiting_ = backend().start(
+        skills::SkillRequest("idle").with("duration", fmt::format("{}", context_.idle_wait_s)));
+  }
+
+  void stop_waiting() {
+    if (waiting_) backend().cancel(*waiting_);
+    waiting_.reset();
   }
 
   static bool same_actions(const inference::Domain& a, const inference::Domain& b) {
     for (std::size_t i = 0; i < a.actions.size(); ++i)
       if (a.actions[i].name != b.actions[i].name) return false;
     return true;
-  }
-
-  void note_wakeup(double time) {
-    if (!context_.next_event_time || time < *context_.next_event_time)
-      context_.next_event_time = time;
   }
 
   void finish_skill(const skills::SkillStatus& status) {
@@ -280,9 +250,8 @@ class DesiredStateNode : public bt::StatefulActionNode {
     a.ended_at = context_.now();
     if (success && b.task == "pick") context_.held_by[spec_.object] = b.candidate.arm;
     if (success && b.task == "place") context_.held_by.erase(spec_.object);
-    if (context_.mode == Mode::Airet && context_.reasoner != nullptr && !b.candidate.id.empty() &&
-        (b.task == "pick" || b.task == "place"))
-      context_.reasoner->record_outcome(b.candidate.id, success);
+    if (context_.strategy != nullptr && (b.task == "pick" || b.task == "place"))
+      context_.strategy->on_outcome(b.candidate, success);
 
     Event e;
     e.time = context_.now();
@@ -348,12 +317,11 @@ class DesiredStateNode : public bt::StatefulActionNode {
     context_.log.add(std::move(e));
   }
 
-  static constexpr double idle_wait_s = 1.0;  // how long an idle decision waits before re-deciding
-
   AgentContext& context_;
   detail::DesireSpec spec_;
-  std::optional<inference::ActionSelector> selector_;
+  std::unique_ptr<Selector> selector_;
   std::optional<RunningSkill> running_;
+  std::optional<skills::SkillId> waiting_;  // the idle skill of the last idle decision
   std::size_t attempts_ = 0;
   std::string last_choice_;
 };
@@ -369,8 +337,8 @@ class UpdateKnowledgeNode : public bt::SyncActionNode {
 
  protected:
   NodeStatus tick() override {
-    if (context_.faults == nullptr) return NodeStatus::SUCCESS;
-    for (const auto& signal : context_.faults->poll_fault_signals()) apply(signal);
+    if (context_.backend == nullptr) return NodeStatus::SUCCESS;
+    for (const auto& signal : context_.backend->poll_fault_signals()) apply(signal);
     return NodeStatus::SUCCESS;
   }
 
@@ -383,21 +351,13 @@ class UpdateKnowledgeNode : public bt::SyncActionNode {
               {"kind", signal.kind},
               {"confidence", signal.confidence},
               {"reported_at", signal.time}};
-    const bool reasoning = context_.mode == Mode::Airet && context_.reasoner != nullptr;
-    if (!reasoning) {
-      e.message = fmt::format("fault report: {} {} (no reasoner: not taken into account)",
+    if (context_.strategy == nullptr) {
+      e.message = fmt::format("fault report: {} {} (no strategy: not taken into account)",
                               signal.component, signal.kind);
-    } else if (signal.kind == "failed") {
-      context_.reasoner->report_fault(signal.component);
-      e.message = fmt::format("fault report: {} failed → knowledge updated", signal.component);
-      e.kind = "knowledge";
-    } else if (signal.kind == "recovered") {
-      context_.reasoner->report_repair(signal.component);
-      e.message = fmt::format("fault report: {} recovered → knowledge updated", signal.component);
-      e.kind = "knowledge";
     } else {
-      e.message = fmt::format("fault report: {} {} (transient, knowledge unchanged)",
-                              signal.component, signal.kind);
+      auto response = context_.strategy->on_fault(signal);
+      e.message = std::move(response.message);
+      if (response.knowledge_changed) e.kind = "knowledge";
     }
     context_.log.add(std::move(e));
   }
@@ -418,8 +378,10 @@ void register_condition(bt::BehaviorTreeFactory& factory, AgentContext& context,
       [&context, predicate, subject, argument](bt::TreeNode& node) {
         const std::string s = required_input(node, subject);
         const std::string a = argument != nullptr ? input_or(node, argument) : std::string();
-        return context.perception->observe({predicate, s, a}).value ? NodeStatus::SUCCESS
-                                                                    : NodeStatus::FAILURE;
+        if (context.backend == nullptr)
+          throw bt::RuntimeError("node [" + node.fullPath() + "] runs without a robot backend");
+        return context.backend->observe({predicate, s, a}).value ? NodeStatus::SUCCESS
+                                                                 : NodeStatus::FAILURE;
       },
       std::move(ports));
 }

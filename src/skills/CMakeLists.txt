@@ -1,1 +1,1 @@
-airet_add_room(skills SOURCES skills.cpp)
+airet_add_room(skills SOURCES skills.cpp scripted_backend.cpp)

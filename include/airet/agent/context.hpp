@@ -1,34 +1,17 @@
 #pragma once
-// Everything the Airet behaviour-tree nodes share during one mission: the mode, the knowledge and
-// reasoner (Airet mode only), the skill backend, and the mission log they write to.
+// Everything the Airet behaviour-tree nodes share while one agent runs: the robot's backend, the
+// strategy (Airet or baseline), and the mission log they write to.
 #include <functional>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "airet/inference/action_selection.hpp"
-#include "airet/knowledge/knowledge_base.hpp"
-#include "airet/reasoner/reasoner.hpp"
-#include "airet/skills/fault_signal.hpp"
-#include "airet/skills/perception.hpp"
-#include "airet/skills/skill.hpp"
+#include "airet/agent/strategy.hpp"
+#include "airet/skills/backend.hpp"
 
 namespace airet::agent {
-
-enum class Mode { Airet, Baseline };
-const char* to_string(Mode mode);
-std::optional<Mode> parse_mode(std::string_view text);  // "airet" | "baseline"
-
-// An arm as the skill backend knows it; the baseline builds its action templates from these.
-struct ArmDescription {
-  std::string name;
-  std::string side;  // "left" | "right"
-  std::string gripper;
-  std::string gripper_type;  // ontology class name: "ServoElectricGripper", "VacuumGripper"
-};
 
 // One skill execution, as the case-study table lists it.
 struct ExecutedAction {
@@ -67,28 +50,17 @@ class MissionLog {
 };
 
 struct AgentContext {
-  Mode mode = Mode::Airet;
-  std::string robot;
-  knowledge::KnowledgeBase* knowledge = nullptr;  // Airet mode
-  reasoner::Reasoner* reasoner = nullptr;         // Airet mode
-  skills::SkillExecutor* skills = nullptr;
-  skills::Perception* perception = nullptr;
-  skills::FaultSignalSource* faults = nullptr;
-  std::function<double()> clock;  // backend time, seconds
-
-  std::vector<ArmDescription> arms;  // the robot's arms, as the backend knows them
-  std::vector<std::string> baseline_order = {"right",
-                                             "left"};  // the baseline's fixed template order
-  inference::SelectorOptions selector;                 // flavour is set from `mode`
-  std::size_t max_skill_attempts = 50;  // per desired-state activation: a guard, not a policy
+  std::string robot;                        // the default for Reason nodes without a `robot`
+  skills::RobotBackend* backend = nullptr;  // skills, perception, fault signals, time
+  Strategy* strategy = nullptr;             // where E comes from, which selector decides
+  std::size_t max_skill_attempts = 50;      // per desired-state activation: a guard, not a policy
+  double idle_wait_s = 1.0;                 // how long an idle decision waits before re-deciding
 
   MissionLog log;
   // Which arm holds which object, as the agent believes from its own successful picks.
   std::map<std::string, std::string> held_by;
-  // When the earliest running skill is expected to end (the runner advances time to it).
-  std::optional<double> next_event_time;
 
-  double now() const { return clock ? clock() : 0.0; }
+  double now() const { return backend != nullptr ? backend->now() : 0.0; }
 };
 
 }  // namespace airet::agent

@@ -1,6 +1,7 @@
 #pragma once
-// The mission runner: a behaviour tree with the Airet nodes drives one robot in the retail
-// simulator until the tree finishes or the simulated time budget runs out. Airet mode reasons
+// Missions in the retail simulator: the agent (airet/agent/agent.hpp) drives one simulated robot
+// until the tree finishes or the simulated time budget runs out, and the outcome is judged
+// against the simulator's truth (a product tipped or broken is irrecoverable). Airet mode reasons
 // with the knowledge base; baseline mode is Pezzato et al.'s framework (no reasoner, habits
 // instead of E, fixed action order) for honest comparisons.
 #include <cstdint>
@@ -15,10 +16,18 @@
 #include <nlohmann/json.hpp>
 
 #include "airet/agent/context.hpp"
+#include "airet/agent/robot.hpp"
+#include "airet/agent/strategy.hpp"
 #include "airet/bt/types.hpp"
 #include "airet/sim/world.hpp"
 
-namespace airet::agent {
+namespace airet::harness {
+
+using agent::Event;
+using agent::ExecutedAction;
+using agent::Mode;
+using agent::parse_mode;
+using agent::to_string;
 
 struct MissionConfig {
   std::filesystem::path tree;                    // BehaviorTree.CPP v4 XML
@@ -31,6 +40,9 @@ struct MissionConfig {
   std::size_t max_ticks = 100000;
   std::map<std::string, std::string> blackboard;  // initial root blackboard (robot is added)
   std::vector<std::string> baseline_order = {"right", "left"};
+  // The robot as the baseline knows it (it has no knowledge base); empty: the arms the world
+  // file declares for the robot.
+  std::optional<agent::RobotConfiguration> baseline_robot;
   inference::SelectorOptions selector;
   reasoner::Options reasoner;
 };
@@ -57,7 +69,7 @@ class Trial {
   // Advances simulated time to the next thing that can happen (a skill ending, the next
   // perception period); false once the time budget is spent.
   virtual bool advance() = 0;
-  virtual AgentContext& context() = 0;
+  virtual agent::AgentContext& context() = 0;
   // Halts the tree if it still runs and reports the outcome.
   virtual MissionResult finish(bt::NodeStatus last_status) = 0;
 };
@@ -81,6 +93,10 @@ class Mission {
  private:
   MissionConfig config_;
   sim::World world_;
+  agent::RobotConfiguration declared_robot_;  // from the world file, for the baseline
 };
 
-}  // namespace airet::agent
+// The robot's arms as a world file declares them (the configuration, not the simulated state).
+agent::RobotConfiguration declared_configuration(const sim::World& world, std::string_view robot);
+
+}  // namespace airet::harness

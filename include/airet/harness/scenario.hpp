@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "airet/agent/mission.hpp"
+#include "airet/harness/mission.hpp"
 
-namespace airet::agent {
+namespace airet::harness {
 
 // An action the scenario expects, matched field by field (empty fields match anything).
 struct ExpectedAction {
@@ -59,4 +59,4 @@ nlohmann::ordered_json cases_json(const std::vector<ScenarioOutcome>& outcomes);
 // A readable version of Table 6-1.
 std::string cases_table(const std::vector<ScenarioOutcome>& outcomes);
 
-}  // namespace airet::agent
+}  // namespace airet::harness

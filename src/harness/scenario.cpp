@@ -1,4 +1,4 @@
-#include "airet/agent/scenario.hpp"
+#include "airet/harness/scenario.hpp"
 
 #include <algorithm>
 #include <set>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-namespace airet::agent {
+namespace airet::harness {
 namespace {
 
 namespace fs = std::filesystem;
@@ -276,4 +276,4 @@ std::string cases_table(const std::vector<ScenarioOutcome>& outcomes) {
   return out;
 }
 
-}  // namespace airet::agent
+}  // namespace airet::harness

@@ -4,16 +4,16 @@
 
 #include <algorithm>
 
-#include "airet/agent/mission.hpp"
 #include "airet/agent/nodes.hpp"
 #include "airet/bt/factory.hpp"
+#include "airet/harness/mission.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
 
-using airet::agent::Mission;
-using airet::agent::MissionConfig;
-using airet::agent::Mode;
+using airet::harness::Mission;
+using airet::harness::MissionConfig;
+using airet::harness::Mode;
 using airet::testing::source_path;
 
 MissionConfig config(const std::string& tree, Mode mode = Mode::Airet) {
@@ -28,7 +28,7 @@ MissionConfig config(const std::string& tree, Mode mode = Mode::Airet) {
 }
 
 TEST(DesiredState, SucceedsOnTheFirstTickWhenTheStateAlreadyHolds) {
-  auto c = config("tests/agent/data/at-home.xml");
+  auto c = config("tests/harness/data/at-home.xml");
   c.blackboard["location"] = "Home";
   const auto r = Mission(c).run(1);
   EXPECT_EQ(r.status, "SUCCESS");
@@ -37,7 +37,7 @@ TEST(DesiredState, SucceedsOnTheFirstTickWhenTheStateAlreadyHolds) {
 }
 
 TEST(DesiredState, MovesTheBaseToReachADesiredLocation) {
-  auto c = config("tests/agent/data/at-home.xml");
+  auto c = config("tests/harness/data/at-home.xml");
   c.blackboard["location"] = "ShelfB";
   const auto r = Mission(c).run(1);
   EXPECT_EQ(r.status, "SUCCESS");
@@ -48,7 +48,7 @@ TEST(DesiredState, MovesTheBaseToReachADesiredLocation) {
 }
 
 TEST(DesiredState, HaltingCancelsTheRunningSkill) {
-  auto c = config("tests/agent/data/at-home.xml");
+  auto c = config("tests/harness/data/at-home.xml");
   c.blackboard["location"] = "ShelfC";
   const Mission mission(c);
   auto trial = mission.start(1);
@@ -61,7 +61,7 @@ TEST(DesiredState, HaltingCancelsTheRunningSkill) {
 }
 
 TEST(DesiredState, AnUnknownPredicateIsAnError) {
-  const Mission mission(config("tests/agent/data/bad-predicate.xml"));
+  const Mission mission(config("tests/harness/data/bad-predicate.xml"));
   try {
     (void)mission.run(1);
     FAIL() << "expected an error";
@@ -85,10 +85,10 @@ TEST(UpdateKnowledge, OnlyAiretTakesFaultReportsIntoAccount) {
 }
 
 TEST(Mission, RejectsABrokenTreeBeforeAnyTrial) {
-  auto c = config("tests/agent/data/at-home.xml");
-  c.tree = source_path("tests/agent/data/missing.xml");
+  auto c = config("tests/harness/data/at-home.xml");
+  c.tree = source_path("tests/harness/data/missing.xml");
   EXPECT_THROW(Mission{c}, std::exception);
-  c = config("tests/agent/data/at-home.xml");
+  c = config("tests/harness/data/at-home.xml");
   c.robot = "Tiago9";
   try {
     Mission m(c);

@@ -1,11 +1,11 @@
-#include "airet/agent/demo.hpp"
+#include "airet/harness/demo.hpp"
 
 #include <algorithm>
 #include <chrono>
 
 #include <fmt/format.h>
 
-namespace airet::agent {
+namespace airet::harness {
 namespace {
 
 constexpr std::uint64_t kDemoSeed = 7;
@@ -97,4 +97,4 @@ nlohmann::ordered_json demo_json(const DemoResult& r) {
           {"adapted", r.adapted},     {"mission", to_json(r.mission)}, {"events", events}};
 }
 
-}  // namespace airet::agent
+}  // namespace airet::harness

@@ -1,5 +1,5 @@
 // `airet run`, `airet cases`, `airet sweep`, `airet demo` and `airet bench decide`: thin wrappers
-// around the agent room.
+// around the harness room (missions in the simulator).
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -13,11 +13,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "airet/agent/demo.hpp"
-#include "airet/agent/mission.hpp"
 #include "airet/agent/nodes.hpp"
-#include "airet/agent/scenario.hpp"
-#include "airet/agent/sweep.hpp"
+#include "airet/harness/demo.hpp"
+#include "airet/harness/mission.hpp"
+#include "airet/harness/scenario.hpp"
+#include "airet/harness/sweep.hpp"
 #include "bench_timing.hpp"
 #include "command.hpp"
 #include "node_palette.hpp"
@@ -69,13 +69,13 @@ void print_event(const agent::Event& e) {
 }
 
 void run_mission_command(const RunArgs& args) {
-  agent::MissionConfig config;
+  harness::MissionConfig config;
   config.tree = args.tree;
   config.world = args.world;
   for (const auto& k : args.kb) config.knowledge.emplace_back(k);
   if (!args.journal.empty()) config.journal = args.journal;
   config.robot = args.robot;
-  const auto mode = agent::parse_mode(args.mode);
+  const auto mode = harness::parse_mode(args.mode);
   if (!mode) throw CLI::ValidationError("--mode", "must be airet or baseline");
   config.mode = *mode;
   config.time_budget_s = args.time_budget;
@@ -83,7 +83,7 @@ void run_mission_command(const RunArgs& args) {
   if (!args.object.empty()) config.blackboard["object"] = args.object;
   if (!args.target.empty()) config.blackboard["target"] = args.target;
   if (!args.location.empty()) config.blackboard["location"] = args.location;
-  const agent::Mission mission(config);
+  const harness::Mission mission(config);
 
   std::unique_ptr<TraceFile> trace;
   if (!args.trace.empty()) trace = std::make_unique<TraceFile>(args.trace);
@@ -99,7 +99,7 @@ void run_mission_command(const RunArgs& args) {
     const auto result = mission.run(seed, on_event, false);
     successes += result.success ? 1 : 0;
     irrecoverable += result.irrecoverable ? 1 : 0;
-    if (args.json && i < 100) trials.push_back(agent::to_json(result));
+    if (args.json && i < 100) trials.push_back(harness::to_json(result));
   }
   const std::size_t n = std::max<std::size_t>(args.trials, 1);
   const double rate = static_cast<double>(successes) / static_cast<double>(n);
@@ -126,18 +126,18 @@ struct CasesArgs {
 };
 
 void run_cases(const CasesArgs& args) {
-  auto scenarios = agent::load_scenarios(args.folder);
+  auto scenarios = harness::load_scenarios(args.folder);
   if (!args.only.empty()) {
-    std::erase_if(scenarios, [&](const agent::Scenario& s) {
+    std::erase_if(scenarios, [&](const harness::Scenario& s) {
       return std::find(args.only.begin(), args.only.end(), s.id) == args.only.end();
     });
   }
-  std::vector<agent::ScenarioOutcome> outcomes;
-  for (const auto& s : scenarios) outcomes.push_back(agent::run_scenario(s, args.trials));
+  std::vector<harness::ScenarioOutcome> outcomes;
+  for (const auto& s : scenarios) outcomes.push_back(harness::run_scenario(s, args.trials));
   if (args.json)
-    std::cout << agent::cases_json(outcomes).dump(2) << '\n';
+    std::cout << harness::cases_json(outcomes).dump(2) << '\n';
   else
-    std::cout << agent::cases_table(outcomes);
+    std::cout << harness::cases_table(outcomes);
 }
 
 struct SweepArgs {
@@ -146,15 +146,15 @@ struct SweepArgs {
 };
 
 void run_sweep(const SweepArgs& args) {
-  const auto figure = agent::parse_figure(args.figure);
+  const auto figure = harness::parse_figure(args.figure);
   if (!figure) throw CLI::ValidationError("--figure", "must be 4-6 or 4-7");
-  const auto sweep = agent::compute_sweep(*figure);
-  if (!args.svg.empty()) agent::write_file_atomically(args.svg, agent::sweep_svg(sweep));
-  if (!args.csv.empty()) agent::write_file_atomically(args.csv, agent::sweep_csv(sweep));
+  const auto sweep = harness::compute_sweep(*figure);
+  if (!args.svg.empty()) harness::write_file_atomically(args.svg, harness::sweep_svg(sweep));
+  if (!args.csv.empty()) harness::write_file_atomically(args.csv, harness::sweep_csv(sweep));
   if (args.json)
-    std::cout << agent::sweep_json(sweep).dump(2) << '\n';
+    std::cout << harness::sweep_json(sweep).dump(2) << '\n';
   else
-    std::cout << agent::sweep_summary(sweep);
+    std::cout << harness::sweep_summary(sweep);
 }
 
 // One full decision is a tick in which the Reason node answers, the desired-state node runs
@@ -165,8 +165,8 @@ std::vector<Latency> benchmark_decisions(const fs::path& root) {
   using Clock = std::chrono::steady_clock;
   std::vector<Latency> results;
   for (const char* id : {"1-B", "2-A", "3-A"}) {
-    const auto scenario = agent::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
-    const agent::Mission mission(scenario.mission);
+    const auto scenario = harness::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
+    const harness::Mission mission(scenario.mission);
     std::vector<double> first_tick, warm_tick;
     for (int i = 0; i < 300; ++i) {
       auto trial = mission.start(scenario.seed, {}, false);
@@ -186,8 +186,8 @@ std::vector<Latency> benchmark_decisions(const fs::path& root) {
     results.push_back(summarize(fmt::format("decision {} next tick (warm)", id), warm_tick));
   }
   for (const char* id : {"1-A", "1-B", "2-A", "3-A", "4-A", "4-B"}) {
-    const auto scenario = agent::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
-    const agent::Mission mission(scenario.mission);
+    const auto scenario = harness::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
+    const harness::Mission mission(scenario.mission);
     std::uint64_t seed = scenario.seed;
     results.push_back(measure(
         fmt::format("whole case-study run {} (incl. knowledge load)", id),
@@ -198,7 +198,7 @@ std::vector<Latency> benchmark_decisions(const fs::path& root) {
 
 }  // namespace
 
-void add_agent_commands(CLI::App& app, CLI::App& bench) {
+void add_harness_commands(CLI::App& app, CLI::App& bench) {
   node_palette().push_back([](bt::BehaviorTreeFactory& factory) {
     static agent::AgentContext listing_only;  // the nodes are only listed or checked, never ticked
     agent::register_agent_nodes(factory, listing_only);
@@ -255,8 +255,8 @@ void add_agent_commands(CLI::App& app, CLI::App& bench) {
   demo->add_flag("--json", *demo_json, "print the mission's events as one JSON document");
   demo->callback([demo_json] {
     const auto result =
-        agent::run_demo(fs::path(AIRET_SOURCE_DIR), *demo_json ? nullptr : &std::cout);
-    if (*demo_json) std::cout << agent::demo_json(result).dump(2) << '\n';
+        harness::run_demo(fs::path(AIRET_SOURCE_DIR), *demo_json ? nullptr : &std::cout);
+    if (*demo_json) std::cout << harness::demo_json(result).dump(2) << '\n';
     if (!result.completed) throw ExitStatus{1};
   });
 

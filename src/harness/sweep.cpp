@@ -1,4 +1,4 @@
-#include "airet/agent/sweep.hpp"
+#include "airet/harness/sweep.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace airet::agent {
+namespace airet::harness {
 namespace {
 
 constexpr int kIterations = 100;  // E in steps of 0.01 from 0 to 1
@@ -242,4 +242,4 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   std::filesystem::rename(temporary, path);
 }
 
-}  // namespace airet::agent
+}  // namespace airet::harness

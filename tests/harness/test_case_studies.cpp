@@ -4,24 +4,24 @@
 
 #include <algorithm>
 
-#include "airet/agent/scenario.hpp"
+#include "airet/harness/scenario.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
 
 using airet::agent::ExecutedAction;
-using airet::agent::load_scenario;
-using airet::agent::run_scenario;
+using airet::harness::load_scenario;
+using airet::harness::run_scenario;
 using airet::testing::source_path;
 
-airet::agent::ScenarioOutcome run(const std::string& id, std::size_t trials = 1) {
-  static std::map<std::string, airet::agent::Scenario> scenarios;
+airet::harness::ScenarioOutcome run(const std::string& id, std::size_t trials = 1) {
+  static std::map<std::string, airet::harness::Scenario> scenarios;
   auto [it, fresh] = scenarios.try_emplace(id);
   if (fresh) it->second = load_scenario(source_path("scenarios/" + id + ".yaml"));
   return run_scenario(it->second, trials);
 }
 
-std::vector<ExecutedAction> picks(const airet::agent::MissionResult& r) {
+std::vector<ExecutedAction> picks(const airet::harness::MissionResult& r) {
   std::vector<ExecutedAction> out;
   for (const auto& a : r.actions)
     if (a.task == "pick") out.push_back(a);

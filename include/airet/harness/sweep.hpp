@@ -11,7 +11,7 @@
 
 #include "airet/inference/action_selection.hpp"
 
-namespace airet::agent {
+namespace airet::harness {
 
 enum class Figure { Opposite4_6, Together4_7 };
 std::optional<Figure> parse_figure(std::string_view text);  // "4-6" | "4-7"
@@ -38,4 +38,4 @@ nlohmann::ordered_json sweep_json(const Sweep& sweep);
 // Writes a file whole or not at all (temporary file, fsync, rename).
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
-}  // namespace airet::agent
+}  // namespace airet::harness

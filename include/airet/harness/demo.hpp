@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "airet/agent/mission.hpp"
+#include "airet/harness/mission.hpp"
 
-namespace airet::agent {
+namespace airet::harness {
 
 struct DemoResult {
   bool completed = false;  // the mission ran to its end
@@ -28,4 +28,4 @@ MissionConfig demo_mission(const std::filesystem::path& root);
 DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress);
 nlohmann::ordered_json demo_json(const DemoResult& result);
 
-}  // namespace airet::agent
+}  // namespace airet::harness

@@ -1,14 +1,14 @@
 // Thesis §4-3, Figures 4-6 and 4-7, recomputed with the engine.
 #include <gtest/gtest.h>
 
-#include "airet/agent/sweep.hpp"
+#include "airet/harness/sweep.hpp"
 
 namespace {
 
-using airet::agent::compute_sweep;
-using airet::agent::Figure;
+using airet::harness::compute_sweep;
+using airet::harness::Figure;
 
-std::size_t index_of(const airet::agent::Sweep& s, const std::string& name) {
+std::size_t index_of(const airet::harness::Sweep& s, const std::string& name) {
   for (std::size_t i = 0; i < s.actions.size(); ++i)
     if (s.actions[i] == name) return i;
   ADD_FAILURE() << "no action " << name;
@@ -46,12 +46,12 @@ TEST(Sweep, PicksSwapHalfWay_4_6) {
 }
 
 TEST(Sweep, SvgHasAxesLegendAndTheCrossing) {
-  const auto svg = airet::agent::sweep_svg(compute_sweep(Figure::Together4_7));
+  const auto svg = airet::harness::sweep_svg(compute_sweep(Figure::Together4_7));
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   for (const char* text :
        {"q(π)", "iteration", "idle", "pickLeft", "pickRight", "place", "✱ E = 0.37"})
     EXPECT_NE(svg.find(text), std::string::npos) << text;
-  const auto csv = airet::agent::sweep_csv(compute_sweep(Figure::Together4_7));
+  const auto csv = airet::harness::sweep_csv(compute_sweep(Figure::Together4_7));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 102);  // header + 101 points
 }
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "airet/agent/scenario.hpp"
+#include "airet/harness/scenario.hpp"
 #include "support/run_cli.hpp"
 
 namespace {
@@ -22,7 +22,7 @@ std::string error_of(const std::string& yaml) {
     text.replace(at, 5, dir.string());
   std::ofstream(file) << text;
   try {
-    (void)airet::agent::load_scenario(file);
+    (void)airet::harness::load_scenario(file);
   } catch (const std::exception& e) {
     fs::remove(file);
     return e.what();
@@ -82,7 +82,7 @@ TEST(ScenarioFiles, YamlSyntaxErrorHasALine) {
 }
 
 TEST(ScenarioFiles, EveryBundledScenarioLoads) {
-  const auto all = airet::agent::load_scenarios(source_path("scenarios"));
+  const auto all = airet::harness::load_scenarios(source_path("scenarios"));
   ASSERT_EQ(all.size(), 6u);
   EXPECT_EQ(all.front().id, "1-A");
   EXPECT_EQ(all.back().id, "4-B");
