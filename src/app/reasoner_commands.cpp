@@ -26,6 +26,7 @@ struct ReasonArgs {
   std::string object;
   std::string target;
   std::vector<std::string> failed;
+  std::vector<std::string> out_of_service;
   bool json = false;
   bool no_timing = false;
 };
@@ -48,6 +49,7 @@ void run_reason(const ReasonArgs& args) {
   if (!args.target.empty()) query.target = args.target;
   try {
     for (const auto& component : args.failed) reasoner.report_fault(component);
+    for (const auto& component : args.out_of_service) reasoner.report_out_of_service(component);
     const auto answer = reasoner.reason(query);
     if (args.json)
       std::cout << reasoner::to_json(answer, !args.no_timing).dump(2) << '\n';
@@ -93,6 +95,18 @@ reasoner::Query pick_query(const std::string& robot, const std::string& object) 
   return q;
 }
 
+Latency latency_of(std::string name, std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  Latency l;
+  l.name = std::move(name);
+  l.samples = us.size();
+  l.p50_us = us[us.size() / 2];
+  l.p99_us = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+  l.min_us = us.front();
+  for (double v : us) l.mean_us += v / static_cast<double>(us.size());
+  return l;
+}
+
 void run_reasoner_bench(const ReasonerBenchArgs& args) {
   std::vector<std::filesystem::path> paths(args.kb.begin(), args.kb.end());
   if (paths.empty()) paths = default_airlab();
@@ -134,6 +148,19 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
         n));
     results.push_back(measure(
         std::string(c.name) + " (cached)", [&] { (void)r.reason(q); }, n));
+    // A change to the robot (through the knowledge room) makes every candidate action be
+    // evaluated again; only the query is timed. Constraints and action types stay read.
+    const auto robot = kb.require(c.robot);
+    const auto comment = kb.iri(std::string(knowledge::vocab::rdfs) + "comment");
+    std::vector<double> us;
+    for (std::size_t i = 0; i < n + 100; ++i) {
+      kb.set(robot, comment, knowledge::Value::text(i % 2 ? "a" : "b"));
+      const auto start = std::chrono::steady_clock::now();
+      (void)r.reason(q);
+      const std::chrono::duration<double, std::micro> e = std::chrono::steady_clock::now() - start;
+      if (i >= 100) us.push_back(e.count());
+    }
+    results.push_back(latency_of(std::string(c.name) + " (every candidate re-evaluated)", us));
   }
   {
     // A fault report (through the knowledge room) then the query: only the left pick is redone.
@@ -157,15 +184,7 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
       const std::chrono::duration<double, std::micro> e = std::chrono::steady_clock::now() - start;
       if (i >= 100) us.push_back(e.count());
     }
-    std::sort(us.begin(), us.end());
-    Latency l;
-    l.name = "query right after a fault update";
-    l.samples = us.size();
-    l.p50_us = us[us.size() / 2];
-    l.p99_us = us[std::min(us.size() - 1, us.size() * 99 / 100)];
-    l.min_us = us.front();
-    for (double v : us) l.mean_us += v / static_cast<double>(us.size());
-    results.push_back(l);
+    results.push_back(latency_of("query right after a fault update", us));
     results.push_back(measure(
         "fault update + query",
         [&] {
@@ -173,6 +192,33 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
           (void)r.reason(q);
         },
         n));
+  }
+  // Cost in the size of one action's network: N extra nodes under the left arm of Tiago1, each
+  // with two sub-factors (a DAG: every node but the first two is shared by two parents).
+  for (std::size_t nodes : {std::size_t{10}, std::size_t{100}, std::size_t{1000}}) {
+    auto kb = knowledge::KnowledgeBase::load(paths);
+    std::string text =
+        "@prefix airet: <http://purl.org/airet/ontology#> .\n"
+        "@prefix lab: <http://purl.org/airet/airlab#> .\n"
+        "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+        "lab:E_LeftArmTiago1 airet:hasPriorOverPlans lab:E_Big0 .\n";
+    for (std::size_t i = 0; i < nodes; ++i) {
+      text += fmt::format(
+          "lab:E_Big{} a airet:PriorOverPlans ; airet:valuePriorPlan \"0.9999\"^^xsd:double", i);
+      if (i + 1 < nodes) text += fmt::format(" ; airet:hasPriorOverPlans lab:E_Big{}", i + 1);
+      if (i + 2 < nodes) text += fmt::format(" , lab:E_Big{}", i + 2);
+      text += " .\n";
+    }
+    kb.load_text(text, knowledge::Syntax::Turtle, "network.ttl");
+    reasoner::Reasoner r(kb);
+    const auto q = pick_query("Tiago1", "TomatoBox1");
+    results.push_back(measure(
+        fmt::format("Tiago1 pick TomatoBox1, {} more nodes in the left network (full)", nodes),
+        [&] {
+          r.invalidate();
+          (void)r.reason(q);
+        },
+        std::max<std::size_t>(n / 10, 50)));
   }
   {
     auto kb = knowledge::KnowledgeBase::load({paths.front()});
@@ -226,9 +272,14 @@ void add_reasoner_commands(CLI::App& app, CLI::App& bench) {
       ->check(CLI::IsMember({"pick", "place", "move"}));
   reason->add_option("--object", args->object, "The product (pick, place) or destination (move)")
       ->required();
-  reason->add_option("--target", args->target, "Where the product goes (place)");
+  reason->add_option("--target", args->target,
+                     "Where the product goes (place; a pick with a target checks it too)");
   reason->add_option("--failed", args->failed,
-                     "Report COMPONENT failed before reasoning (several allowed)");
+                     "A fault report on COMPONENT before reasoning: its prior node takes its "
+                     "failedPriorPlan (several allowed)");
+  reason->add_option("--out-of-service", args->out_of_service,
+                     "COMPONENT is known out of service: every action needing it is infeasible "
+                     "(several allowed)");
   reason->add_flag("--json", args->json, "Print one JSON document");
   reason->add_flag("--no-timing", args->no_timing,
                    "Write elapsed_us as 0 so that outputs compare byte for byte");

@@ -1,3 +1,3 @@
-airet_add_room(reasoner SOURCES terms.cpp evaluate.cpp reasoner.cpp output.cpp synthetic_store.cpp
+airet_add_room(reasoner SOURCES terms.cpp constraints.cpp evaluate.cpp reasoner.cpp output.cpp synthetic_store.cpp
                DEPS airet::knowledge airet::bayes nlohmann_json::nlohmann_json
                PRIVATE_DEPS fmt::fmt)

@@ -9,6 +9,7 @@
 
 #include "airet/bayes/inference.hpp"
 #include "airet/bayes/network.hpp"
+#include "util.hpp"
 
 namespace airet::reasoner::detail {
 
@@ -16,55 +17,6 @@ using knowledge::kNoTerm;
 using knowledge::KnowledgeError;
 
 namespace {
-
-std::string local(const knowledge::KnowledgeBase& kb, TermId id) {
-  return id == kNoTerm ? std::string() : std::string(kb.local_name(id));
-}
-
-std::vector<TermId> sorted_by_name(const knowledge::KnowledgeBase& kb,
-                                   std::span<const TermId> ids) {
-  if (ids.size() <= 1) return {ids.begin(), ids.end()};
-  // Names looked up once each: local_name() scans the IRI.
-  std::vector<std::pair<std::string_view, TermId>> keyed;
-  keyed.reserve(ids.size());
-  for (TermId id : ids) keyed.emplace_back(kb.local_name(id), id);
-  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    return kb.term(a.second).text < kb.term(b.second).text;
-  });
-  std::vector<TermId> out;
-  out.reserve(keyed.size());
-  for (const auto& [name, id] : keyed)
-    if (out.empty() || out.back() != id) out.push_back(id);
-  return out;
-}
-
-bool contains(std::span<const TermId> ids, TermId id) {
-  return std::find(ids.begin(), ids.end(), id) != ids.end();
-}
-
-std::string where(const knowledge::SourceLocation& loc) {
-  if (loc.file.empty()) return {};
-  return loc.line ? fmt::format("{}:{}: ", loc.file, loc.line) : loc.file + ": ";
-}
-
-// "FILE:LINE: " of a triple, for error messages (empty when it was not read from a file).
-std::string where(const knowledge::KnowledgeBase& kb, TermId subject, TermId predicate,
-                  TermId object) {
-  if (const auto loc = kb.location({subject, predicate, object})) return where(*loc);
-  return {};
-}
-
-// "FILE:LINE: " of the first asserted statement about `subject`.
-std::string where(const knowledge::KnowledgeBase& kb, TermId subject) {
-  std::optional<knowledge::SourceLocation> best;
-  for (const auto& fact : kb.facts_about(subject)) {
-    if (fact.origin != knowledge::Origin::Asserted) continue;
-    const auto loc = kb.location(fact.triple);
-    if (loc && !loc->file.empty() && (!best || loc->line < best->line)) best = loc;
-  }
-  return best ? where(*best) : std::string();
-}
 
 // The name a factor is shown under: the component it is the prior of, else the node's own name
 // without the E_ prefix of vocab.md.
@@ -79,6 +31,12 @@ bool is_failed(const Context& c, TermId thing) {
   return contains(c.kb.objects(thing, c.terms.has_health), c.terms.failed);
 }
 
+// Failed or out of service: either way the node's component does not work now.
+bool not_working(const Context& c, TermId thing) {
+  const auto health = c.kb.objects(thing, c.terms.has_health);
+  return contains(health, c.terms.failed) || contains(health, c.terms.out_of_service);
+}
+
 TermId task_class(const Terms& t, Task task) {
   switch (task) {
     case Task::Pick:
@@ -91,76 +49,18 @@ TermId task_class(const Terms& t, Task task) {
   return t.pick_action;
 }
 
-std::string comparator_text(const Terms& t, TermId comparator) {
-  if (comparator == t.at_most) return "at most";
-  if (comparator == t.at_least) return "at least";
-  if (comparator == t.less_than) return "less than";
-  return "greater than";
-}
-
-bool compare(const Terms& t, TermId comparator, double value, double limit) {
-  if (comparator == t.at_most) return value <= limit;
-  if (comparator == t.at_least) return value >= limit;
-  if (comparator == t.less_than) return value < limit;
-  return value > limit;
-}
-
-std::string number_text(double x) {
-  return fmt::format("{:g}", x);
-}
-
 }  // namespace
 
-std::vector<Constraint> read_constraints(const knowledge::KnowledgeBase& kb, const Terms& t) {
-  std::vector<Constraint> out;
-  for (TermId id : sorted_by_name(kb, kb.instances_of(t.hard_constraint))) {
-    Constraint c;
-    c.id = id;
-    c.name = local(kb, id);
-    for (TermId type : kb.most_specific_types(id)) {
-      if (kb.is_subclass_of(type, t.hard_constraint)) {
-        c.kind = local(kb, type);
-        break;
-      }
+std::vector<TypeRule> read_type_rules(const knowledge::KnowledgeBase& kb, const Terms& t) {
+  std::vector<TypeRule> out;
+  for (TermId root : {t.pick_action, t.place_action, t.move_action}) {
+    std::vector<TermId> classes(kb.subclasses(root).begin(), kb.subclasses(root).end());
+    if (!contains(classes, root)) classes.push_back(root);
+    for (TermId cls : sorted_by_name(kb, classes)) {
+      TypeRule rule{cls, root, kb.annotation_values(cls, t.for_gripper_type),
+                    kb.annotation_values(cls, t.for_product_shape)};
+      if (!rule.grippers.empty() || !rule.shapes.empty()) out.push_back(std::move(rule));
     }
-    auto one = [&](TermId property, const char* what) {
-      TermId value = kb.object(id, property);
-      if (value == kNoTerm) {
-        const auto values = kb.annotation_values(id, property);
-        if (!values.empty()) value = values.front();
-      }
-      if (value == kNoTerm)
-        throw KnowledgeError(fmt::format("{}hard constraint {} states no {} ({})", where(kb, id),
-                                         kb.display(id), kb.display(property), what));
-      return value;
-    };
-    c.applies_to = sorted_by_name(kb, kb.annotation_values(id, t.applies_to_action_type));
-    for (TermId v : kb.objects(id, t.applies_to_action_type))
-      if (!contains(c.applies_to, v)) c.applies_to.push_back(v);
-    if (c.applies_to.empty())
-      throw KnowledgeError(
-          fmt::format("{}hard constraint {} states no {} (the action types it "
-                      "checks)",
-                      where(kb, id), kb.display(id), kb.display(t.applies_to_action_type)));
-    c.quantity_role = one(t.quantity_role, "whose quantity is compared");
-    c.quantity_property = one(t.quantity_property, "the quantity compared");
-    c.limit_role = one(t.limit_role, "whose limit it is compared with");
-    c.limit_property = one(t.limit_property, "the limit");
-    c.comparator = one(t.comparator, "airet:AtMost, AtLeast, LessThan or GreaterThan");
-    for (TermId role : {c.quantity_role, c.limit_role})
-      if (role != t.object_role && role != t.gripper_role && role != t.arm_role &&
-          role != t.target_role && role != t.robot_role && role != t.base_role)
-        throw KnowledgeError(fmt::format(
-            "{}hard constraint {}: unknown participant role {} (airet:ObjectRole, GripperRole, "
-            "ArmRole, TargetRole, RobotRole or BaseRole)",
-            where(kb, id), kb.display(id), kb.display(role)));
-    if (c.comparator != t.at_most && c.comparator != t.at_least && c.comparator != t.less_than &&
-        c.comparator != t.greater_than)
-      throw KnowledgeError(fmt::format(
-          "{}hard constraint {}: unknown comparator {} (airet:AtMost, AtLeast, LessThan or "
-          "GreaterThan)",
-          where(kb, id), kb.display(id), kb.display(c.comparator)));
-    out.push_back(std::move(c));
   }
   return out;
 }
@@ -182,7 +82,7 @@ std::vector<Candidate> candidates(const Context& c, Task task, TermId robot, Ter
 double node_value(const Context& c, TermId node) {
   const auto& t = c.terms;
   const TermId of = c.kb.object(node, t.prior_of);
-  if (is_failed(c, node) || (of != kNoTerm && is_failed(c, of)))
+  if (not_working(c, node) || (of != kNoTerm && not_working(c, of)))
     return c.kb.probability(node, t.failed_prior_plan).value_or(c.options.default_failed_prior);
   const double value = c.kb.probability(node, t.value_prior_plan).value_or(1.0);
   if (!c.options.learning) return value;
@@ -205,24 +105,20 @@ struct TypeChoice {
 TypeChoice choose_type(const Context& c, const Candidate& cand) {
   const auto& kb = c.kb;
   const TermId root = task_class(c.terms, cand.task);
-  std::vector<TermId> classes(kb.subclasses(root).begin(), kb.subclasses(root).end());
-  if (!contains(classes, root)) classes.push_back(root);
   TypeChoice choice;
   std::vector<TermId> matches;
-  for (TermId cls : sorted_by_name(kb, classes)) {
-    const auto grippers = kb.annotation_values(cls, c.terms.for_gripper_type);
-    const auto shapes = kb.annotation_values(cls, c.terms.for_product_shape);
-    if (grippers.empty() && shapes.empty()) continue;
+  for (const TypeRule& rule : c.type_rules) {
+    if (rule.root != root) continue;
     choice.annotated = true;
-    const bool gripper_ok =
-        grippers.empty() || std::any_of(grippers.begin(), grippers.end(), [&](TermId g) {
-          return cand.gripper != kNoTerm && kb.is_instance_of(cand.gripper, g);
-        });
+    const bool gripper_ok = rule.grippers.empty() ||
+                            std::any_of(rule.grippers.begin(), rule.grippers.end(), [&](TermId g) {
+                              return cand.gripper != kNoTerm && kb.is_instance_of(cand.gripper, g);
+                            });
     const bool shape_ok =
-        shapes.empty() || std::any_of(shapes.begin(), shapes.end(), [&](TermId s) {
+        rule.shapes.empty() || std::any_of(rule.shapes.begin(), rule.shapes.end(), [&](TermId s) {
           return cand.object != kNoTerm && kb.is_instance_of(cand.object, s);
         });
-    if (gripper_ok && shape_ok) matches.push_back(cls);
+    if (gripper_ok && shape_ok) matches.push_back(rule.type);
   }
   for (TermId m : matches) {
     const bool has_more_specific = std::any_of(matches.begin(), matches.end(), [&](TermId o) {
@@ -238,14 +134,15 @@ TypeChoice choose_type(const Context& c, const Candidate& cand) {
 
 // The action individual for (robot, arm, gripper) of `type`, first by name when several.
 TermId find_individual(const Context& c, const Candidate& cand, TermId type) {
-  for (TermId a : sorted_by_name(c.kb, c.kb.subjects(c.terms.action_of, cand.robot))) {
-    if (!c.kb.is_instance_of(a, type)) continue;
+  std::vector<TermId> found;
+  for (TermId a : c.kb.subjects(c.terms.action_of, cand.robot)) {
     if (cand.arm != kNoTerm && !contains(c.kb.objects(a, c.terms.uses_arm), cand.arm)) continue;
     if (cand.gripper != kNoTerm && !contains(c.kb.objects(a, c.terms.uses_gripper), cand.gripper))
       continue;
-    return a;
+    if (c.kb.is_instance_of(a, type)) found.push_back(a);
   }
-  return kNoTerm;
+  if (found.empty()) return kNoTerm;
+  return found.size() == 1 ? found.front() : sorted_by_name(c.kb, found).front();
 }
 
 std::string type_name(const Context& c, TermId individual, TermId root) {
@@ -260,12 +157,13 @@ struct Graph {
   std::vector<TermId> nodes;
   std::vector<int> first_parent;
   std::vector<std::vector<int>> children;  // sub-factors, as node indices
+  std::vector<char> on_path;               // node i is on the current depth-first path
 };
 
 void reach(const Context& c, TermId node, int parent, Graph& g,
            std::unordered_map<TermId, int>& index, std::vector<TermId>& path) {
   if (const auto it = index.find(node); it != index.end()) {
-    if (contains(path, node)) {
+    if (g.on_path[static_cast<std::size_t>(it->second)]) {  // O(1): linear in the network
       std::string cycle;
       for (auto p = std::find(path.begin(), path.end(), node); p != path.end(); ++p)
         cycle += c.kb.display(*p) + " -> ";
@@ -282,11 +180,13 @@ void reach(const Context& c, TermId node, int parent, Graph& g,
   g.nodes.push_back(node);
   g.first_parent.push_back(parent);
   g.children.emplace_back();
+  g.on_path.push_back(1);
   if (parent >= 0) g.children[static_cast<std::size_t>(parent)].push_back(id);
   path.push_back(node);
   for (TermId child : sorted_by_name(c.kb, c.kb.objects(node, c.terms.has_prior_over_plans)))
     reach(c, child, id, g, index, path);
   path.pop_back();
+  g.on_path[static_cast<std::size_t>(id)] = 0;
 }
 
 // P(action works | evidence) in the network where a node works with its value when all its
@@ -349,6 +249,109 @@ double network_probability(const Context& c, const Graph& g, std::size_t action_
 
 }  // namespace
 
+namespace {
+
+bool is_out_of_service(const Context& c, TermId thing) {
+  return contains(c.kb.objects(thing, c.terms.has_health), c.terms.out_of_service);
+}
+
+const Applicable& applicable_to(const Context& c, TermId type) {
+  if (const auto it = c.applicable.find(type); it != c.applicable.end()) return it->second;
+  Applicable out;
+  auto applies = [&](const std::vector<TermId>& types) {
+    return std::any_of(types.begin(), types.end(),
+                       [&](TermId d) { return c.kb.is_subclass_of(type, d); });
+  };
+  for (const Constraint& k : c.constraints)
+    if (applies(k.applies_to)) out.constraints.push_back(&k);
+  for (const Requirement& r : c.requirements)
+    if (applies(r.applies_to)) out.requirements.push_back(&r);
+  return c.applicable.emplace(type, std::move(out)).first->second;
+}
+
+void add_parts(const knowledge::KnowledgeBase& kb, const Terms& t, TermId part,
+               std::vector<TermId>& used) {
+  if (part == kNoTerm || contains(used, part)) return;
+  used.push_back(part);
+  for (TermId sub : kb.objects(part, t.has_part))
+    if (!contains(used, sub)) used.push_back(sub);
+}
+
+// Components: the parts the action individual names, the scoped requirements of its type (and the
+// robot-wide airet:dependsOn annotations of older stores); adds what it finds to `used`.
+void check_components(const Context& c, const Candidate& cand, const Participants& who,
+                      TermId effective_type, TermId individual, std::vector<TermId>& used,
+                      Action& a) {
+  const auto& kb = c.kb;
+  const auto& t = c.terms;
+  std::vector<Violation>& violations = a.violations;
+  const auto robot_parts = kb.objects(cand.robot, t.has_part);
+  const std::string needer = !a.id.empty() ? a.id : local(kb, effective_type);
+  // The action individual's own dependencies name specific parts (usesArm, usesMobileBase, ...
+  // are sub-properties of airet:dependsOn); its prior nodes are dealt with by the network.
+  if (individual != kNoTerm) {
+    for (TermId r : sorted_by_name(kb, kb.objects(individual, t.depends_on))) {
+      if (kb.is_instance_of(r, t.prior_over_plans) || kb.is_instance_of(r, t.owl_class) ||
+          r == cand.robot || contains(used, r))
+        continue;
+      if (!contains(robot_parts, r))
+        violations.push_back(Violation{"ComponentPresent", "ComponentConstraint",
+                                       local(kb, cand.robot), std::nullopt, std::nullopt,
+                                       fmt::format("{} depends on {}, which is not a part of {}",
+                                                   needer, local(kb, r), local(kb, cand.robot)),
+                                       ""});
+      add_parts(kb, t, r, used);
+    }
+  }
+  // Scoped requirements: an arm action's servomotor must be a part of that arm, not of the other.
+  for (const Requirement* requirement : applicable_to(c, effective_type).requirements) {
+    const Requirement& req = *requirement;
+    const TermId scope = who.of(t, req.within_role);
+    std::vector<TermId> found;
+    if (scope != kNoTerm) {
+      if (kb.is_instance_of(scope, req.component_class)) found.push_back(scope);
+      for (TermId p : kb.objects(scope, t.has_part))
+        if (kb.is_instance_of(p, req.component_class)) found.push_back(p);
+    }
+    if (found.empty()) {
+      violations.push_back(Violation{
+          req.name, "ComponentRequirement", scope != kNoTerm ? local(kb, scope) : needer,
+          std::nullopt, std::nullopt,
+          fmt::format("{} has no {}, which {} needs ({})",
+                      scope != kNoTerm ? local(kb, scope)
+                                       : local(kb, cand.robot) + "'s " + local(kb, req.within_role),
+                      local(kb, req.component_class), needer, req.name),
+          ""});
+      continue;
+    }
+    for (TermId p : found) add_parts(kb, t, p, used);
+  }
+  // Robot-wide requirements (airet:dependsOn annotations on the action type or its superclasses).
+  std::vector<TermId> required;
+  for (TermId cls : kb.superclasses(effective_type))
+    for (TermId r : kb.annotation_values(cls, t.depends_on))
+      if (!contains(required, r)) required.push_back(r);
+  for (TermId r : kb.annotation_values(effective_type, t.depends_on))
+    if (!contains(required, r)) required.push_back(r);
+  for (TermId r : sorted_by_name(kb, required)) {
+    const bool among_used =
+        std::any_of(used.begin(), used.end(), [&](TermId p) { return kb.is_instance_of(p, r); });
+    if (among_used) continue;
+    std::vector<TermId> found;
+    for (TermId p : robot_parts)
+      if (kb.is_instance_of(p, r)) found.push_back(p);
+    if (found.empty())
+      violations.push_back(Violation{
+          "ComponentPresent", "ComponentConstraint", local(kb, cand.robot), std::nullopt,
+          std::nullopt,
+          fmt::format("{} has no {}, which {} needs", local(kb, cand.robot), local(kb, r), needer),
+          ""});
+    for (TermId p : found) add_parts(kb, t, p, used);
+  }
+}
+
+}  // namespace
+
 Evaluation evaluate(const Context& c, const Candidate& cand,
                     const std::vector<NodeEvidence>& evidence) {
   const auto& kb = c.kb;
@@ -393,22 +396,23 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   if (ev.individual != kNoTerm) {
     a.id = local(kb, ev.individual);
     ev.depends_on.push_back(ev.individual);
-  } else {
-    // No individual: a stable made-up id of the same shape as vocab.md's.
-    const std::string base =
-        a.action_type.empty() ? std::string(to_string(cand.task)) : a.action_type;
-    a.id = base + local(kb, cand.robot) + side_part +
+  } else if (type != kNoTerm) {
+    // An action type but no individual: a stable made-up id of the same shape as vocab.md's.
+    a.id = a.action_type + local(kb, cand.robot) + side_part +
            (cand.task == Task::Move ? local(kb, cand.base) : std::string());
-  }
+  }  // No action type: no action, and no id (never an invented one).
 
   std::vector<Violation>& violations = a.violations;
+  const std::string what =
+      a.id.empty() ? fmt::format("the {} {} with {}", local(kb, cand.robot), to_string(cand.task),
+                                 a.arm.empty() ? local(kb, cand.base) : a.arm)
+                   : a.id;
   if (type == kNoTerm) {
     std::string shapes;
     for (TermId s : kb.most_specific_types(cand.object))
       shapes += (shapes.empty() ? "" : ", ") + local(kb, s);
     violations.push_back(
-        Violation{"ActionTypeForGripperAndShape", "ActionTypeConstraint", a.gripper, std::nullopt,
-                  std::nullopt,
+        Violation{"NoActionType", "NoActionType", a.gripper, std::nullopt, std::nullopt,
                   fmt::format("no {} action type is for a {} gripper and a {} object ({})",
                               to_string(cand.task), a.gripper_type, shapes.empty() ? "?" : shapes,
                               local(kb, cand.object)),
@@ -416,173 +420,138 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   }
   const TermId effective_type = type == kNoTerm ? root_class : type;
 
-  // Components the action type depends on must be present; the used parts must not be failed
-  // unless a prior node of theirs says how likely they still work.
+  Participants who;
+  who.object = cand.task == Task::Move ? kNoTerm : cand.object;
+  who.gripper = cand.gripper;
+  who.arm = cand.arm;
+  who.target = cand.task == Task::Move ? cand.object : cand.target;
+  who.robot = cand.robot;
+  who.base = cand.base != kNoTerm ? cand.base : kb.object(cand.robot, t.has_mobile_base);
+
+  // Components must be present (in their scope) and in service; a failed one only when a prior
+  // node says how likely the action still is.
   std::vector<TermId> used;
-  for (TermId p : {cand.arm, cand.gripper, cand.base})
-    if (p != kNoTerm) {
-      used.push_back(p);
-      for (TermId sub : kb.objects(p, t.has_part)) used.push_back(sub);
-    }
-  {
-    std::vector<TermId> required;
-    std::vector<TermId> classes(kb.superclasses(effective_type).begin(),
-                                kb.superclasses(effective_type).end());
-    if (!contains(classes, effective_type)) classes.push_back(effective_type);
-    for (TermId cls : classes)
-      for (TermId r : kb.annotation_values(cls, t.depends_on))
-        if (!contains(required, r)) required.push_back(r);
-    const auto robot_parts = kb.objects(cand.robot, t.has_part);
-    // The action individual's own dependencies name specific parts (usesArm, usesMobileBase, ...
-    // are sub-properties of airet:dependsOn); its prior nodes are dealt with by the network.
-    if (ev.individual != kNoTerm) {
-      for (TermId r : sorted_by_name(kb, kb.objects(ev.individual, t.depends_on))) {
-        if (kb.is_instance_of(r, t.prior_over_plans) || kb.is_instance_of(r, t.owl_class) ||
-            r == cand.robot)
-          continue;
-        if (contains(used, r)) continue;
-        if (!contains(robot_parts, r))
-          violations.push_back(
-              Violation{"ComponentPresent", "ComponentConstraint", local(kb, cand.robot),
-                        std::nullopt, std::nullopt,
-                        fmt::format("{} depends on {}, which is not a part of {}",
-                                    local(kb, ev.individual), local(kb, r), local(kb, cand.robot)),
-                        ""});
-        used.push_back(r);
-        for (TermId sub : kb.objects(r, t.has_part)) used.push_back(sub);
-      }
-    }
-    for (TermId r : sorted_by_name(kb, required)) {
-      const bool among_used =
-          std::any_of(used.begin(), used.end(), [&](TermId p) { return kb.is_instance_of(p, r); });
-      if (among_used) continue;
-      std::vector<TermId> found;
-      for (TermId p : robot_parts)
-        if (kb.is_instance_of(p, r)) found.push_back(p);
-      if (found.empty()) {
-        violations.push_back(Violation{
-            "ComponentPresent", "ComponentConstraint", local(kb, cand.robot), std::nullopt,
-            std::nullopt,
-            fmt::format("{} has no {}, which a {} needs", local(kb, cand.robot), local(kb, r),
-                        a.action_type.empty() ? local(kb, root_class) : a.action_type),
-            ""});
-      } else {
-        for (TermId p : found) used.push_back(p);
-      }
-    }
-  }
+  for (TermId p : {cand.arm, cand.gripper, cand.base}) add_parts(kb, t, p, used);
+  check_components(c, cand, who, effective_type, ev.individual, used, a);
 
   // Hard constraints declared in the ontology.
-  auto participant = [&](TermId role) {
-    if (role == t.object_role) return cand.task == Task::Move ? kNoTerm : cand.object;
-    if (role == t.gripper_role) return cand.gripper;
-    if (role == t.arm_role) return cand.arm;
-    if (role == t.target_role) return cand.task == Task::Move ? cand.object : cand.target;
-    if (role == t.robot_role) return cand.robot;
-    if (role == t.base_role)
-      return cand.base != kNoTerm ? cand.base : kb.object(cand.robot, t.has_mobile_base);
-    return kNoTerm;
-  };
-  for (const Constraint& k : c.constraints) {
-    const bool applies = std::any_of(k.applies_to.begin(), k.applies_to.end(), [&](TermId d) {
-      return kb.is_subclass_of(effective_type, d);
-    });
-    if (!applies) continue;
-    ev.depends_on.push_back(k.id);
-    const TermId who = participant(k.quantity_role);
-    const TermId whose_limit = participant(k.limit_role);
-    if (who == kNoTerm || whose_limit == kNoTerm) continue;  // the role has no participant here
-    const auto value = kb.number(who, k.quantity_property);
-    const auto limit = kb.number(whose_limit, k.limit_property);
-    if (!value || !limit) {
-      const TermId lacking = !value ? who : whose_limit;
-      const TermId property = !value ? k.quantity_property : k.limit_property;
-      a.decidable = false;
-      violations.push_back(Violation{
-          k.name, k.kind, local(kb, who), value, limit,
-          fmt::format("not decidable: {} needs the {} of {}, which the knowledge base does not "
-                      "state",
-                      k.name, kb.display(property), local(kb, lacking)),
-          kb.display(property)});
-      continue;
-    }
-    if (!compare(t, k.comparator, *value, *limit)) {
-      violations.push_back(
-          Violation{k.name, k.kind, local(kb, who), value, limit,
-                    fmt::format("{} {} {} must be {} {} {} {} ({})", local(kb, who),
-                                local(kb, k.quantity_property), number_text(*value),
-                                comparator_text(t, k.comparator), local(kb, whose_limit),
-                                local(kb, k.limit_property), number_text(*limit), k.name),
-                    ""});
-    }
+  for (const Constraint* k : applicable_to(c, effective_type).constraints) {
+    ev.depends_on.push_back(k->id);
+    check_constraint(c, *k, who, a);
   }
+  // Facts read by the slot and hand constraints change with every pick and place.
+  if (who.arm != kNoTerm) ev.depends_on.push_back(who.arm);
+  if (who.target != kNoTerm)
+    for (TermId slot : kb.objects(who.target, t.has_slot)) ev.depends_on.push_back(slot);
 
-  // The network of prior nodes (Algorithm 2).
+  // The network of prior nodes (Algorithm 2). A network that cannot be evaluated (a cycle, a leaf
+  // without a value, a value outside [0, 1]) makes this action undecidable, not the query.
   std::vector<TermId> roots;
   if (ev.individual != kNoTerm) {
     roots = sorted_by_name(kb, kb.objects(ev.individual, t.has_prior_over_plans));
-  } else {
+  } else if (type != kNoTerm) {
     // No action individual: the prior nodes of the parts the action uses.
     for (TermId p : {cand.arm, cand.gripper, cand.base})
       if (p != kNoTerm)
         for (TermId n : sorted_by_name(kb, kb.subjects(t.prior_of, p))) roots.push_back(n);
   }
   Graph g;
-  std::unordered_map<TermId, int> index;
-  std::vector<TermId> path;
-  std::vector<int> root_index;
-  for (TermId r : roots) {
-    reach(c, r, -1, g, index, path);
-    root_index.push_back(index.at(r));
-  }
-  const std::size_t action_nodes = g.nodes.size();
-  // Observed nodes outside the action's own network still matter when they share sub-factors.
-  std::vector<std::pair<int, bool>> observed;
-  for (const NodeEvidence& e : evidence) {
-    if (!index.contains(e.node)) reach(c, e.node, -1, g, index, path);
-    observed.emplace_back(index.at(e.node), e.works);
-  }
-  std::vector<double> values(g.nodes.size());
-  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
-    values[i] = node_value(c, g.nodes[i]);
-    ev.depends_on.push_back(g.nodes[i]);
-    if (const TermId of = kb.object(g.nodes[i], t.prior_of); of != kNoTerm)
-      ev.depends_on.push_back(of);
-  }
-  for (std::size_t i = 0; i < action_nodes; ++i) {
-    const int parent = g.first_parent[i];
-    a.factors.push_back(
-        Factor{factor_name(c, g.nodes[i]), values[i],
-               parent < 0 ? a.id : factor_name(c, g.nodes[static_cast<std::size_t>(parent)])});
-    ev.nodes.push_back(g.nodes[i]);
-    ev.values.push_back(values[i]);
+  std::size_t action_nodes = 0;
+  bool network_ok = true;
+  try {
+    std::unordered_map<TermId, int> index;
+    std::vector<TermId> path;
+    std::vector<int> root_index;
+    for (TermId r : roots) {
+      reach(c, r, -1, g, index, path);
+      root_index.push_back(index.at(r));
+    }
+    action_nodes = g.nodes.size();
+    // Observed nodes outside the action's own network still matter when they share sub-factors.
+    std::vector<std::pair<int, bool>> observed;
+    for (const NodeEvidence& e : evidence) {
+      if (!index.contains(e.node)) reach(c, e.node, -1, g, index, path);
+      observed.emplace_back(index.at(e.node), e.works);
+    }
+    for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+      ev.depends_on.push_back(g.nodes[i]);
+      if (const TermId of = kb.object(g.nodes[i], t.prior_of); of != kNoTerm)
+        ev.depends_on.push_back(of);
+    }
+    std::vector<double> values(g.nodes.size());
+    for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+      if (g.children[i].empty() && !kb.probability(g.nodes[i], t.value_prior_plan))
+        throw KnowledgeError(
+            fmt::format("{}prior node {} has no sub-factors and no airet:valuePriorPlan",
+                        where(kb, g.nodes[i]), kb.display(g.nodes[i])));
+      values[i] = node_value(c, g.nodes[i]);
+    }
+    a.factors.reserve(action_nodes);
+    for (std::size_t i = 0; i < action_nodes; ++i) {
+      const int parent = g.first_parent[i];
+      // A first parent is reached before its sub-factors: its name is already there.
+      a.factors.push_back(
+          Factor{factor_name(c, g.nodes[i]), values[i],
+                 parent < 0 ? what : a.factors[static_cast<std::size_t>(parent)].node});
+      ev.nodes.push_back(g.nodes[i]);
+      ev.values.push_back(values[i]);
+    }
+    const double action_value =
+        ev.individual != kNoTerm ? kb.probability(ev.individual, t.value_prior_plan).value_or(1.0)
+                                 : 1.0;
+    if (roots.empty()) {
+      a.reliability = 0.0;
+    } else if (observed.empty()) {
+      // Without evidence the network is a noisy-AND: E is the product over its distinct nodes.
+      // Linear in the nodes; the same number variable elimination gives.
+      double e = action_value;
+      for (std::size_t i = 0; i < action_nodes; ++i) e *= values[i];
+      a.reliability = e;
+    } else {
+      a.reliability =
+          network_probability(c, g, action_nodes, root_index, action_value, values, observed);
+    }
+  } catch (const KnowledgeError& e) {
+    network_ok = false;
+    a.decidable = false;
+    a.reliability = 0.0;
+    a.factors.clear();
+    ev.nodes.clear();
+    ev.values.clear();
+    std::string missing;
+    if (std::string_view(e.what()).find("airet:valuePriorPlan") != std::string_view::npos)
+      missing = "airet:valuePriorPlan";
+    violations.push_back(Violation{"PriorNetwork", "PriorConstraint", what, std::nullopt,
+                                   std::nullopt, fmt::format("not decidable: {}", e.what()),
+                                   missing});
   }
   for (TermId p : used) {
     ev.depends_on.push_back(p);
+    if (is_out_of_service(c, p)) {
+      violations.push_back(Violation{
+          "ComponentInService", "ComponentConstraint", local(kb, p), std::nullopt, std::nullopt,
+          fmt::format("{} is out of service and {} needs it", local(kb, p), what), ""});
+      continue;
+    }
     if (!is_failed(c, p)) continue;
     const bool has_prior =
+        network_ok &&
         std::any_of(g.nodes.begin(), g.nodes.begin() + static_cast<std::ptrdiff_t>(action_nodes),
                     [&](TermId n) { return kb.object(n, t.prior_of) == p; });
     if (!has_prior)
       violations.push_back(Violation{
           "ComponentHealthy", "ComponentConstraint", local(kb, p), std::nullopt, std::nullopt,
-          fmt::format("{} is failed and {} needs it", local(kb, p), a.id), ""});
+          fmt::format("{} is failed and {} needs it", local(kb, p), what), ""});
   }
-  if (roots.empty()) {
+  if (roots.empty() && type != kNoTerm) {
     a.decidable = false;
     violations.push_back(Violation{
-        "PriorOverPlansDeclared", "PriorConstraint", a.id, std::nullopt, std::nullopt,
+        "PriorOverPlansDeclared", "PriorConstraint", what, std::nullopt, std::nullopt,
         fmt::format("not decidable: no prior nodes (airet:hasPriorOverPlans) describe how likely "
                     "{} is to succeed",
-                    a.id),
+                    what),
         "airet:hasPriorOverPlans"});
   }
-  const double action_value = ev.individual != kNoTerm
-                                  ? kb.probability(ev.individual, t.value_prior_plan).value_or(1.0)
-                                  : 1.0;
-  a.reliability = roots.empty() ? 0.0
-                                : network_probability(c, g, action_nodes, root_index, action_value,
-                                                      values, observed);
   a.feasible = violations.empty();
   // Never below the infeasible value: the engine takes ln E, and a feasible action must not rank
   // below an impossible one.

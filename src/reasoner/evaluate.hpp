@@ -1,6 +1,8 @@
 #pragma once
 // Evaluating one candidate action: action type, components, hard constraints, network, prior.
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "airet/reasoner/reasoner.hpp"
@@ -8,20 +10,52 @@
 
 namespace airet::reasoner::detail {
 
+// How a hard constraint individual is evaluated; chosen by the description properties it states
+// (docs/reasoner.md §3).
+enum class ConstraintForm : std::uint8_t {
+  Compare,     // quantity COMPARATOR limit (airet:quantityProperty, airet:limitProperty)
+  Membership,  // every airet:memberProperty value is in a set (airet:setProperty, allowedValue)
+  FreeSlot,    // some free slot of the target fits on every airet:fitDimension
+};
+
 // A hard constraint individual, read once per knowledge version.
 struct Constraint {
   TermId id = knowledge::kNoTerm;
   std::string name;  // local name
   std::string kind;  // most specific constraint class
+  ConstraintForm form = ConstraintForm::Compare;
   std::vector<TermId> applies_to;
-  TermId quantity_role = knowledge::kNoTerm, quantity_property = knowledge::kNoTerm;
+  // Compare (and FreeSlot: quantity_role = whose dimensions, limit_role = the target)
+  TermId quantity_role = knowledge::kNoTerm;
+  std::vector<TermId> quantity_properties;  // several: combined by `combination`
+  TermId combination = knowledge::kNoTerm;  // airet:SmallestValue | LargestValue
   TermId limit_role = knowledge::kNoTerm, limit_property = knowledge::kNoTerm;
   TermId comparator = knowledge::kNoTerm;
+  // Membership
+  TermId member_role = knowledge::kNoTerm, member_property = knowledge::kNoTerm;
+  TermId set_role = knowledge::kNoTerm, set_property = knowledge::kNoTerm;
+  std::vector<TermId> allowed;    // individuals (or classes) always in the set
+  bool absent_satisfied = false;  // airet:whenAbsent airet:Satisfied: no member value is fine
+  // FreeSlot
+  TermId slot_property = knowledge::kNoTerm, occupancy_property = knowledge::kNoTerm;
+  std::vector<TermId> fit_dimensions;
 };
 
 // Reads every airet:HardConstraint individual, sorted by local name. Throws KnowledgeError (with
 // the file and line of the constraint) when one is incomplete.
 std::vector<Constraint> read_constraints(const knowledge::KnowledgeBase& kb, const Terms& terms);
+
+// A component an action type needs, and within which participant it must be found.
+struct Requirement {
+  TermId id = knowledge::kNoTerm;
+  std::string name;
+  std::vector<TermId> applies_to;
+  TermId component_class = knowledge::kNoTerm;
+  TermId within_role = knowledge::kNoTerm;  // airet:ArmRole, GripperRole, RobotRole, BaseRole
+};
+
+// Every airet:ComponentRequirement individual, sorted by local name.
+std::vector<Requirement> read_requirements(const knowledge::KnowledgeBase& kb, const Terms& terms);
 
 struct Candidate {
   Task task = Task::Pick;
@@ -47,12 +81,45 @@ struct Evaluation {
   std::vector<TermId> depends_on;          // subjects whose change invalidates this evaluation
 };
 
+// An annotated action type: the gripper types and product shapes it is for.
+struct TypeRule {
+  TermId type = knowledge::kNoTerm;
+  TermId root = knowledge::kNoTerm;  // airet:PickAction, PlaceAction or MoveAction
+  std::vector<TermId> grippers, shapes;
+};
+
+// Every annotated subclass of the three task classes, by task and local name.
+std::vector<TypeRule> read_type_rules(const knowledge::KnowledgeBase& kb, const Terms& terms);
+
+// The constraints and requirements that apply to one action type, found once per knowledge
+// version (is_subclass_of per constraint and type on every evaluation was a third of its cost).
+struct Applicable {
+  std::vector<const Constraint*> constraints;
+  std::vector<const Requirement*> requirements;
+};
+using ApplicableCache = std::unordered_map<TermId, Applicable>;
+
 struct Context {
   const knowledge::KnowledgeBase& kb;
   const Terms& terms;
   const Options& options;
   const std::vector<Constraint>& constraints;
+  const std::vector<Requirement>& requirements;
+  const std::vector<TypeRule>& type_rules;
+  ApplicableCache& applicable;  // cleared whenever the constraints are read again
 };
+
+// The participants of a candidate action by role (kNoTerm: none in this action).
+struct Participants {
+  TermId object = knowledge::kNoTerm, gripper = knowledge::kNoTerm, arm = knowledge::kNoTerm,
+         target = knowledge::kNoTerm, robot = knowledge::kNoTerm, base = knowledge::kNoTerm;
+  [[nodiscard]] TermId of(const Terms& terms, TermId role) const;
+};
+
+// Evaluates one constraint (skipped when a role it names has no participant); appends
+// violations to `action` and clears action.decidable when a fact it needs is absent.
+void check_constraint(const Context& context, const Constraint& constraint,
+                      const Participants& participants, Action& action);
 
 // The candidate actions of a task for a robot, in output order (arms and grippers by local name).
 std::vector<Candidate> candidates(const Context& context, Task task, TermId robot, TermId object,

@@ -47,7 +47,7 @@ nlohmann::ordered_json to_json(const Answer& answer, bool with_timing) {
     J factors = J::array();
     for (const Factor& f : a.factors)
       factors.push_back({{"node", f.node}, {"value", f.value}, {"parent", f.parent}});
-    actions.push_back({{"id", a.id},
+    actions.push_back({{"id", name_or_null(a.id)},
                        {"action_type", name_or_null(a.action_type)},
                        {"arm", name_or_null(a.arm)},
                        {"side", name_or_null(a.side)},
@@ -76,7 +76,7 @@ std::string to_table(const Answer& answer) {
     std::string why;
     for (const Violation& v : a.violations) why += (why.empty() ? "" : "; ") + v.message;
     if (why.empty()) why = fmt::format("{} factors, E = {:.4f}", a.factors.size(), a.reliability);
-    out += fmt::format("{:<28} {:<18} {:<6} {:<9} {:>10.4g}  {}\n", a.id,
+    out += fmt::format("{:<28} {:<18} {:<6} {:<9} {:>10.4g}  {}\n", a.id.empty() ? "-" : a.id,
                        a.action_type.empty() ? "-" : a.action_type, a.side.empty() ? "-" : a.side,
                        a.feasible ? "yes" : (a.decidable ? "no" : "undecided"), a.prior, why);
   }

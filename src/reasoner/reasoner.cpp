@@ -87,6 +87,9 @@ struct Reasoner::Impl {
   knowledge::Subscription subscription;
 
   std::vector<detail::Constraint> constraints;
+  std::vector<detail::Requirement> requirements;
+  std::vector<detail::TypeRule> type_rules;
+  mutable detail::ApplicableCache applicable;
   bool constraints_dirty = true;
 
   struct Entry {
@@ -121,6 +124,7 @@ struct Reasoner::Impl {
   // evaluations that read the changed subject.
   void on_change(const knowledge::Change& change) {
     bool structural = kb.is_instance_of(change.subject, terms.hard_constraint) ||
+                      kb.is_instance_of(change.subject, terms.component_requirement) ||
                       kb.is_instance_of(change.subject, terms.owl_class) ||
                       !kb.subclasses(change.subject).empty();
     for (const auto& [kind, triple] : change.asserted) {
@@ -147,7 +151,9 @@ struct Reasoner::Impl {
     }
   }
 
-  detail::Context context() const { return {kb, terms, options, constraints}; }
+  detail::Context context() const {
+    return {kb, terms, options, constraints, requirements, type_rules, applicable};
+  }
 
   std::vector<std::string> local_names_of(std::initializer_list<TermId> classes) const {
     std::vector<std::string> names;
@@ -225,6 +231,9 @@ struct Reasoner::Impl {
   void refresh(Entry& entry) {
     if (constraints_dirty) {
       constraints = detail::read_constraints(kb, terms);
+      requirements = detail::read_requirements(kb, terms);
+      type_rules = detail::read_type_rules(kb, terms);
+      applicable.clear();
       constraints_dirty = false;
     }
     const auto ctx = context();
@@ -247,7 +256,8 @@ struct Reasoner::Impl {
       entry.evaluations[i] = detail::evaluate(ctx, entry.candidates[i], entry.evidence);
       entry.evaluation_dirty[i] = false;
       ++evaluations;
-      last_by_action[entry.evaluations[i].action.id] = entry.evaluations[i];
+      if (!entry.evaluations[i].action.id.empty())
+        last_by_action[entry.evaluations[i].action.id] = entry.evaluations[i];
     }
   }
 };
@@ -274,6 +284,7 @@ void Reasoner::set_options(const Options& options) {
   impl_->cache.clear();
   impl_->last_by_action.clear();
   impl_->constraints_dirty = true;
+  impl_->applicable.clear();
 }
 
 Answer Reasoner::reason(const Query& query) {
@@ -338,6 +349,13 @@ void Reasoner::report_fault(std::string_view component) {
   const TermId id = m.resolve_component(component);
   m.kb.set(component_of(m.kb, m.terms, id), m.terms.has_health,
            knowledge::Value::resource(m.terms.failed));
+}
+
+void Reasoner::report_out_of_service(std::string_view component) {
+  Impl& m = *impl_;
+  const TermId id = m.resolve_component(component);
+  m.kb.set(component_of(m.kb, m.terms, id), m.terms.has_health,
+           knowledge::Value::resource(m.terms.out_of_service));
 }
 
 void Reasoner::report_repair(std::string_view component) {

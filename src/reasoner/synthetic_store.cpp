@@ -36,8 +36,9 @@ std::string synthetic_store_turtle(std::size_t products, std::size_t robots, std
     const bool vacuum_left = r % 2 == 1;
     out += fmt::format(
         "gen:{0} a airet:TIAGoPlusPlus ; airet:hasArm gen:LeftArm{0} , gen:RightArm{0} ; "
-        "airet:hasMobileBase gen:MobileBase{0} .\n"
-        "gen:MobileBase{0} a airet:MobileBase .\n",
+        "airet:hasMobileBase gen:MobileBase{0} ; airet:hasPart gen:Camera{0} , gen:Battery{0} .\n"
+        "gen:MobileBase{0} a airet:MobileBase .\n"
+        "gen:Camera{0} a airet:RGBDCamera .\ngen:Battery{0} a airet:Battery .\n",
         robot);
     node("E_MobileBase" + robot, reliability(rng), "MobileBase" + robot, "");
     out += fmt::format(
@@ -63,7 +64,8 @@ std::string synthetic_store_turtle(std::size_t products, std::size_t robots, std
           arm, side[0] == 'L' ? "left" : "right", gripper, parts);
       out += vacuum ? fmt::format(
                           "gen:{} a airet:VacuumGripper ; airet:gripMinWidth "
-                          "\"0.04\"^^xsd:double ; airet:gripPayload \"1.0\"^^xsd:double .\n",
+                          "\"0.04\"^^xsd:double ; airet:gripPayload \"1.0\"^^xsd:double ; "
+                          "airet:sealsMaterial airet:Cardboard , airet:Plastic .\n",
                           gripper)
                     : fmt::format(
                           "gen:{} a airet:ServoElectricGripper ; airet:gripMaxWidth "
@@ -91,9 +93,9 @@ std::string synthetic_store_turtle(std::size_t products, std::size_t robots, std
     out += fmt::format(
         "gen:Product{} a airet:{} ; airet:width \"{:.3f}\"^^xsd:double ; airet:height "
         "\"{:.3f}\"^^xsd:double ; airet:depth \"{:.3f}\"^^xsd:double ; airet:mass "
-        "\"{:.3f}\"^^xsd:double .\n",
+        "\"{:.3f}\"^^xsd:double ; airet:hasMaterial airet:{} .\n",
         p, p % 3 == 0 ? "CylinderProduct" : "BoxProduct", size(rng), size(rng), size(rng),
-        mass(rng));
+        mass(rng), p % 5 == 4 ? "Paper" : (p % 2 == 0 ? "Cardboard" : "Plastic"));
   return out;
 }
 

@@ -32,6 +32,7 @@ Terms::Terms(knowledge::KnowledgeBase& kb) {
   side = airet("side");
   has_health = airet("hasHealth");
   failed = airet("Failed");
+  out_of_service = airet("OutOfService");
   pick_action = airet("PickAction");
   place_action = airet("PlaceAction");
   move_action = airet("MoveAction");
@@ -65,6 +66,24 @@ Terms::Terms(knowledge::KnowledgeBase& kb) {
   at_least = airet("AtLeast");
   less_than = airet("LessThan");
   greater_than = airet("GreaterThan");
+  quantity_combination = airet("quantityCombination");
+  smallest_value = airet("SmallestValue");
+  largest_value = airet("LargestValue");
+  member_role = airet("memberRole");
+  member_property = airet("memberProperty");
+  set_role = airet("setRole");
+  set_property = airet("setProperty");
+  allowed_value = airet("allowedValue");
+  when_absent = airet("whenAbsent");
+  satisfied = airet("Satisfied");
+  slot_property = airet("slotProperty");
+  occupancy_property = airet("occupancyProperty");
+  fit_dimension = airet("fitDimension");
+  slot_class = airet("Slot");
+  has_slot = airet("hasSlot");
+  component_requirement = airet("ComponentRequirement");
+  requires_component = airet("requiresComponent");
+  within_role = airet("withinRole");
 }
 
 }  // namespace airet::reasoner::detail

@@ -626,7 +626,7 @@ void Simulator::complete_pick(Record& r) {
   double success = g.success_probability;
   if (g.type == GripperType::servo_electric) {
     // Fingers closing on an object wider than their opening push it over instead.
-    if (p.width > g.max_opening) {
+    if (gripped_face(p, g.type) > g.max_opening) {
       if (chance(rules.servo_too_wide_tip_probability)) {
         p.pose = Pose::tipped;
         return fail(cause::object_tipped);
@@ -634,7 +634,7 @@ void Simulator::complete_pick(Record& r) {
       return fail(cause::grip_failed);
     }
   } else {
-    const double contact = std::min(p.width, p.depth);
+    const double contact = gripped_face(p, g.type);
     if (contact < g.min_contact_width) success *= rules.vacuum_narrow_factor;
     if (p.shape == Shape::cylinder) success *= rules.vacuum_cylinder_factor;
     if (std::find(g.holds_surfaces.begin(), g.holds_surfaces.end(), p.material) ==

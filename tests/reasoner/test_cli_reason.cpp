@@ -3,6 +3,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "airet/knowledge/knowledge.hpp"
+#include "airet/reasoner/reasoner.hpp"
 #include "support/run_cli.hpp"
 
 using airet::testing::run_cli;
@@ -94,4 +100,52 @@ TEST(CliReason, MissingKbFileIsAnError) {
   const auto result = run_cli({"reason", "--kb", "/nonexistent/store.ttl", "--robot", "Tiago1",
                                "--task", "pick", "--object", "CerealBox1"});
   EXPECT_NE(result.status, 0);
+}
+
+TEST(CliReason, OutOfServiceIsNotAFaultReport) {
+  auto failed = reason_args("Tiago1", "TomatoBox1");
+  for (const char* extra : {"--failed", "ServomotorLeftTiago1", "--json"}) failed.push_back(extra);
+  auto out = reason_args("Tiago1", "TomatoBox1");
+  for (const char* extra : {"--out-of-service", "ServomotorLeftTiago1", "--json"})
+    out.push_back(extra);
+  const auto a = run_cli(failed), b = run_cli(out);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto reported = nlohmann::json::parse(a.out), known = nlohmann::json::parse(b.out);
+  EXPECT_EQ(reported["actions"][0]["feasible"], true);
+  EXPECT_EQ(known["actions"][0]["feasible"], false);
+  EXPECT_EQ(known["actions"][0]["violations"][0]["constraint"], "ComponentInService");
+  EXPECT_EQ(known["actions"][1]["feasible"], true);
+}
+
+TEST(CliReason, PickWithATargetChecksIt) {
+  auto args = reason_args("Tiago2", "CerealBox1");
+  for (const char* extra : {"--target", "Basket1", "--json"}) args.push_back(extra);
+  const auto result = run_cli(args);
+  ASSERT_EQ(result.status, 0) << result.err;
+  const auto doc = nlohmann::json::parse(result.out);
+  EXPECT_EQ(doc["actions"][0]["feasible"], false);
+  EXPECT_NE(result.out.find("TargetHeightFit"), std::string::npos);
+}
+
+TEST(CliReason, KbSetAcceptsBothHealthTerms) {
+  const auto journal = std::filesystem::temp_directory_path() /
+                       ("airet-health-" + std::to_string(::getpid()) + ".journal");
+  for (const char* health : {"Failed", "OutOfService"}) {
+    std::filesystem::remove(journal);
+    const auto set = run_cli({"kb", "set", "--kb", source_path("ontology").string(), "--kb",
+                              source_path("worlds/airlab").string(), "--journal", journal.string(),
+                              "ServomotorLeftTiago1", "hasHealth", health});
+    ASSERT_EQ(set.status, 0) << set.err;
+    auto kb = airet::knowledge::KnowledgeBase::load(
+        {source_path("ontology"), source_path("worlds/airlab")});
+    kb.open_journal(journal);
+    airet::reasoner::Reasoner r(kb);
+    airet::reasoner::Query q;
+    q.robot = "Tiago1";
+    q.object = "TomatoBox1";
+    const auto left = r.reason(q).actions.at(0);
+    EXPECT_EQ(left.feasible, std::string(health) == "Failed") << health;
+  }
+  std::filesystem::remove(journal);
 }

@@ -138,7 +138,8 @@ lab:Orange1 a owl:NamedIndividual , airet:SphereProduct ;
     EXPECT_FALSE(a.feasible);
     EXPECT_TRUE(a.action_type.empty());
     ASSERT_FALSE(a.violations.empty());
-    EXPECT_EQ(a.violations[0].kind, "ActionTypeConstraint");
+    EXPECT_EQ(a.violations[0].kind, "NoActionType");
+    EXPECT_TRUE(a.id.empty()) << a.id;
     EXPECT_NE(a.violations[0].message.find("SphereProduct"), std::string::npos);
   }
 }

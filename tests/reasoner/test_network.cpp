@@ -91,23 +91,25 @@ lab:E_ServomotorLeftTiago1 airet:hasPriorOverPlans lab:E_LeftArmTiago1 .
 )",
                knowledge::Syntax::Turtle, "cycle.ttl");
   reasoner::Reasoner r(kb);
-  try {
-    (void)r.reason(pick("Tiago1", "TomatoBox1"));
-    FAIL() << "expected a cycle error";
-  } catch (const knowledge::KnowledgeError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("cycle"), std::string::npos) << what;
-    EXPECT_NE(what.find("E_LeftArmTiago1"), std::string::npos) << what;
-    EXPECT_NE(what.find("E_ServomotorLeftTiago1"), std::string::npos) << what;
-  }
+  // The left arm's network is broken: that action is undecidable, the query still answers.
+  const auto& left = action_on(r.reason(pick("Tiago1", "TomatoBox1")), "left");
+  EXPECT_FALSE(left.decidable);
+  ASSERT_FALSE(left.violations.empty());
+  const std::string what = left.violations.back().message;
+  EXPECT_NE(what.find("cycle"), std::string::npos) << what;
+  EXPECT_NE(what.find("E_LeftArmTiago1"), std::string::npos) << what;
+  EXPECT_NE(what.find("E_ServomotorLeftTiago1"), std::string::npos) << what;
 }
 
-TEST(ReasonerNetwork, PriorOutsideUnitIntervalIsAnError) {
+TEST(ReasonerNetwork, PriorOutsideUnitIntervalMakesTheActionUndecidable) {
   auto kb = load_airlab();
   kb.set(kb.require("E_ServomotorLeftTiago1"), kb.require("airet:valuePriorPlan"),
          knowledge::Value::number(1.5));
   reasoner::Reasoner r(kb);
-  EXPECT_THROW((void)r.reason(pick("Tiago1", "TomatoBox1")), knowledge::KnowledgeError);
+  const auto answer = r.reason(pick("Tiago1", "TomatoBox1"));
+  EXPECT_FALSE(action_on(answer, "left").decidable);
+  EXPECT_FALSE(action_on(answer, "left").feasible);
+  EXPECT_TRUE(action_on(answer, "right").feasible);
 }
 
 TEST(ReasonerNetwork, FactorsNameComponentsAndFirstParents) {

@@ -58,7 +58,7 @@ struct Factor {
 };
 
 struct Action {
-  std::string id;           // the action individual's local name
+  std::string id;           // the action individual's local name; empty when no action type fits
   std::string action_type;  // e.g. "PickVacBox"; empty when no action type fits
   std::string arm;          // empty for a move
   std::string side;         // "left" | "right" | ""
@@ -121,6 +121,10 @@ class Reasoner {
   // nodes of the component then take their airet:failedPriorPlan (default 0.03); a failed part an
   // action needs that has no prior node makes the action infeasible.
   void report_fault(std::string_view component);
+  // The component is known out of service (taken out for maintenance, switched off, confirmed
+  // broken): `airet:hasHealth airet:OutOfService`. Unlike a fault report, every action that needs
+  // it is infeasible, whatever its prior node says.
+  void report_out_of_service(std::string_view component);
   // The component works again: `airet:hasHealth airet:Healthy`.
   void report_repair(std::string_view component);
 

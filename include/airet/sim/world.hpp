@@ -2,6 +2,7 @@
 // The retail-store world as it truly is (not what the robot believes): places, slots, products,
 // robots with their components and true health, faults, outcome rules and perception noise.
 // Read from YAML (docs/world.md); a world that fails validation is never returned half-read.
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -71,6 +72,13 @@ struct Product {
   Pose pose = Pose::upright;
   Index slot = no_index;  // where it stands (or lies, when tipped/broken)
 };
+
+// The size of the face a gripper takes: servo-electric fingers close across the width, a vacuum
+// cup seals on the smaller of width and depth. The ontology's constraints ServoGripperMaxWidth and
+// VacuumGripperMinWidth say the same (tests/reasoner/test_world_agreement.cpp checks it).
+[[nodiscard]] inline double gripped_face(const Product& p, GripperType type) {
+  return type == GripperType::vacuum ? std::min(p.width, p.depth) : p.width;
+}
 
 // Which part of a robot a component belongs to.
 enum class PartKind : std::uint8_t { base, arm, gripper };

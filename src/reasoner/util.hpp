@@ -1,0 +1,73 @@
+#pragma once
+// Small helpers shared by the reasoner's evaluation files.
+#include <algorithm>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "airet/knowledge/knowledge_base.hpp"
+
+namespace airet::reasoner::detail {
+
+using knowledge::TermId;
+
+inline std::string local(const knowledge::KnowledgeBase& kb, TermId id) {
+  return id == knowledge::kNoTerm ? std::string() : std::string(kb.local_name(id));
+}
+
+inline bool contains(std::span<const TermId> ids, TermId id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+// Deduplicated and ordered by local name (then full IRI): output order must not depend on
+// interning order.
+inline std::vector<TermId> sorted_by_name(const knowledge::KnowledgeBase& kb,
+                                          std::span<const TermId> ids) {
+  if (ids.size() <= 1) return {ids.begin(), ids.end()};
+  // Names looked up once each: local_name() scans the IRI.
+  std::vector<std::pair<std::string_view, TermId>> keyed;
+  keyed.reserve(ids.size());
+  for (TermId id : ids) keyed.emplace_back(kb.local_name(id), id);
+  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return kb.term(a.second).text < kb.term(b.second).text;
+  });
+  std::vector<TermId> out;
+  out.reserve(keyed.size());
+  for (const auto& [name, id] : keyed)
+    if (out.empty() || out.back() != id) out.push_back(id);
+  return out;
+}
+
+inline std::string where(const knowledge::SourceLocation& loc) {
+  if (loc.file.empty()) return {};
+  return loc.line ? fmt::format("{}:{}: ", loc.file, loc.line) : loc.file + ": ";
+}
+
+// "FILE:LINE: " of a triple, for error messages (empty when it was not read from a file).
+inline std::string where(const knowledge::KnowledgeBase& kb, TermId subject, TermId predicate,
+                         TermId object) {
+  if (const auto loc = kb.location({subject, predicate, object})) return where(*loc);
+  return {};
+}
+
+// "FILE:LINE: " of the first asserted statement about `subject`.
+inline std::string where(const knowledge::KnowledgeBase& kb, TermId subject) {
+  std::optional<knowledge::SourceLocation> best;
+  for (const auto& fact : kb.facts_about(subject)) {
+    if (fact.origin != knowledge::Origin::Asserted) continue;
+    const auto loc = kb.location(fact.triple);
+    if (loc && !loc->file.empty() && (!best || loc->line < best->line)) best = loc;
+  }
+  return best ? where(*best) : std::string();
+}
+
+inline std::string number_text(double x) {
+  return fmt::format("{:g}", x);
+}
+
+}  // namespace airet::reasoner::detail
