@@ -20,8 +20,8 @@ namespace {
 
 // The name a factor is shown under: the component it is the prior of, else the node's own name
 // without the E_ prefix of vocab.md.
-std::string factor_name(const Context& c, TermId node) {
-  if (const TermId of = c.kb.object(node, c.terms.prior_of); of != kNoTerm) return local(c.kb, of);
+std::string factor_name(const Context& c, TermId node, TermId of) {
+  if (of != kNoTerm) return local(c.kb, of);
   std::string name = local(c.kb, node);
   if (name.rfind("E_", 0) == 0 && name.size() > 2) name.erase(0, 2);
   return name;
@@ -79,17 +79,29 @@ std::vector<Candidate> candidates(const Context& c, Task task, TermId robot, Ter
   return out;
 }
 
-double node_value(const Context& c, TermId node) {
+namespace {
+
+// The value a node takes now, from its component `of` (kNoTerm: none); `stated` tells whether the
+// node states an airet:valuePriorPlan. One lookup per fact: this runs for every node.
+double value_of(const Context& c, TermId node, TermId of, bool& stated) {
   const auto& t = c.terms;
-  const TermId of = c.kb.object(node, t.prior_of);
+  const auto stated_value = c.kb.probability(node, t.value_prior_plan);
+  stated = stated_value.has_value();
   if (not_working(c, node) || (of != kNoTerm && not_working(c, of)))
     return c.kb.probability(node, t.failed_prior_plan).value_or(c.options.default_failed_prior);
-  const double value = c.kb.probability(node, t.value_prior_plan).value_or(1.0);
+  const double value = stated_value.value_or(1.0);
   if (!c.options.learning) return value;
   const double worked = c.kb.number(node, t.learned_successes).value_or(0.0);
   const double failed = c.kb.number(node, t.learned_failures).value_or(0.0);
   const double s = c.options.learning_strength;
   return (value * s + worked) / (s + worked + failed);
+}
+
+}  // namespace
+
+double node_value(const Context& c, TermId node) {
+  bool stated = false;
+  return value_of(c, node, c.kb.object(node, c.terms.prior_of), stated);
 }
 
 namespace {
@@ -473,25 +485,25 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
       if (!index.contains(e.node)) reach(c, e.node, -1, g, index, path);
       observed.emplace_back(index.at(e.node), e.works);
     }
-    for (std::size_t i = 0; i < g.nodes.size(); ++i) {
-      ev.depends_on.push_back(g.nodes[i]);
-      if (const TermId of = kb.object(g.nodes[i], t.prior_of); of != kNoTerm)
-        ev.depends_on.push_back(of);
-    }
+    std::vector<TermId> of(g.nodes.size());
     std::vector<double> values(g.nodes.size());
     for (std::size_t i = 0; i < g.nodes.size(); ++i) {
-      if (g.children[i].empty() && !kb.probability(g.nodes[i], t.value_prior_plan))
+      of[i] = kb.object(g.nodes[i], t.prior_of);
+      ev.depends_on.push_back(g.nodes[i]);
+      if (of[i] != kNoTerm) ev.depends_on.push_back(of[i]);
+      bool stated = false;
+      values[i] = value_of(c, g.nodes[i], of[i], stated);
+      if (g.children[i].empty() && !stated)
         throw KnowledgeError(
             fmt::format("{}prior node {} has no sub-factors and no airet:valuePriorPlan",
                         where(kb, g.nodes[i]), kb.display(g.nodes[i])));
-      values[i] = node_value(c, g.nodes[i]);
     }
     a.factors.reserve(action_nodes);
     for (std::size_t i = 0; i < action_nodes; ++i) {
       const int parent = g.first_parent[i];
       // A first parent is reached before its sub-factors: its name is already there.
       a.factors.push_back(
-          Factor{factor_name(c, g.nodes[i]), values[i],
+          Factor{factor_name(c, g.nodes[i], of[i]), values[i],
                  parent < 0 ? what : a.factors[static_cast<std::size_t>(parent)].node});
       ev.nodes.push_back(g.nodes[i]);
       ev.values.push_back(values[i]);
