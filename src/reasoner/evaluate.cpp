@@ -316,15 +316,30 @@ void check_components(const Context& c, const Candidate& cand, const Participant
     }
   }
   // Scoped requirements: an arm action's servomotor must be a part of that arm, not of the other.
-  for (const Requirement* requirement : applicable_to(c, effective_type).requirements) {
-    const Requirement& req = *requirement;
+  // The types of each part of a scope are looked up once, for all the requirements in it.
+  const auto& requirements = applicable_to(c, effective_type).requirements;
+  std::vector<std::vector<TermId>> found_for(requirements.size());
+  for (std::size_t i = 0; i < requirements.size(); ++i) {
+    const TermId role = requirements[i]->within_role;
+    if (std::any_of(requirements.begin(), requirements.begin() + static_cast<std::ptrdiff_t>(i),
+                    [&](const Requirement* r) { return r->within_role == role; }))
+      continue;  // that scope is already scanned
+    const TermId scope = who.of(t, role);
+    if (scope == kNoTerm) continue;
+    auto scan = [&](TermId part) {
+      const auto types = kb.types(part);
+      for (std::size_t j = i; j < requirements.size(); ++j)
+        if (requirements[j]->within_role == role &&
+            contains(types, requirements[j]->component_class))
+          found_for[j].push_back(part);
+    };
+    scan(scope);
+    for (TermId p : kb.objects(scope, t.has_part)) scan(p);
+  }
+  for (std::size_t i = 0; i < requirements.size(); ++i) {
+    const Requirement& req = *requirements[i];
     const TermId scope = who.of(t, req.within_role);
-    std::vector<TermId> found;
-    if (scope != kNoTerm) {
-      if (kb.is_instance_of(scope, req.component_class)) found.push_back(scope);
-      for (TermId p : kb.objects(scope, t.has_part))
-        if (kb.is_instance_of(p, req.component_class)) found.push_back(p);
-    }
+    const std::vector<TermId>& found = found_for[i];
     if (found.empty()) {
       violations.push_back(Violation{
           req.name, "ComponentRequirement", scope != kNoTerm ? local(kb, scope) : needer,
