@@ -10,6 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string xml(reinterpret_cast<const char*>(data), size);
   try {
     airet::bt::BehaviorTreeFactory factory;
+    factory.setMaxTreeNodes(4096);  // keeps every iteration fast; the bound itself is tested
     auto tree = factory.createTreeFromText(xml);
     for (int i = 0; i < 5 && tree.tickExactlyOnce() == airet::bt::NodeStatus::RUNNING; ++i) {
     }

@@ -30,6 +30,7 @@ struct RunOptions {
   std::string log_json;
   std::string btlog;
   unsigned groot2_port = 0;
+  std::string groot2_bind = "127.0.0.1";
   int period_ms = 0;
 };
 
@@ -73,20 +74,29 @@ void runFile(const RunOptions& opt) {
   if (!opt.btlog.empty()) file_logger = std::make_unique<FileLogger2>(tree, opt.btlog);
 #ifdef AIRET_BT_HAS_GROOT2
   std::unique_ptr<Groot2Publisher> groot2;
-  if (opt.groot2_port) groot2 = std::make_unique<Groot2Publisher>(tree, opt.groot2_port);
+  if (opt.groot2_port)
+    groot2 = std::make_unique<Groot2Publisher>(tree, opt.groot2_port, opt.groot2_bind);
 #else
   if (opt.groot2_port) throw RuntimeError("this airet was built without cppzmq: no Groot2 monitor");
 #endif
 
   NodeStatus status = NodeStatus::IDLE;
-  int ticks = 0;
+  int ticks = 0;       // tickOnce() (or tickExactlyOnce()) calls, as a BT.CPP loop counts them
+  int root_ticks = 0;  // every tick of the root, the re-ticks after a wake-up included
   try {
     do {
-      status = opt.exactly_once ? tree.tickExactlyOnce() : tree.tickOnce();
+      // tickOnce() spelled out, so that --max-ticks also bounds its re-ticks.
+      status = tree.tickExactlyOnce();
+      ++root_ticks;
+      while (!opt.exactly_once && status == NodeStatus::RUNNING && tree.wakeUpRequested() &&
+             root_ticks < opt.max_ticks) {
+        status = tree.tickExactlyOnce();
+        ++root_ticks;
+      }
       ++ticks;
       if (opt.period_ms > 0 && status == NodeStatus::RUNNING)
         std::this_thread::sleep_for(std::chrono::milliseconds(opt.period_ms));
-    } while (status == NodeStatus::RUNNING && ticks < opt.max_ticks);
+    } while (status == NodeStatus::RUNNING && root_ticks < opt.max_ticks);
   } catch (const std::exception& e) {
     if (opt.json) {
       std::cout << nlohmann::json{{"error", std::string(e.what())}, {"ticks", ticks}}.dump()
@@ -102,8 +112,8 @@ void runFile(const RunOptions& opt) {
   nlohmann::json values = nlohmann::json::object();
   for (const auto& key : bb->getKeys()) {
     const Any value = bb->getAny(key);
-    if (value.empty()) continue;  // declared by a port but never written
-    values[key] = value.toString();
+    // Declared by a port but never written: null, as in BT.CPP's blackboard dumps.
+    values[key] = value.empty() ? nlohmann::json(nullptr) : nlohmann::json(value.toString());
   }
   if (opt.json) {
     std::cout << nlohmann::json{{"status", toStr(status)}, {"ticks", ticks}, {"blackboard", values}}
@@ -113,7 +123,7 @@ void runFile(const RunOptions& opt) {
   }
   std::cout << "status: " << toStr(status) << "\nticks: " << ticks << "\nblackboard:\n";
   for (const auto& [k, v] : values.items())
-    std::cout << "  " << k << " = " << v.get<std::string>() << '\n';
+    std::cout << "  " << k << " = " << (v.is_null() ? "null" : v.get<std::string>()) << '\n';
 }
 
 // 1,000 nodes: a root Sequence of 111 Sequences of 8 AlwaysSuccess.
@@ -182,7 +192,9 @@ void add_bt_commands(CLI::App& app, CLI::App& bench) {
   auto* run =
       bt->add_subcommand("run", "Run a tree made of built-in nodes, ticking without sleeping");
   run->add_option("FILE", opt->file, "BehaviorTree.CPP v4 XML file")->required();
-  run->add_option("--max-ticks", opt->max_ticks, "stop after N ticks (default 1000)")
+  run->add_option("--max-ticks", opt->max_ticks,
+                  "stop after N ticks of the root, re-ticks after a wake-up included (default "
+                  "1000)")
       ->check(CLI::PositiveNumber);
   run->add_flag("--json", opt->json, "print {status, ticks, blackboard} as one JSON document");
   run->add_flag("--exactly-once", opt->exactly_once,
@@ -192,6 +204,9 @@ void add_bt_commands(CLI::App& app, CLI::App& bench) {
   run->add_option("--btlog", opt->btlog, "write a Groot2 FileLogger2 .btlog file");
   run->add_option("--groot2", opt->groot2_port,
                   "serve the Groot2 live monitor on this port (REP) and the next (PUB)");
+  run->add_option("--groot2-bind", opt->groot2_bind,
+                  "address the Groot2 monitor listens on (default 127.0.0.1; '*' = every "
+                  "interface: Groot2's breakpoints can then change the tree from the network)");
   run->add_option("--period-ms", opt->period_ms,
                   "sleep between ticks (to watch a run in Groot2; default 0)");
   run->callback([opt] { runFile(*opt); });

@@ -108,6 +108,9 @@ void registerBuiltinNodes(BehaviorTreeFactory& f) {
     TreeNodeManifest m;
     m.registration_ID = "SubTree";
     m.type = NodeType::SUBTREE;
+    // Its only declared port, as in BT.CPP's model (the other attributes are remappings).
+    m.ports.insert(InputPort<bool>("_autoremap", false,
+                                   "If true, all the ports with the same name will be remapped"));
     f.registerBuilder(std::move(m), [](const std::string& name, const NodeConfig& config) {
       return std::unique_ptr<TreeNode>(std::make_unique<SubTreeNode>(name, config));
     });
@@ -120,7 +123,7 @@ void registerBuiltinNodes(BehaviorTreeFactory& f) {
   add<SetBlackboardNode>(f, "SetBlackboard", A, SetBlackboardNode::providedPorts());
   add<UnsetBlackboardNode>(f, "UnsetBlackboard", A, UnsetBlackboardNode::providedPorts());
   add<SleepNode>(f, "Sleep", A, SleepNode::providedPorts());
-  add<WasEntryUpdatedNode>(f, "WasEntryUpdated", K, WasEntryUpdatedNode::providedPorts());
+  add<WasEntryUpdatedNode>(f, "WasEntryUpdated", A, WasEntryUpdatedNode::providedPorts());
 }
 
 }  // namespace airet::bt

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -36,6 +37,38 @@ bool isAllowedPortName(const std::string& name) {
   if (name.empty() || name == "name" || name == "ID") return false;
   return std::isalpha(static_cast<unsigned char>(name[0])) != 0;
 }
+// A port name as BT.CPP accepts it in providedPorts() and <TreeNodesModel>: a letter first, no
+// whitespace, and not a reserved attribute.
+bool isValidPortDeclaration(const std::string& name) {
+  if (name == "_autoremap") return true;  // the SubTree model declares it
+  if (!isAllowedPortName(name) || isReservedAttribute(name)) return false;
+  return std::none_of(name.begin(), name.end(),
+                      [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; });
+}
+// What is wrong with a tree or node-model name ("" if nothing): BT.CPP refuses whitespace, control
+// characters, < > & " ' / \ : * ? | . and the reserved name Root.
+std::string badModelName(const std::string& name) {
+  if (name.empty()) return "an empty name";
+  if (name == "Root" || name == "root") return "the reserved name \"" + name + "\"";
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isspace(u) || std::iscntrl(u) ||
+        std::string_view("<>&\"'/\\:*?|.").find(c) != std::string_view::npos)
+      return "the name \"" + name + "\", which contains the forbidden character '" +
+             std::string(1, c) + "'";
+  }
+  return "";
+}
+std::string portDeclarationError(const std::string& node, const std::string& port) {
+  return "invalid port name \"" + port + "\" of " + node +
+         ": the name of a port must not be `name` or `ID`, must start with a letter and must not "
+         "contain spaces";
+}
+// Node count and nesting depth of one tree with its SubTrees expanded (memoised per tree ID).
+struct TreeExtent {
+  size_t nodes = 0;
+  size_t depth = 0;
+};
 }  // namespace
 
 struct BehaviorTreeFactory::Impl {
@@ -47,6 +80,13 @@ struct BehaviorTreeFactory::Impl {
   std::map<std::string, TreeNodeManifest> subtree_models;
   std::vector<std::shared_ptr<tinyxml2::XMLDocument>> docs;
   std::string main_tree;
+  std::string main_file;  // where main_tree_to_execute was read (for messages)
+  int main_line = 0;
+  std::string last_file = "<text>";  // the last document read, and the line of its <root>
+  int last_root_line = 0;
+  int unnamed_trees = 0;  // <BehaviorTree> without ID get BT.CPP's names BehaviorTree_N
+  size_t max_nodes = BehaviorTreeFactory::kDefaultMaxTreeNodes;
+  size_t max_depth = BehaviorTreeFactory::kDefaultMaxTreeDepth;
 
   [[noreturn]] static void fail(const std::string& file, int line, const std::string& what) {
     throw RuntimeError(file + ":" + std::to_string(line) + ": " + what);
@@ -56,6 +96,8 @@ struct BehaviorTreeFactory::Impl {
                     std::vector<std::string>& stack);
   void loadModels(const tinyxml2::XMLElement* models, const std::string& file);
   void validate(const std::string& tree_id);
+  TreeExtent measure(const std::string& tree_id, size_t base_depth, std::vector<std::string>& stack,
+                     std::map<std::string, TreeExtent>& memo);
   void validateNode(const tinyxml2::XMLElement* el, const std::string& file);
   Tree instantiate(const std::string& id, Blackboard::Ptr bb);
   void createSubtree(Tree& tree, const std::string& tree_id, const std::string& path,
@@ -99,6 +141,7 @@ void BehaviorTreeFactory::Impl::loadDocument(const std::string& text, const std:
         fail(file, el->GetLineNum(), "<include ros_pkg=…> needs ROS, which is not available");
       const char* path = el->Attribute("path");
       if (!path) fail(file, el->GetLineNum(), "<include> without attribute [path]");
+      if (!*path) fail(file, el->GetLineNum(), "<include path=\"\"> names no file");
       std::filesystem::path p(path);
       if (p.is_relative()) p = dir / p;
       std::error_code ec;
@@ -107,13 +150,30 @@ void BehaviorTreeFactory::Impl::loadDocument(const std::string& text, const std:
       if (std::find(stack.begin(), stack.end(), key) != stack.end())
         fail(file, el->GetLineNum(), "cyclic <include> of " + key);
       std::ifstream probe(key);
-      if (!probe) fail(file, el->GetLineNum(), "cannot open included file " + p.string());
+      if (!probe || !std::filesystem::is_regular_file(key, ec))
+        fail(file, el->GetLineNum(), "cannot open included file " + p.string());
       stack.push_back(key);
       loadDocument(readFile(key), key, stack);
       stack.pop_back();
     } else if (name == "BehaviorTree") {
-      const char* id = el->Attribute("ID");
-      if (!id || !*id) fail(file, el->GetLineNum(), "<BehaviorTree> without attribute [ID]");
+      std::string id = el->Attribute("ID") ? el->Attribute("ID") : "";
+      if (!el->Attribute("ID")) {
+        // BT.CPP's most common form in its tests: a single tree without ID (it is named
+        // BehaviorTree_N). With several trees one could not tell them apart.
+        int count = 0;
+        for (auto* t = root->FirstChildElement("BehaviorTree"); t;
+             t = t->NextSiblingElement("BehaviorTree"))
+          ++count;
+        if (count != 1)
+          fail(file, el->GetLineNum(),
+               "<BehaviorTree> without attribute [ID] in a document with several trees");
+        id = "BehaviorTree_" + std::to_string(unnamed_trees++);
+        std::cerr << file << ":" << el->GetLineNum()
+                  << ": warning: <BehaviorTree> without attribute [ID], loaded as \"" << id
+                  << "\"\n";
+      } else if (const std::string bad = badModelName(id); !bad.empty()) {
+        fail(file, el->GetLineNum(), "<BehaviorTree ID>: " + bad);
+      }
       if (trees.count(id))
         fail(file, el->GetLineNum(), "duplicate <BehaviorTree ID=\"" + std::string(id) + "\">");
       int children = 0;
@@ -129,7 +189,13 @@ void BehaviorTreeFactory::Impl::loadDocument(const std::string& text, const std:
       fail(file, el->GetLineNum(), "unexpected element <" + name + "> in <root>");
     }
   }
-  if (const char* main = root->Attribute("main_tree_to_execute")) main_tree = main;
+  last_file = file;
+  last_root_line = root->GetLineNum();
+  if (const char* main = root->Attribute("main_tree_to_execute")) {
+    main_tree = main;
+    main_file = file;
+    main_line = root->GetLineNum();
+  }
 }
 
 void BehaviorTreeFactory::Impl::loadModels(const tinyxml2::XMLElement* models,
@@ -138,6 +204,8 @@ void BehaviorTreeFactory::Impl::loadModels(const tinyxml2::XMLElement* models,
     const std::string kind = el->Name();
     const char* id = el->Attribute("ID");
     if (!id) fail(file, el->GetLineNum(), "<" + kind + "> in <TreeNodesModel> without [ID]");
+    if (const std::string bad = badModelName(id); !bad.empty())
+      fail(file, el->GetLineNum(), "<" + kind + " ID> in <TreeNodesModel>: " + bad);
     TreeNodeManifest m;
     m.registration_ID = id;
     try {
@@ -165,6 +233,8 @@ void BehaviorTreeFactory::Impl::loadModels(const tinyxml2::XMLElement* models,
       }
       const char* pname = p->Attribute("name");
       if (!pname) fail(file, p->GetLineNum(), "<" + pk + "> without [name]");
+      if (!isValidPortDeclaration(pname))
+        fail(file, p->GetLineNum(), portDeclarationError(id, pname));
       PortInfo info(dir);
       if (const char* def = p->Attribute("default")) info.setDefault(def);
       if (const char* txt = p->GetText()) info.setDescription(txt);
@@ -218,10 +288,8 @@ void BehaviorTreeFactory::Impl::validateNode(const tinyxml2::XMLElement* el,
   auto mit = manifests.find(id);
   if (mit == manifests.end()) fail(file, line, "unknown node ID \"" + id + "\"");
   const TreeNodeManifest& m = mit->second;
-  if (tag != id && tag != "SubTree") {
-    if (convertFromString<NodeType>(tag) != m.type)
-      fail(file, line, "<" + tag + " ID=\"" + id + "\">: \"" + id + "\" is a " + toStr(m.type));
-  }
+  // As in BT.CPP, the element of an explicit form (<Condition ID="AlwaysSuccess"/>) does not
+  // have to match the registered kind: the ID decides.
   size_t lo = 0, hi = 0;
   if (builtinChildCount(id, lo, hi)) {
     if (children < lo || (hi && children > hi))
@@ -257,6 +325,14 @@ void BehaviorTreeFactory::Impl::validateNode(const tinyxml2::XMLElement* el,
     if (p->second.direction() == PortDirection::OUTPUT)
       fail(file, line,
            "output port \"" + an + "\" of " + id + " must point to a blackboard entry {…}");
+    // An empty literal means the default; without one it must convert (an empty queue does).
+    if (value.empty() && p->second.converter() && !p->second.hasDefault()) {
+      try {
+        p->second.converter()(value);
+      } catch (const std::exception&) {
+        fail(file, line, "port \"" + an + "\" of " + id + " is empty and has no default value");
+      }
+    }
     if (p->second.converter() && !value.empty()) {
       try {
         p->second.converter()(value);
@@ -287,6 +363,48 @@ void BehaviorTreeFactory::Impl::validate(const std::string& tree_id) {
   validateNode(t.element->FirstChildElement(), t.file);
 }
 
+// Validates tree `tree_id` (whose root sits at depth base_depth + 1) and the trees it calls, and
+// returns its extent. The recursion goes one level per SubTree and stops at max_depth; node counts
+// saturate at max_nodes + 1, so exponential fan-outs are refused without being expanded.
+TreeExtent BehaviorTreeFactory::Impl::measure(const std::string& tree_id, size_t base_depth,
+                                              std::vector<std::string>& stack,
+                                              std::map<std::string, TreeExtent>& memo) {
+  const auto& t = trees.at(tree_id);
+  if (std::find(stack.begin(), stack.end(), tree_id) != stack.end())
+    fail(t.file, t.element->GetLineNum(), "recursive SubTree \"" + tree_id + "\"");
+  if (auto known = memo.find(tree_id); known != memo.end()) return known->second;
+  validate(tree_id);
+  stack.push_back(tree_id);
+  TreeExtent extent;
+  std::function<void(const tinyxml2::XMLElement*, size_t)> walk = [&](const tinyxml2::XMLElement* e,
+                                                                      size_t depth) {
+    if (base_depth + depth > max_depth)
+      fail(t.file, e->GetLineNum(),
+           "the tree nests deeper than " + std::to_string(max_depth) +
+               " nodes (SubTrees included; maximum)");
+    extent.depth = std::max(extent.depth, depth);
+    extent.nodes = std::min(extent.nodes + 1, max_nodes + 1);
+    if (std::string(e->Name()) == "SubTree") {
+      const TreeExtent child = measure(e->Attribute("ID"), base_depth + depth, stack, memo);
+      if (base_depth + depth + child.depth > max_depth)
+        fail(t.file, e->GetLineNum(),
+             "the tree nests deeper than " + std::to_string(max_depth) +
+                 " nodes (SubTrees included; maximum)");
+      extent.depth = std::max(extent.depth, depth + child.depth);
+      extent.nodes = std::min(extent.nodes + child.nodes, max_nodes + 1);
+    }
+    if (extent.nodes > max_nodes)
+      fail(t.file, e->GetLineNum(),
+           "the tree would have more than " + std::to_string(max_nodes) +
+               " nodes with its SubTrees expanded (maximum)");
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) walk(c, depth + 1);
+  };
+  walk(t.element->FirstChildElement(), 1);
+  stack.pop_back();
+  memo[tree_id] = extent;
+  return extent;
+}
+
 TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtree,
                                                 const tinyxml2::XMLElement* el,
                                                 const std::string& file, const std::string& prefix,
@@ -296,12 +414,17 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
   std::string instance_name = el->Attribute("name") ? el->Attribute("name") : id;
   if (id == "SubTree" && !el->Attribute("name")) instance_name = el->Attribute("ID");
   const TreeNodeManifest& m = manifests.at(id);
+  if (tree.owned_.size() >= max_nodes)
+    fail(file, line, "the tree has more than " + std::to_string(max_nodes) + " nodes (maximum)");
   NodeConfig config;
   config.blackboard = subtree.blackboard;
   config.enums = enums;
   config.manifest = &tree.manifests_.at(id);
   config.uid = tree.next_uid_++;
   config.path = prefix + instance_name;
+  // An unnamed SubTree's path is BT.CPP's ID::uid, unique per instance (Groot2, .btlog).
+  if (id == "SubTree" && !el->Attribute("name"))
+    config.path = prefix + instance_name + "::" + std::to_string(config.uid);
   for (size_t i = 0; i < 4; ++i) {
     if (const char* s = el->Attribute(kPreAttrs[i]))
       config.pre_conditions[static_cast<PreCond>(i)] = s;
@@ -342,6 +465,10 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
       }
       for (const auto& [k, v] : remap) {
         const auto& info = m.ports.at(k);
+        // An empty literal of a typed port means its default, as in BT.CPP's getInput().
+        if (v.empty() && info.hasDefault() && info.converter() &&
+            info.type() != typeid(std::string))
+          continue;
         if (info.direction() != PortDirection::OUTPUT) config.input_ports[k] = v;
         if (info.direction() != PortDirection::INPUT) config.output_ports[k] = v;
       }
@@ -425,12 +552,12 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
         child_bb->enableAutoRemapping(autoremap);
       }
     }
-    std::string path = subtree.instance_name;
-    if (!path.empty()) path += "/";
-    if (const char* n = el->Attribute("name"))
-      path += n;
-    else
-      path += sid + "::" + std::to_string(raw->UID());
+    const std::string& path = raw->fullPath();
+    for (const auto& existing : tree.subtrees_)
+      if (existing->instance_name == path)
+        fail(file, line,
+             "Duplicate SubTree path \"" + path +
+                 "\": SubTrees of one tree need different names (or none)");
     createSubtree(tree, sid, path, child_bb, raw);
   } else {
     for (auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement())
@@ -459,33 +586,22 @@ Tree BehaviorTreeFactory::Impl::instantiate(const std::string& requested, Blackb
     if (trees.size() == 1)
       id = trees.begin()->first;
     else if (trees.empty())
-      throw RuntimeError("<text>:0: no <BehaviorTree> has been registered");
+      fail(last_file, last_root_line, "no <BehaviorTree> has been registered");
     else
-      throw RuntimeError("<text>:0: [main_tree_to_execute] was not specified correctly");
+      fail(last_file, last_root_line,
+           "[main_tree_to_execute] was not specified correctly (the document has several trees)");
   }
   auto it = trees.find(id);
-  if (it == trees.end()) throw RuntimeError("<text>:0: no <BehaviorTree ID=\"" + id + "\">");
-  // Validate every tree reachable from the root before creating anything.
-  std::set<std::string> seen;
-  std::vector<std::string> todo{id};
+  if (it == trees.end()) {
+    if (requested.empty())
+      fail(main_file, main_line, "main_tree_to_execute=\"" + id + "\" names no <BehaviorTree>");
+    fail(last_file, last_root_line, "no <BehaviorTree ID=\"" + id + "\">");
+  }
+  // Validate every tree reachable from the root, and bound its size and depth, before creating
+  // anything: instantiation is then finite and its recursion shallow.
   std::vector<std::string> stack;
-  std::function<void(const std::string&)> visit = [&](const std::string& tid) {
-    if (std::find(stack.begin(), stack.end(), tid) != stack.end()) {
-      const auto& t = trees.at(tid);
-      fail(t.file, t.element->GetLineNum(), "recursive SubTree \"" + tid + "\"");
-    }
-    if (seen.count(tid)) return;
-    validate(tid);
-    seen.insert(tid);
-    stack.push_back(tid);
-    std::function<void(const tinyxml2::XMLElement*)> walk = [&](const tinyxml2::XMLElement* e) {
-      if (std::string(e->Name()) == "SubTree") visit(e->Attribute("ID"));
-      for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) walk(c);
-    };
-    walk(trees.at(tid).element);
-    stack.pop_back();
-  };
-  visit(id);
+  std::map<std::string, TreeExtent> memo;
+  measure(id, 0, stack, memo);
   Tree tree;
   tree.manifests_ = manifests;
   if (!bb) bb = Blackboard::create();
@@ -502,6 +618,10 @@ BehaviorTreeFactory::~BehaviorTreeFactory() = default;
 void BehaviorTreeFactory::registerBuilder(TreeNodeManifest manifest, NodeBuilder builder) {
   const std::string id = manifest.registration_ID;
   if (impl_->builders.count(id)) throw LogicError("ID [" + id + "] already registered");
+  if (const std::string bad = badModelName(id); !bad.empty())
+    throw LogicError("cannot register a node with " + bad);
+  for (const auto& [port, info] : manifest.ports)
+    if (!isValidPortDeclaration(port)) throw LogicError(portDeclarationError(id, port));
   impl_->builders[id] = std::move(builder);
   impl_->manifests[id] = std::move(manifest);
 }
@@ -533,6 +653,19 @@ void BehaviorTreeFactory::registerScriptingEnum(const std::string& name, int val
   (*impl_->enums)[name] = value;
 }
 
+void BehaviorTreeFactory::setMaxTreeNodes(size_t max_nodes) {
+  impl_->max_nodes = std::clamp<size_t>(max_nodes, 1, kDefaultMaxTreeNodes);
+}
+size_t BehaviorTreeFactory::maxTreeNodes() const {
+  return impl_->max_nodes;
+}
+void BehaviorTreeFactory::setMaxTreeDepth(size_t max_depth) {
+  impl_->max_depth = std::max<size_t>(max_depth, 1);
+}
+size_t BehaviorTreeFactory::maxTreeDepth() const {
+  return impl_->max_depth;
+}
+
 void BehaviorTreeFactory::registerBehaviorTreeFromFile(const std::filesystem::path& path) {
   std::error_code ec;
   auto canonical = std::filesystem::weakly_canonical(path, ec);
@@ -556,6 +689,7 @@ void BehaviorTreeFactory::clearRegisteredBehaviorTrees() {
   impl_->trees.clear();
   impl_->subtree_models.clear();
   impl_->main_tree.clear();
+  impl_->unnamed_trees = 0;
 }
 
 const std::string& BehaviorTreeFactory::mainTreeID() const {

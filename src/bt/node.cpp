@@ -59,10 +59,13 @@ void TreeNode::compileConditions() {
 }
 
 std::optional<NodeStatus> TreeNode::checkPreConditions() {
-  ScriptEnvironment env = scriptEnvironment();
+  // Most nodes have no pre-condition: build the script environment only when one exists.
+  std::optional<ScriptEnvironment> env_storage;
   for (size_t index = 0; index < pre_.size(); ++index) {
     const auto& fn = pre_[index];
     if (!fn) continue;
+    if (!env_storage) env_storage = scriptEnvironment();
+    ScriptEnvironment& env = *env_storage;
     const auto id = static_cast<PreCond>(index);
     if (status_ == NodeStatus::IDLE || status_ == NodeStatus::SKIPPED) {
       if (scriptResultIsTrue(fn(env))) {
@@ -83,9 +86,12 @@ std::optional<NodeStatus> TreeNode::checkPreConditions() {
 }
 
 void TreeNode::checkPostConditions(NodeStatus status) {
-  ScriptEnvironment env = scriptEnvironment();
+  std::optional<ScriptEnvironment> env;
   auto run = [&](PostCond c) {
-    if (const auto& fn = post_[static_cast<size_t>(c)]) fn(env);
+    if (const auto& fn = post_[static_cast<size_t>(c)]) {
+      if (!env) env = scriptEnvironment();
+      fn(*env);
+    }
   };
   if (status == NodeStatus::SUCCESS)
     run(PostCond::ON_SUCCESS);
@@ -96,10 +102,15 @@ void TreeNode::checkPostConditions(NodeStatus status) {
 
 NodeStatus TreeNode::executeTick() {
   NodeStatus new_status;
-  if (auto pre = checkPreConditions())
+  if (auto pre = checkPreConditions()) {
     new_status = *pre;
-  else
+  } else if (pre_tick_ && !isStatusCompleted(status_)) {
+    // An injected callback (a Groot2 breakpoint) may replace the tick by SUCCESS or FAILURE.
+    const NodeStatus replaced = pre_tick_(*this);
+    new_status = isStatusCompleted(replaced) ? replaced : tick();
+  } else {
     new_status = tick();
+  }
   if (isStatusCompleted(new_status)) checkPostConditions(new_status);
   // A skipped node stays IDLE, but its parent is told SKIPPED.
   if (new_status != NodeStatus::SKIPPED) setStatus(new_status);

@@ -482,7 +482,10 @@ struct Assignment : Expr {
     const std::string prefix =
         "Error assigning a value to entry [" + key + "] with type [" + typeName(dst.type()) + "]. ";
     if (op == Tok::AssignCreate || op == Tok::Assign) {
-      if (dst.empty() && entry->info.type() == typeid(AnyTypeAllowed)) {
+      if (dst.empty() && (entry->info.type() == typeid(AnyTypeAllowed) ||
+                          entry->info.type() == typeid(std::string))) {
+        // An entry declared as a string (e.g. Switch's variable) and never written takes the
+        // value as it is, as BT.CPP's Any::copyInto does; readers convert it when they read it.
         dst = value;
       } else if (value.isString() && !dst.isString()) {
         const auto text = value.cast<std::string>();
@@ -499,9 +502,14 @@ struct Assignment : Expr {
           if (dst.empty() && entry->info.isStronglyTyped() && value.isNumber() &&
               entry->info.converter()) {
             // typed but never written: convert the number to the declared type
-            Any typed =
-                entry->info.converter()(value.isIntegral() ? std::to_string(value.cast<int64_t>())
-                                                           : std::to_string(value.cast<double>()));
+            // A whole double (true, 1 < 2, 2 * 3) converts like the integer it holds.
+            const double d = value.cast<double>();
+            const bool whole = value.isIntegral() ||
+                               (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9.0e15);
+            Any typed = entry->info.converter()(
+                whole ? std::to_string(value.isIntegral() ? value.cast<int64_t>()
+                                                          : static_cast<int64_t>(d))
+                      : std::to_string(d));
             value.copyInto(typed);
             dst = typed;
           } else {
@@ -716,10 +724,10 @@ class Parser {
         if (!accept(Tok::RParen)) throw ParseError(peek().pos, "expected ')'");
         return e;
       }
-      case Tok::True:
-        return std::make_shared<Literal>(Any(1));
+      case Tok::True:  // BT.CPP stores booleans as doubles
+        return std::make_shared<Literal>(Any(1.0));
       case Tok::False:
-        return std::make_shared<Literal>(Any(0));
+        return std::make_shared<Literal>(Any(0.0));
       case Tok::Name:
         return std::make_shared<Name>(t.text);
       case Tok::Int:

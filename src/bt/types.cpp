@@ -1,4 +1,8 @@
+#include <cxxabi.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 
 #include "airet/bt/blackboard.hpp"
 
@@ -143,7 +147,11 @@ std::string typeName(std::type_index type) {
   };
   for (const auto& [t, n] : names)
     if (t == type) return n;
-  return type.name();
+  // Other types (custom nodes' ports): the readable C++ name, as BT.CPP's demangle() gives it.
+  int status = 0;
+  std::unique_ptr<char, void (*)(void*)> readable(
+      abi::__cxa_demangle(type.name(), nullptr, nullptr, &status), std::free);
+  return status == 0 && readable ? std::string(readable.get()) : std::string(type.name());
 }
 
 void Any::copyInto(Any& dst) const {

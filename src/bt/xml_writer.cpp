@@ -45,7 +45,10 @@ void addNode(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const Tre
   auto* el = doc.NewElement(is_subtree ? "SubTree" : node->registrationID().c_str());
   if (is_subtree)
     el->SetAttribute("ID", static_cast<const SubTreeNode*>(node)->subtreeID().c_str());
-  if (node->name() != node->registrationID()) el->SetAttribute("name", node->name().c_str());
+  // An unnamed SubTree's name is its tree ID: writing it would name it (and change its path).
+  const std::string& implicit_name =
+      is_subtree ? static_cast<const SubTreeNode*>(node)->subtreeID() : node->registrationID();
+  if (node->name() != implicit_name) el->SetAttribute("name", node->name().c_str());
   if (metadata) el->SetAttribute("_uid", node->UID());
   if (is_subtree && metadata) el->SetAttribute("_fullpath", node->fullPath().c_str());
   std::map<std::string, std::string> ports(node->config().input_ports.begin(),
@@ -73,7 +76,6 @@ std::string writeTreeNodesModelXML(const BehaviorTreeFactory& factory, bool incl
   auto* models = doc.NewElement("TreeNodesModel");
   root->InsertEndChild(models);
   for (const auto& [id, m] : factory.manifests()) {
-    if (id == "SubTree") continue;
     if (!include_builtin && factory.builtinNodes().count(id)) continue;
     addModel(doc, models, m);
   }
@@ -99,7 +101,6 @@ std::string writeTreeToXML(const Tree& tree, bool add_metadata, bool add_builtin
   root->InsertEndChild(models);
   BehaviorTreeFactory builtin_factory;
   for (const auto& [id, m] : tree.manifests()) {
-    if (id == "SubTree") continue;
     if (!add_builtin_models && builtin_factory.builtinNodes().count(id)) continue;
     addModel(doc, models, m);
   }

@@ -52,10 +52,10 @@ TEST(Groot2, ServesTreeStatusAndBlackboard) {
   // After a completed tick every node is IDLE again, reported as 10 + SUCCESS.
   for (size_t i = 0; i < 3; ++i) EXPECT_EQ(static_cast<int>(s[1][i * 3 + 2]), 12);
 
-  auto b = request(req, 'B', "");
+  auto b = request(req, 'B', "M");
   ASSERT_EQ(b.size(), 2u);
   auto bb = nlohmann::json::from_msgpack(b[1]);
-  EXPECT_EQ(bb[""]["x"], 5);
+  EXPECT_EQ(bb["M"]["x"], 5);  // the main tree under its ID
 
   auto bad = request(req, 'I', "{}");
   EXPECT_EQ(bad[0], "error");

@@ -43,6 +43,8 @@ class Tree {
   NodeStatus tickExactlyOnce();
   // Ticks until the root is not RUNNING, sleeping `period` (or until woken up) between ticks.
   NodeStatus tickWhileRunning(std::chrono::milliseconds period = std::chrono::milliseconds(10));
+  // Whether a node emitted a wake-up signal during the last tick (tickOnce() then ticks again).
+  bool wakeUpRequested() const { return context_->wake_up; }
   // Waits up to `timeout`, returning early if a node emitted a wake-up signal.
   void sleep(std::chrono::steady_clock::duration timeout);
   void haltTree();
@@ -110,6 +112,17 @@ class BehaviorTreeFactory {
   bool unregisterBuilder(const std::string& id);
   // Names usable in scripts (e.g. colours of an enum).
   void registerScriptingEnum(const std::string& name, int value);
+
+  // Bounds that keep loading any document finite and its recursion shallow. A tree that would
+  // have more nodes (SubTrees expanded; at most 65,535, the range of Groot2's 16-bit uids) or
+  // whose nodes nest deeper (through SubTrees; the root is at depth 1) is refused at load time
+  // with the FILE:LINE of the node that crosses the bound.
+  static constexpr size_t kDefaultMaxTreeNodes = 65535;
+  static constexpr size_t kDefaultMaxTreeDepth = 512;
+  void setMaxTreeNodes(size_t max_nodes);  // clamped to 1..65,535
+  size_t maxTreeNodes() const;
+  void setMaxTreeDepth(size_t max_depth);  // at least 1
+  size_t maxTreeDepth() const;
 
   // Reads a document (its <include>s too); its trees become available to createTree().
   void registerBehaviorTreeFromFile(const std::filesystem::path& path);

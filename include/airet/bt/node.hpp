@@ -101,6 +101,11 @@ class TreeNode {
   // Parses the pre/post scripts of the config (throws RuntimeError on a syntax error).
   void compileConditions();
 
+  // Called before tick() (Groot2 breakpoints use it): a SUCCESS or FAILURE it returns replaces
+  // the tick, any other status lets the node tick. Set it while the tree is not being ticked.
+  using PreTickCallback = std::function<NodeStatus(TreeNode&)>;
+  void setPreTickFunction(PreTickCallback callback) { pre_tick_ = std::move(callback); }
+
  protected:
   virtual NodeStatus tick() = 0;
   virtual void halt() = 0;
@@ -117,6 +122,7 @@ class TreeNode {
   NodeConfig config_;
   NodeStatus status_ = NodeStatus::IDLE;
   std::shared_ptr<TreeContext> context_;
+  PreTickCallback pre_tick_;
   std::array<ScriptFunction, static_cast<size_t>(PreCond::COUNT_)> pre_;
   std::array<ScriptFunction, static_cast<size_t>(PostCond::COUNT_)> post_;
 };

@@ -3,10 +3,10 @@
 namespace airet::bt {
 
 NodeStatus SetBlackboardNode::tick() {
-  std::string key = getRawPortValue("output_key");
+  // output_key is read like any input: "{k}" names the entry that holds the key (indirect).
+  std::string key;
+  if (!getInput("output_key", key) || key.empty()) throw RuntimeError("missing port [output_key]");
   std::string_view stripped;
-  if (isBlackboardPointer(key, &stripped)) key = std::string(stripped);
-  if (key.empty()) throw RuntimeError("missing port [output_key]");
   const std::string value_text = getRawPortValue("value");
   auto& bb = *config().blackboard;
   auto dst = bb.getEntry(key);

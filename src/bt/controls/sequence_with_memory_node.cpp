@@ -8,6 +8,7 @@ NodeStatus SequenceWithMemoryNode::tick() {
   setStatus(NodeStatus::RUNNING);
   while (current_ < count) {
     TreeNode* child = children_[current_];
+    const NodeStatus prev = child->status();
     const NodeStatus s = child->executeTick();
     switch (s) {
       case NodeStatus::RUNNING:
@@ -18,6 +19,12 @@ NodeStatus SequenceWithMemoryNode::tick() {
         return s;
       case NodeStatus::SUCCESS:
         ++current_;
+        // Yield after a child that finished at once, so that a reactive parent can re-check its
+        // conditions between the children (BT.CPP does the same).
+        if (requiresWakeUp() && prev == NodeStatus::IDLE && current_ < count) {
+          emitWakeUpSignal();
+          return NodeStatus::RUNNING;
+        }
         break;
       case NodeStatus::SKIPPED:
         ++current_;

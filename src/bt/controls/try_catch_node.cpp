@@ -33,18 +33,19 @@ NodeStatus TryCatchNode::tick() {
   return NodeStatus::FAILURE;
 }
 
+// As in BT.CPP: the try children are halted first, then the catch child runs while TryCatch is
+// still RUNNING (halted if it does not finish at once), and TryCatch itself goes IDLE last.
 void TryCatchNode::halt() {
   bool catch_on_halt = false;
   getInput("catch_on_halt", catch_on_halt);
-  const bool was_trying = status() == NodeStatus::RUNNING && !catching_;
-  ControlNode::halt();
-  if (catch_on_halt && was_trying) {
-    children_.back()->executeTick();
-    if (children_.back()->status() == NodeStatus::RUNNING) children_.back()->haltNode();
-    children_.back()->resetStatus();
+  if (catch_on_halt && !catching_ && isStatusActive(status())) {
+    for (size_t i = 0; i + 1 < children_.size(); ++i) haltChild(i);
+    if (children_.back()->executeTick() == NodeStatus::RUNNING) haltChild(children_.size() - 1);
   }
   current_ = 0;
+  skipped_ = 0;
   catching_ = false;
+  ControlNode::halt();
 }
 
 }  // namespace airet::bt
