@@ -593,7 +593,7 @@ Tree BehaviorTreeFactory::Impl::instantiate(const std::string& requested, Blackb
   }
   auto it = trees.find(id);
   if (it == trees.end()) {
-    if (requested.empty())
+    if (requested.empty() || requested == main_tree)
       fail(main_file, main_line, "main_tree_to_execute=\"" + id + "\" names no <BehaviorTree>");
     fail(last_file, last_root_line, "no <BehaviorTree ID=\"" + id + "\">");
   }
