@@ -7,7 +7,8 @@ process, and the Python call overhead of airet.Agent on top of the C++ engine's 
 Per model and policy length it prints µs per step (infer_states + infer_policies +
 sample_action) for: the C++ Agent alone (airet._core._time_cpp_steps, the loop of `airet bench
 aif`), airet.Agent from Python, and pymdp. "overhead" = airet.Agent − C++ (the goal is ≤ 5 µs).
-Timing is wall-clock on whatever else the machine is running: report the median of --repeats.
+Times are the thread's CPU time (time.thread_time / CLOCK_THREAD_CPUTIME_ID), so that other
+processes on a shared machine count less; the median of --repeats is printed.
 """
 import argparse
 import json
@@ -31,12 +32,12 @@ def python_loop(agent_cls, model, name, steps):
         agent.sample_action()
     agent = agent_cls(A=model["A"], B=model["B"], C=model["C"], D=model["D"],
                       policy_len=model["policy_len"])
-    t0 = time.perf_counter()
+    t0 = time.thread_time()
     for obs in observations:
         agent.infer_states(obs)
         agent.infer_policies()
         agent.sample_action()
-    return (time.perf_counter() - t0) / steps * 1e6
+    return (time.thread_time() - t0) / steps * 1e6
 
 
 def main():

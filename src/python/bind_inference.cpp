@@ -5,8 +5,8 @@
 // buffers) and rebuilds the engine's model only when something changed.
 // Also: the thesis's textbook EFE terms (risk, ambiguity) and the `airet aif` runner.
 #include <algorithm>
-#include <chrono>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <random>
@@ -43,6 +43,23 @@ constexpr std::size_t kReleaseGilPolicies = 64;
 // The model attributes of an Agent, in the order the engine reads them.
 constexpr const char* kArrays[] = {"A", "B", "C", "D", "E", "pA", "pB", "pD"};
 constexpr std::size_t kNumArrays = sizeof(kArrays) / sizeof(kArrays[0]);
+
+// Attribute names as interned Python strings, made once: agent.attr("gamma") would build a new
+// str on every call, and the per-step cost of the Python layer is mostly such lookups.
+#define AIRET_NAME(text)                                          \
+  ([]() -> py::handle {                                           \
+    static PyObject* interned = PyUnicode_InternFromString(text); \
+    return interned;                                              \
+  }())
+
+py::handle array_name(std::size_t i) {
+  static const std::vector<PyObject*> names = [] {
+    std::vector<PyObject*> out;
+    for (const char* n : kArrays) out.push_back(PyUnicode_InternFromString(n));
+    return out;
+  }();
+  return names[i];
+}
 
 // The float64 contents of one model attribute (A, B, ...) as last seen, to notice changes.
 struct Snapshot {
@@ -126,7 +143,8 @@ std::vector<bool> selection(const py::handle& which, std::size_t n, const char* 
 
 class AgentCore {
  public:
-  explicit AgentCore(const py::handle& agent) : rng_(agent.attr("seed").cast<std::uint64_t>()) {
+  explicit AgentCore(const py::handle& agent)
+      : rng_(agent.attr(AIRET_NAME("seed")).cast<std::uint64_t>()) {
     read_params(agent);
     read_policies(agent);
     rebuild_model(agent);
@@ -144,7 +162,7 @@ class AgentCore {
         inf::infer_states(inf::log_likelihood(model_, obs), model_.num_states, prior, params_);
     qs_ = std::move(belief.qs);
     qs_obj_ = object_array_of(qs_);
-    agent.attr("qs") = qs_obj_;
+    agent.attr(AIRET_NAME("qs")) = qs_obj_;
     return qs_obj_;
   }
 
@@ -162,16 +180,18 @@ class AgentCore {
     q_pi_ = post.q_pi;
     q_pi_obj_ = to_numpy(post.q_pi);
     py::object G = to_numpy(post.neg_efe);
-    agent.attr("q_pi") = q_pi_obj_;
-    agent.attr("G") = G;
+    agent.attr(AIRET_NAME("q_pi")) = q_pi_obj_;
+    agent.attr(AIRET_NAME("G")) = G;
     return py::make_tuple(q_pi_obj_, G);
   }
 
   py::object sample_action(const py::handle& agent) {
-    params_.alpha = agent.attr("alpha").cast<double>();
-    params_.action_selection = parse_selection(agent.attr("action_selection").cast<std::string>());
-    params_.sampling_mode = parse_sampling(agent.attr("sampling_mode").cast<std::string>());
-    py::object q_pi_attr = agent.attr("q_pi");
+    params_.alpha = agent.attr(AIRET_NAME("alpha")).cast<double>();
+    params_.action_selection =
+        parse_selection(agent.attr(AIRET_NAME("action_selection")).cast<std::string>());
+    params_.sampling_mode =
+        parse_sampling(agent.attr(AIRET_NAME("sampling_mode")).cast<std::string>());
+    py::object q_pi_attr = agent.attr(AIRET_NAME("q_pi"));
     if (q_pi_attr.is_none())
       throw py::value_error("sample_action: call infer_policies() first (q_pi is None)");
     if (!q_pi_attr.is(q_pi_obj_)) {
@@ -187,7 +207,7 @@ class AgentCore {
     py::array_t<double> a(static_cast<py::ssize_t>(choice.action.size()));
     for (std::size_t f = 0; f < choice.action.size(); ++f) a.mutable_data()[f] = choice.action[f];
     action_obj_ = a;
-    agent.attr("action") = action_obj_;
+    agent.attr(AIRET_NAME("action")) = action_obj_;
     return action_obj_;
   }
 
@@ -200,7 +220,7 @@ class AgentCore {
     }
     qs_obj_ = init_qs.is_none() ? py::object(object_array_of(qs_))
                                 : py::reinterpret_borrow<py::object>(init_qs);
-    agent.attr("qs") = qs_obj_;
+    agent.attr(AIRET_NAME("qs")) = qs_obj_;
   }
 
   py::object update_A(const py::handle& agent, const py::handle& observation) {
@@ -210,11 +230,11 @@ class AgentCore {
     if (obs.size() != model_.num_modalities())
       throw inf::ModelError("obs: has " + std::to_string(obs.size()) + " entries, expected " +
                             std::to_string(model_.num_modalities()));
-    const auto learn = selection(agent.attr("modalities_to_learn"), model_.num_modalities(),
-                                 "modalities_to_learn");
+    const auto learn = selection(agent.attr(AIRET_NAME("modalities_to_learn")),
+                                 model_.num_modalities(), "modalities_to_learn");
     const auto A0 = model_.A;
     const auto pA0 = *model_.pA;
-    inf::learn_A(model_, obs, current_qs(agent), agent.attr("lr_pA").cast<double>());
+    inf::learn_A(model_, obs, current_qs(agent), agent.attr(AIRET_NAME("lr_pA")).cast<double>());
     for (std::size_t m = 0; m < learn.size(); ++m)
       if (!learn[m]) {
         model_.A[m] = A0[m];
@@ -233,12 +253,12 @@ class AgentCore {
     if (!model_.pB) throw py::value_error("update_B: the agent has no pB (Dirichlet prior over B)");
     const auto action = current_action(agent);
     if (!action) throw py::value_error("update_B: no action yet (agent.action is None)");
-    const auto learn =
-        selection(agent.attr("factors_to_learn"), model_.num_factors(), "factors_to_learn");
+    const auto learn = selection(agent.attr(AIRET_NAME("factors_to_learn")), model_.num_factors(),
+                                 "factors_to_learn");
     const auto B0 = model_.B;
     const auto pB0 = *model_.pB;
     inf::learn_B(model_, *action, current_qs(agent), vectors_from_python(qs_prev, "qs_prev"),
-                 agent.attr("lr_pB").cast<double>());
+                 agent.attr(AIRET_NAME("lr_pB")).cast<double>());
     for (std::size_t f = 0; f < learn.size(); ++f)
       if (!learn[f]) {
         model_.B[f] = B0[f];
@@ -255,11 +275,12 @@ class AgentCore {
   py::object update_D(const py::handle& agent, const py::handle& qs_t0) {
     sync(agent);
     if (!model_.pD) throw py::value_error("update_D: the agent has no pD (Dirichlet prior over D)");
-    const auto learn =
-        selection(agent.attr("factors_to_learn"), model_.num_factors(), "factors_to_learn");
+    const auto learn = selection(agent.attr(AIRET_NAME("factors_to_learn")), model_.num_factors(),
+                                 "factors_to_learn");
     const auto D0 = model_.D;
     const auto pD0 = *model_.pD;
-    inf::learn_D(model_, vectors_from_python(qs_t0, "qs_t0"), agent.attr("lr_pD").cast<double>());
+    inf::learn_D(model_, vectors_from_python(qs_t0, "qs_t0"),
+                 agent.attr(AIRET_NAME("lr_pD")).cast<double>());
     for (std::size_t f = 0; f < learn.size(); ++f)
       if (!learn[f]) {
         model_.D[f] = D0[f];
@@ -272,34 +293,36 @@ class AgentCore {
 
  private:
   void sync(const py::handle& agent) {
-    py::object policies = agent.attr("policies");
+    py::object policies = agent.attr(AIRET_NAME("policies"));
     if (!policies.is(policies_obj_)) {
       read_policies(agent);
       rebuild_model(agent);
       return;
     }
     for (std::size_t i = 0; i < kNumArrays; ++i)
-      if (!snapshots_[i].same_as(agent.attr(kArrays[i]))) {
+      if (!snapshots_[i].same_as(agent.attr(array_name(i)))) {
         rebuild_model(agent);
         return;
       }
   }
 
   void read_params(const py::handle& agent) {
-    params_.policy_len = agent.attr("policy_len").cast<int>();
-    params_.alpha = agent.attr("alpha").cast<double>();
-    params_.action_selection = parse_selection(agent.attr("action_selection").cast<std::string>());
-    params_.sampling_mode = parse_sampling(agent.attr("sampling_mode").cast<std::string>());
+    params_.policy_len = agent.attr(AIRET_NAME("policy_len")).cast<int>();
+    params_.alpha = agent.attr(AIRET_NAME("alpha")).cast<double>();
+    params_.action_selection =
+        parse_selection(agent.attr(AIRET_NAME("action_selection")).cast<std::string>());
+    params_.sampling_mode =
+        parse_sampling(agent.attr(AIRET_NAME("sampling_mode")).cast<std::string>());
     read_policy_params_into(agent, params_);
     read_inference_params(agent);
   }
 
   static void read_policy_params_into(const py::handle& agent, Params& p) {
-    p.gamma = agent.attr("gamma").cast<double>();
-    p.use_utility = agent.attr("use_utility").cast<bool>();
-    p.use_states_info_gain = agent.attr("use_states_info_gain").cast<bool>();
-    p.use_param_info_gain = agent.attr("use_param_info_gain").cast<bool>();
-    p.info_gain = parse_info_gain(agent.attr("info_gain").cast<std::string>());
+    p.gamma = agent.attr(AIRET_NAME("gamma")).cast<double>();
+    p.use_utility = agent.attr(AIRET_NAME("use_utility")).cast<bool>();
+    p.use_states_info_gain = agent.attr(AIRET_NAME("use_states_info_gain")).cast<bool>();
+    p.use_param_info_gain = agent.attr(AIRET_NAME("use_param_info_gain")).cast<bool>();
+    p.info_gain = parse_info_gain(agent.attr(AIRET_NAME("info_gain")).cast<std::string>());
   }
 
   // The evaluator holds its parameters: a change of gamma or of an EFE switch rebuilds it.
@@ -315,25 +338,34 @@ class AgentCore {
   }
 
   void read_inference_params(const py::handle& agent) {
-    py::object ip = agent.attr("inference_params");
+    py::object ip = agent.attr(AIRET_NAME("inference_params"));
     if (ip.is_none()) return;
-    py::dict d = ip.cast<py::dict>();
-    for (auto [key, value] : d) {
-      const std::string k = key.cast<std::string>();
-      if (k == "num_iter")
-        params_.num_iter = value.cast<int>();
-      else if (k == "dF")
-        params_.dF = value.cast<double>();
-      else if (k == "dF_tol")
-        params_.dF_tol = value.cast<double>();
-      else
+    if (!PyDict_Check(ip.ptr())) throw py::type_error("inference_params must be a dict");
+    Py_ssize_t known = 0;
+    if (PyObject* v = PyDict_GetItemWithError(ip.ptr(), AIRET_NAME("num_iter").ptr())) {
+      params_.num_iter = py::handle(v).cast<int>();
+      ++known;
+    }
+    if (PyObject* v = PyDict_GetItemWithError(ip.ptr(), AIRET_NAME("dF").ptr())) {
+      params_.dF = py::handle(v).cast<double>();
+      ++known;
+    }
+    if (PyObject* v = PyDict_GetItemWithError(ip.ptr(), AIRET_NAME("dF_tol").ptr())) {
+      params_.dF_tol = py::handle(v).cast<double>();
+      ++known;
+    }
+    if (PyErr_Occurred()) throw py::error_already_set();
+    if (PyDict_Size(ip.ptr()) == known) return;
+    for (auto [key, value] : ip.cast<py::dict>()) {
+      const std::string k = py::str(key).cast<std::string>();
+      if (k != "num_iter" && k != "dF" && k != "dF_tol")
         throw py::type_error("inference_params: '" + k +
                              "' is not a VANILLA parameter (num_iter, dF, dF_tol)");
     }
   }
 
   void read_policies(const py::handle& agent) {
-    policies_obj_ = agent.attr("policies");
+    policies_obj_ = agent.attr(AIRET_NAME("policies"));
     policies_.clear();
     std::size_t i = 0;
     for (py::handle p : policies_obj_) {
@@ -360,7 +392,7 @@ class AgentCore {
     std::vector<std::vector<py::array_t<double>>> arrays(kNumArrays);
     std::vector<bool> present(kNumArrays);
     for (std::size_t i = 0; i < kNumArrays; ++i) {
-      py::object obj = agent.attr(kArrays[i]);
+      py::object obj = agent.attr(array_name(i));
       present[i] = !obj.is_none();
       if (!present[i]) continue;
       if (std::string(kArrays[i]) == "E")
@@ -440,7 +472,7 @@ class AgentCore {
 
   // agent.qs as the engine's vectors: ours unless the user assigned another object.
   const std::vector<inf::Vector>& current_qs(const py::handle& agent) {
-    py::object qs = agent.attr("qs");
+    py::object qs = agent.attr(AIRET_NAME("qs"));
     if (!qs.is(qs_obj_)) {
       qs_ = vectors_from_python(qs, "qs");
       if (qs_.size() != model_.num_factors())
@@ -458,7 +490,7 @@ class AgentCore {
 
   // agent.action as ints, or nullopt when None.
   std::optional<std::vector<int>> current_action(const py::handle& agent) {
-    py::object a = agent.attr("action");
+    py::object a = agent.attr(AIRET_NAME("action"));
     if (a.is_none()) return std::nullopt;
     if (!a.is(action_obj_)) {
       std::vector<int> action = ints_from_python(a, "action");
@@ -492,6 +524,12 @@ class AgentCore {
   py::object q_pi_obj_;
   std::size_t rebuilds_ = 0;
 };
+
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
 
 // The models of `airet bench aif`, by name, for bench/python.
 GenerativeModel benchmark_model(const std::string& name) {
@@ -589,13 +627,14 @@ void bind_inference(py::module_& m) {
         for (std::size_t k = 0; k < std::max<std::size_t>(steps / 10, 1); ++k)
           agent.step(benchmark_obs(g, k));  // warm-up
         agent.reset();
-        const auto t0 = std::chrono::steady_clock::now();
+        // Thread CPU time, as bench/python measures Python (time.thread_time): on a shared machine
+        // wall-clock time mostly measures the other processes.
+        const double t0 = thread_cpu_us();
         for (std::size_t k = 0; k < steps; ++k) agent.step(benchmark_obs(g, k));
-        const std::chrono::duration<double, std::micro> dt = std::chrono::steady_clock::now() - t0;
-        return dt.count() / static_cast<double>(steps);
+        return (thread_cpu_us() - t0) / static_cast<double>(steps);
       },
       py::arg("name"), py::arg("policy_len"), py::arg("steps"),
-      "Microseconds per step of the C++ Agent alone on a benchmark model (for bench/python).");
+      "CPU microseconds per step of the C++ Agent alone on a benchmark model (bench/python).");
 }
 
 }  // namespace airet::python
