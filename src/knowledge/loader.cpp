@@ -435,6 +435,13 @@ bool must_be_xml(const fs::path& path) {
   return ext == ".rdf" || ext == ".xml";
 }
 
+bool is_owl(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".owl";
+}
+
 bool is_loadable(const fs::path& path) {
   const std::string name = path.filename().string();
   if (name.empty() || name[0] == '.' || name == "catalog-v001.xml") return false;
@@ -661,7 +668,12 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
       std::vector<fs::path> inside;
       for (const auto& entry : fs::directory_iterator(p, ec))
         if (entry.is_regular_file() && is_loadable(entry.path())) inside.push_back(entry.path());
-      std::sort(inside.begin(), inside.end());
+      // Turtle and N-Triples first (the canonical saves), then RDF/XML, each in name order: when
+      // a folder holds one ontology in both (x.ttl and its Protégé x.rdf), the Turtle is kept.
+      auto rank = [](const fs::path& f) { return must_be_xml(f) || is_owl(f) ? 1 : 0; };
+      std::sort(inside.begin(), inside.end(), [&](const fs::path& a, const fs::path& b) {
+        return std::pair(rank(a), a) < std::pair(rank(b), b);
+      });
       if (inside.empty())
         impl.diagnostics.push_back({Severity::Warning, p.string(), 0, "syntax",
                                     "folder holds no .ttl, .nt, .owl, .rdf or .xml file"});

@@ -123,7 +123,8 @@ TEST(KnowledgeExact, TheSameOntologyTwiceInAFolderLoadsOnce) {
   EXPECT_EQ(both.stats().asserted_triples, once.stats().asserted_triples);
   const auto warnings = messages(both.diagnostics(), Severity::Warning);
   ASSERT_EQ(warnings.size(), 1U);
-  EXPECT_NE(warnings[0].find("onto.ttl:7: warning: ontology <http://x/onto> is already loaded"),
+  // the Turtle save is kept, the RDF/XML one skipped
+  EXPECT_NE(warnings[0].find("onto.owl:4: warning: ontology <http://x/onto> is already loaded"),
             std::string::npos)
       << warnings[0];
 }
