@@ -64,7 +64,7 @@ bool same_file(const fs::path& a, const fs::path& b) {
 // the journal beside every --kb path, except `skip` (which the caller opens itself). Each replay
 // is announced on stderr, so a changed value never comes back silently.
 kn::KnowledgeBase load(const KbArgs& args, bool collect_errors,
-                       const std::optional<fs::path>& skip = std::nullopt) {
+                       const std::optional<fs::path>& skip = std::nullopt, bool announce = true) {
   kn::LoadOptions options;
   for (const auto& c : args.catalogs) options.catalogs.emplace_back(c);
   options.throw_on_error = !collect_errors;
@@ -83,7 +83,7 @@ kn::KnowledgeBase load(const KbArgs& args, bool collect_errors,
       continue;
     const std::size_t records = kb.replay_journal(journal);
     replayed.push_back(journal);
-    if (records > 0)
+    if (records > 0 && announce)
       std::cerr << "airet: replayed " << records << " update(s) from " << journal.string()
                 << " (delete it to return to the files as written)\n";
   }
@@ -389,7 +389,7 @@ void add_set(CLI::App& kb_cmd) {
     // that it does not report today (the DL check is left to `kb check`: it takes seconds).
     fs::path journal;
     {
-      auto trial = load(*args, false);
+      auto trial = load(*args, false, std::nullopt, false);  // the real load below announces
       const kn::TermId subject = trial.require(*name);
       const kn::TermId prop = trial.require(*property);
       const kn::Value v = parse_value(trial, prop, *value);
