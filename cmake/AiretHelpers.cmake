@@ -12,16 +12,26 @@ if(AIRET_SANITIZE)
   target_link_options(airet_build_flags INTERFACE ${_airet_san})
 endif()
 
-# airet_add_room(NAME SOURCES a.cpp ... [DEPS target ...])
-# Builds the library airet_<NAME> (alias airet::<NAME>) with public headers in include/.
+# airet_add_room(NAME SOURCES a.cpp ... [DEPS target ...] [PRIVATE_DEPS target ...])
+# Builds the library airet_<NAME> (alias airet::<NAME>, exported as airet::<NAME>; static or
+# shared by BUILD_SHARED_LIBS) with public headers in include/. Warning flags stay private.
 function(airet_add_room name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
-  add_library(airet_${name} STATIC ${ARG_SOURCES})
+  add_library(airet_${name} ${ARG_SOURCES})
   add_library(airet::${name} ALIAS airet_${name})
-  target_include_directories(airet_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(airet_${name} PUBLIC ${ARG_DEPS} airet_build_flags
-                                      PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(airet_${name} PROPERTIES EXPORT_NAME ${name}
+                                                 VERSION ${PROJECT_VERSION}
+                                                 SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(airet_${name}
+                             PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(airet_${name} PUBLIC ${ARG_DEPS}
+                                      PRIVATE ${ARG_PRIVATE_DEPS} $<BUILD_INTERFACE:airet_build_flags>)
+  install(TARGETS airet_${name} EXPORT airetTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
 # airet_add_tests(ROOM SOURCES test_a.cpp ... [DEPS target ...])

@@ -1,7 +1,7 @@
 # The `airet` command line. Each room contributes its subcommands in <room>_commands.cpp, which
 # defines airet::app::add_<room>_commands(CLI::App& app, CLI::App& bench); the registration list
 # is generated from the rooms that are built.
-set(_sources main.cpp bench_timing.cpp)
+set(_sources main.cpp bench_timing.cpp data_dir.cpp json_error.cpp)
 set(_decls "")
 set(_calls "")
 set(_rooms "")
@@ -26,8 +26,14 @@ ${_calls}}
 ")
 add_executable(airet ${_sources} ${CMAKE_CURRENT_BINARY_DIR}/registered_commands.cpp)
 target_include_directories(airet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# Where the repository's data lives (scenarios/, trees/, worlds/, ontology/) for the commands that
-# run the bundled missions; each of them also takes explicit paths.
-target_compile_definitions(airet PRIVATE AIRET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The bundled data (scenarios/, trees/, worlds/, ontology/) is found at run time by
+# data_directory() (data_dir.cpp): no source path is compiled in.
 target_link_libraries(airet PRIVATE ${_rooms} CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                                     airet_build_flags)
+# json_error.cpp names the errors of the rooms that are built.
+foreach(room IN LISTS AIRET_BUILT_ROOMS)
+  string(TOUPPER ${room} _room)
+  set_property(SOURCE json_error.cpp APPEND PROPERTY COMPILE_DEFINITIONS AIRET_HAS_${_room}=1)
+  target_link_libraries(airet PRIVATE airet::${room})
+endforeach()
+install(TARGETS airet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,16 +20,13 @@
 #include "airet/harness/sweep.hpp"
 #include "bench_timing.hpp"
 #include "command.hpp"
+#include "data_dir.hpp"
 #include "node_palette.hpp"
 
 namespace airet::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path data_path(const std::string& relative) {
-  return fs::path(AIRET_SOURCE_DIR) / relative;
-}
 
 // Writes JSON lines of every event, flushed per line so that a crash keeps what happened.
 class TraceFile {
@@ -119,14 +116,15 @@ void run_mission_command(const RunArgs& args) {
 }
 
 struct CasesArgs {
-  std::string folder = data_path("scenarios").string();
+  std::string folder;  // default: the bundled scenarios (data_directory()/scenarios)
   std::size_t trials = 1;
   bool json = false;
   std::vector<std::string> only;
 };
 
 void run_cases(const CasesArgs& args) {
-  auto scenarios = harness::load_scenarios(args.folder);
+  auto scenarios = harness::load_scenarios(args.folder.empty() ? data_directory() / "scenarios"
+                                                               : fs::path(args.folder));
   if (!args.only.empty()) {
     std::erase_if(scenarios, [&](const harness::Scenario& s) {
       return std::find(args.only.begin(), args.only.end(), s.id) == args.only.end();
@@ -233,8 +231,8 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
 
   auto cases_args = std::make_shared<CasesArgs>();
   auto* cases = app.add_subcommand("cases", "Reproduce the thesis case studies (Table 6-1)");
-  cases->add_option("--scenarios", cases_args->folder, "folder of scenario files")
-      ->capture_default_str();
+  cases->add_option("--scenarios", cases_args->folder,
+                    "folder of scenario files (default: the bundled ones)");
   cases->add_option("--trials", cases_args->trials, "seeded trials per scenario")
       ->capture_default_str();
   cases->add_option("--only", cases_args->only, "scenario ids to run, e.g. 1-A 4-B");
@@ -254,8 +252,7 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
       app.add_subcommand("demo", "A stocking mission in the AIR-lab store (what `make demo` runs)");
   demo->add_flag("--json", *demo_json, "print the mission's events as one JSON document");
   demo->callback([demo_json] {
-    const auto result =
-        harness::run_demo(fs::path(AIRET_SOURCE_DIR), *demo_json ? nullptr : &std::cout);
+    const auto result = harness::run_demo(data_directory(), *demo_json ? nullptr : &std::cout);
     if (*demo_json) std::cout << harness::demo_json(result).dump(2) << '\n';
     if (!result.completed) throw ExitStatus{1};
   });
@@ -264,9 +261,8 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
   auto* decide =
       bench.add_subcommand("decide", "Cost of one full decision and of a case-study run");
   decide->add_flag("--json", *bench_json, "print one JSON document");
-  decide->callback([bench_json] {
-    print_latencies(benchmark_decisions(fs::path(AIRET_SOURCE_DIR)), *bench_json);
-  });
+  decide->callback(
+      [bench_json] { print_latencies(benchmark_decisions(data_directory()), *bench_json); });
 }
 
 }  // namespace airet::app

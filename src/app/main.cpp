@@ -1,7 +1,19 @@
 #include <exception>
 #include <iostream>
+#include <string_view>
 
 #include "command.hpp"
+#include "json_error.hpp"
+
+namespace {
+
+bool wants_json(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string_view(argv[i]) == "--json") return true;
+  return false;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -10,15 +22,19 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Measure the cost of a room's hot paths");
   bench->require_subcommand(1);
   airet::app::register_commands(app, *bench);
+  const bool json = wants_json(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
+    if (status != 0 && json)
+      std::cout << airet::app::error_document("usage", e.what()).dump(2) << '\n';
     return status == 0 ? 0 : 2;
   } catch (const airet::app::ExitStatus& e) {
-    return e.code;
+    return e.code;  // the command has printed its own report
   } catch (const std::exception& e) {
     std::cerr << "airet: " << e.what() << '\n';
+    if (json) std::cout << airet::app::error_document(e).dump(2) << '\n';
     return 1;
   }
   return 0;

@@ -53,9 +53,8 @@ void run_reason(const ReasonArgs& args) {
       std::cout << reasoner::to_json(answer, !args.no_timing).dump(2) << '\n';
     else
       std::cout << reasoner::to_table(answer);
-  } catch (const reasoner::QueryError& e) {
-    std::cerr << "airet: " << e.what() << '\n';
-    throw ExitStatus{1};
+  } catch (const reasoner::QueryError&) {
+    throw;  // main() prints it, and its JSON error document with --json
   }
 }
 

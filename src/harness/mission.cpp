@@ -8,6 +8,7 @@
 #include "airet/agent/agent.hpp"
 #include "airet/agent/nodes.hpp"
 #include "airet/bt/factory.hpp"
+#include "airet/error.hpp"
 #include "airet/sim/simulator.hpp"
 
 namespace airet::harness {
@@ -84,8 +85,9 @@ agent::RobotConfiguration declared_configuration(const sim::World& world, std::s
 Mission::Mission(MissionConfig config) : config_(std::move(config)) {
   world_ = sim::load_world(config_.world);
   if (world_.robot_index(config_.robot) == sim::no_index)
-    throw std::invalid_argument(
-        fmt::format("{}: no robot '{}' in this world", config_.world.string(), config_.robot));
+    throw airet::Error(
+        fmt::format("{}: no robot '{}' in this world", config_.world.string(), config_.robot),
+        "world", airet::SourceLocation{config_.world.string(), 0, 0});
   declared_robot_ = config_.baseline_robot.value_or(declared_configuration(world_, config_.robot));
   // Load the tree once so that a broken file is reported before any trial starts.
   agent::AgentContext probe;
@@ -94,7 +96,7 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
   factory.registerBehaviorTreeFromFile(config_.tree);
   if (config_.mode == Mode::Airet) {
     if (config_.knowledge.empty())
-      throw std::invalid_argument("Airet mode needs knowledge (--kb): the ontology and the store");
+      throw airet::Error("Airet mode needs knowledge (--kb): the ontology and the store", "usage");
     auto kb = knowledge::KnowledgeBase::load(config_.knowledge);
     (void)kb.require(config_.robot);  // throws naming the closest robots
   }

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "airet/error.hpp"
+
 namespace airet::harness {
 namespace {
 
@@ -19,7 +21,8 @@ class ScenarioReader {
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
     const int line = node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    throw std::runtime_error(fmt::format("{}:{}: {}", file_.string(), line, what));
+    throw airet::Error(fmt::format("{}:{}: {}", file_.string(), line, what), "scenario",
+                       airet::SourceLocation{file_.string(), line, 0});
   }
 
   void only_keys(const YAML::Node& map, const std::set<std::string>& allowed,
@@ -106,9 +109,11 @@ Scenario load_scenario(const fs::path& file) {
   try {
     root = YAML::LoadFile(file.string());
   } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(fmt::format("{}:{}: {}", file.string(), e.mark.line + 1, e.msg));
+    throw airet::Error(fmt::format("{}:{}: {}", file.string(), e.mark.line + 1, e.msg), "scenario",
+                       airet::SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1});
   } catch (const YAML::BadFile&) {
-    throw std::runtime_error(file.string() + ": cannot read the scenario file");
+    throw airet::Error(file.string() + ": cannot read the scenario file", "io",
+                       airet::SourceLocation{file.string(), 0, 0});
   }
   reader.only_keys(root,
                    {"id", "title", "framework", "robot", "task", "tree", "world", "knowledge",
@@ -179,7 +184,9 @@ Scenario load_scenario(const fs::path& file) {
 }
 
 std::vector<Scenario> load_scenarios(const fs::path& folder) {
-  if (!fs::is_directory(folder)) throw std::runtime_error(folder.string() + ": not a folder");
+  if (!fs::is_directory(folder))
+    throw airet::Error(folder.string() + ": not a folder", "io",
+                       airet::SourceLocation{folder.string(), 0, 0});
   std::vector<Scenario> out;
   for (const auto& entry : fs::directory_iterator(folder))
     if (entry.path().extension() == ".yaml") out.push_back(load_scenario(entry.path()));

@@ -1,1 +1,1 @@
-airet_add_tests(app SOURCES test_cli.cpp)
+airet_add_tests(app SOURCES test_cli.cpp test_json_errors.cpp)

@@ -1,0 +1,126 @@
+#include "json_error.hpp"
+
+#include <new>
+
+// Only the rooms that are built (AIRET_HAS_<ROOM>, set by src/app/CMakeLists.txt).
+#ifdef AIRET_HAS_BAYES
+#include "airet/bayes/inference.hpp"
+#include "airet/bayes/network.hpp"
+#endif
+#ifdef AIRET_HAS_BT
+#include "airet/bt/types.hpp"
+#endif
+#ifdef AIRET_HAS_INFERENCE
+#include "airet/inference/model.hpp"
+#endif
+#ifdef AIRET_HAS_KNOWLEDGE
+#include "airet/knowledge/diagnostic.hpp"
+#endif
+#ifdef AIRET_HAS_REASONER
+#include "airet/reasoner/reasoner.hpp"
+#endif
+#ifdef AIRET_HAS_SIM
+#include "airet/sim/world.hpp"
+#endif
+
+#include <charconv>
+
+namespace airet::app {
+namespace {
+
+// Parses the digits at the start of `text` up to the next ':'; -1 if there are none.
+int number_before_colon(std::string_view text, std::size_t& used) {
+  const auto colon = text.find(':');
+  if (colon == std::string_view::npos || colon == 0) return -1;
+  int value = 0;
+  const auto* end = text.data() + colon;
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || value < 0) return -1;
+  used = colon + 1;
+  return value;
+}
+
+}  // namespace
+
+std::optional<SourceLocation> location_in_message(std::string_view message,
+                                                  std::string_view* rest) {
+  // FILE is everything up to the first ':' followed by digits and ':'.
+  for (std::size_t colon = message.find(':'); colon != std::string_view::npos;
+       colon = message.find(':', colon + 1)) {
+    std::size_t used = 0;
+    const int line = number_before_colon(message.substr(colon + 1), used);
+    if (line < 0) continue;
+    SourceLocation where{std::string(message.substr(0, colon)), line, 0};
+    std::size_t next = colon + 1 + used;
+    std::size_t used_column = 0;
+    const int column = number_before_colon(message.substr(next), used_column);
+    if (column >= 0) {
+      where.column = column;
+      next += used_column;
+    }
+    if (where.file.empty() || where.file.find('\n') != std::string::npos) return std::nullopt;
+    if (rest != nullptr) {
+      auto tail = message.substr(next);
+      while (!tail.empty() && tail.front() == ' ') tail.remove_prefix(1);
+      *rest = tail;
+    }
+    return where;
+  }
+  return std::nullopt;
+}
+
+}  // namespace airet::app
+
+namespace airet::app {
+
+nlohmann::ordered_json error_document(std::string_view kind, std::string_view message,
+                                      const std::optional<SourceLocation>& where) {
+  std::optional<SourceLocation> place = where;
+  std::string_view text = message;
+  if (!place) place = location_in_message(message, &text);
+  nlohmann::ordered_json e = {{"kind", kind}, {"message", text}};
+  e["file"] = place ? nlohmann::ordered_json(place->file) : nullptr;
+  e["line"] = place && place->line > 0 ? nlohmann::ordered_json(place->line) : nullptr;
+  e["column"] = place && place->column > 0 ? nlohmann::ordered_json(place->column) : nullptr;
+  return {{"error", e}};
+}
+
+namespace {
+
+// The kind of a room error that does not derive from airet::Error yet (the rooms move to the
+// one root one by one; until then the command line names them here).
+std::string_view legacy_kind(const std::exception& e) {
+#ifdef AIRET_HAS_KNOWLEDGE
+  if (dynamic_cast<const knowledge::UnknownNameError*>(&e) != nullptr) return "unknown_name";
+  if (dynamic_cast<const knowledge::KnowledgeError*>(&e) != nullptr) return "knowledge";
+#endif
+#ifdef AIRET_HAS_REASONER
+  if (dynamic_cast<const reasoner::QueryError*>(&e) != nullptr) return "query";
+#endif
+#ifdef AIRET_HAS_SIM
+  if (dynamic_cast<const sim::WorldError*>(&e) != nullptr) return "world";
+#endif
+#ifdef AIRET_HAS_INFERENCE
+  if (dynamic_cast<const inference::ModelError*>(&e) != nullptr) return "model";
+#endif
+#ifdef AIRET_HAS_BAYES
+  if (dynamic_cast<const bayes::ValidationError*>(&e) != nullptr) return "network";
+  if (dynamic_cast<const bayes::ImpossibleEvidence*>(&e) != nullptr) return "evidence";
+#endif
+#ifdef AIRET_HAS_BT
+  if (dynamic_cast<const bt::RuntimeError*>(&e) != nullptr) return "tree";
+  if (dynamic_cast<const bt::LogicError*>(&e) != nullptr) return "tree_logic";
+#endif
+  if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) return "out_of_memory";
+  return "error";
+}
+
+}  // namespace
+
+nlohmann::ordered_json error_document(const std::exception& error) {
+  if (const auto* e = dynamic_cast<const Error*>(&error))
+    return error_document(e->kind(), e->what(), e->location());
+  return error_document(legacy_kind(error), error.what());
+}
+
+}  // namespace airet::app
