@@ -96,7 +96,8 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
   factory.registerBehaviorTreeFromFile(config_.tree);
   if (config_.mode == Mode::Airet) {
     if (config_.knowledge.empty())
-      throw airet::Error("Airet mode needs knowledge (--kb): the ontology and the store", "usage");
+      throw airet::Error("Airet mode needs knowledge (--kb): the ontology and the store",
+                         "mission");
     auto kb = knowledge::KnowledgeBase::load(config_.knowledge);
     (void)kb.require(config_.robot);  // throws naming the closest robots
   }

@@ -40,7 +40,9 @@ TEST(CliAif, InvalidModelExitsOneWithFileAndPath) {
       << R"({"A": [[[0.9, 0.2], [0.2, 0.8]]], "B": [[[[1.0], [0.0]], [[0.0], [1.0]]]], "obs": [[0]]})";
   const auto r = run_cli({"aif", "--model", path, "--json"});
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(r.out.empty());
+  // With --json the failure is one JSON error document on stdout (issue #11).
+  const auto message = nlohmann::json::parse(r.out)["error"]["message"].get<std::string>();
+  EXPECT_NE(message.find(path + ": A[0][:][0]: column sums to 1.1"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find(path + ": A[0][:][0]: column sums to 1.1, not 1"), std::string::npos)
       << r.err;
 }
