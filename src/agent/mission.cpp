@@ -51,6 +51,7 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
       throw std::invalid_argument("Airet mode needs knowledge (--kb): the ontology and the store");
     auto kb = knowledge::KnowledgeBase::load(config_.knowledge);
     (void)kb.require(config_.robot);  // throws naming the closest robots
+    if (!config_.journal) knowledge_ = std::make_shared<knowledge::Snapshot>(kb.snapshot());
   }
 }
 
@@ -59,7 +60,8 @@ namespace {
 class SimulatedTrial final : public Trial {
  public:
   SimulatedTrial(const MissionConfig& config, const sim::World& world, std::uint64_t seed,
-                 const std::function<void(const Event&)>& on_event, bool keep_events)
+                 const std::function<void(const Event&)>& on_event, bool keep_events,
+                 const knowledge::Snapshot* loaded)
       : config_(config), seed_(seed), sim_(world, config.robot, seed) {
     context_.mode = config.mode;
     context_.robot = config.robot;
@@ -71,7 +73,8 @@ class SimulatedTrial final : public Trial {
       knowledge::LoadOptions options;
       options.journal = config.journal;
       kb_ = std::make_unique<knowledge::KnowledgeBase>(
-          knowledge::KnowledgeBase::load(config.knowledge, options));
+          loaded ? knowledge::KnowledgeBase::from_snapshot(*loaded)
+                 : knowledge::KnowledgeBase::load(config.knowledge, options));
       reasoner_ = std::make_unique<reasoner::Reasoner>(*kb_, config.reasoner);
       context_.knowledge = kb_.get();
       context_.reasoner = reasoner_.get();
@@ -156,7 +159,8 @@ class SimulatedTrial final : public Trial {
 std::unique_ptr<Trial> Mission::start(std::uint64_t seed,
                                       const std::function<void(const Event&)>& on_event,
                                       bool keep_events) const {
-  return std::make_unique<SimulatedTrial>(config_, world_, seed, on_event, keep_events);
+  return std::make_unique<SimulatedTrial>(config_, world_, seed, on_event, keep_events,
+                                          knowledge_.get());
 }
 
 MissionResult Mission::run(std::uint64_t seed, const std::function<void(const Event&)>& on_event,

@@ -1,9 +1,20 @@
 // `airet kb check|show|set|stats` and `airet bench kb`: parse, call the knowledge room, print.
+#include <fcntl.h>
+#include <malloc.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -326,28 +337,144 @@ void add_stats(CLI::App& kb_cmd) {
 
 // ---- bench kb ---------------------------------------------------------------------------------
 
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+double wall_ms() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+std::size_t heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+// CPU time (user + system, ms) of `serdi -i turtle -o ntriples FILE > /dev/null`; nullopt when
+// serdi is not installed (Debian package serdi).
+std::optional<double> serdi_cpu_ms(const fs::path& file) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  std::string path = file.string();
+  char a0[] = "serdi", a1[] = "-i", a2[] = "turtle", a3[] = "-o", a4[] = "ntriples";
+  char* argv[] = {a0, a1, a2, a3, a4, path.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "serdi", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return std::nullopt;
+  int status = 0;
+  struct rusage usage {};
+  if (wait4(pid, &status, 0, &usage) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return std::nullopt;
+  auto ms = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) / 1e3;
+  };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+struct ScaleRow {
+  std::size_t target = 0, asserted = 0, inferred = 0, bytes = 0;
+  double cpu_ms = 0, wall_ms = 0, teardown_ms = 0;
+  std::optional<double> serdi_ms;
+};
+
+// Loads the store-shaped file of about `target` triples as `airet kb` does (from the file:
+// parse, index, entailment) and serdi parses the same bytes.
+ScaleRow measure_scale(std::size_t target, const std::string& tbox, const fs::path& dir) {
+  ScaleRow row;
+  row.target = target;
+  const fs::path file = dir / fmt::format("store-{}.ttl", target);
+  {
+    const std::string text = tbox.empty() ? kn::synthetic_store_turtle(target)
+                                          : kn::synthetic_airlab_store_turtle(target, tbox);
+    std::ofstream(file, std::ios::binary) << text;
+  }
+  const std::size_t heap0 = heap_bytes();
+  const double cpu0 = process_cpu_ms(), wall0 = wall_ms();
+  auto kb = std::make_unique<kn::KnowledgeBase>(kn::KnowledgeBase::load({file}));
+  row.cpu_ms = process_cpu_ms() - cpu0;
+  row.wall_ms = wall_ms() - wall0;
+  row.bytes = heap_bytes() - heap0;
+  row.asserted = kb->stats().asserted_triples;
+  row.inferred = kb->stats().inferred_triples;
+  const double t0 = wall_ms();
+  kb.reset();
+  row.teardown_ms = wall_ms() - t0;
+  row.serdi_ms = serdi_cpu_ms(file);
+  fs::remove(file);
+  return row;
+}
+
 void add_bench(CLI::App& bench) {
   auto paths = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
   auto triples = std::make_shared<std::size_t>(100000);
+  auto sizes = std::make_shared<std::vector<std::size_t>>(
+      std::vector<std::size_t>{10000, 100000, 1000000, 2000000});
+  auto tbox_path = std::make_shared<std::string>("ontology/airet.ttl");
   CLI::App* cmd = bench.add_subcommand(
-      "kb", "Knowledge base: load the AIR-lab store, load a generated store, typed point lookups");
+      "kb",
+      "Knowledge base: load the AIR-lab store, snapshots, load store-shaped files of growing size "
+      "beside serdi, typed point lookups");
   cmd->add_option("--kb", *paths,
                   "Store to load (default: ontology/ and worlds/airlab/ under the current folder)");
-  cmd->add_option("--triples", *triples, "Size of the generated store");
+  cmd->add_option("--triples", *triples, "Size of the generated store for the lookups");
+  cmd->add_option("--sizes", *sizes, "Sizes (triples) of the store-shaped files to load")
+      ->delimiter(',');
+  cmd->add_option("--tbox", *tbox_path,
+                  "TBox heading the store-shaped files (empty: a generated class tree)");
   cmd->add_flag("--json", *json, "Print one JSON document on stdout");
   cmd->callback([=] {
     std::vector<Latency> results;
     std::vector<fs::path> store;
     for (const auto& p : *paths) store.emplace_back(p);
     if (store.empty())
-      for (const char* p : {"ontology/airet.ttl", "worlds/airlab"})
+      for (const char* p :
+           {"ontology/airet.ttl", "ontology/airet-constraints.ttl", "worlds/airlab"})
         if (fs::exists(p)) store.emplace_back(p);
     if (!store.empty()) {
       results.push_back(measure(
           "kb: load AIR-lab store (parse + entailment)",
           [&] { (void)kn::KnowledgeBase::load(store); }, 200, 5));
+      const auto loaded = kn::KnowledgeBase::load(store);
+      const kn::Snapshot snap = loaded.snapshot();
+      results.push_back(measure(
+          "kb: AIR-lab snapshot()", [&] { (void)loaded.snapshot(); }, 500, 20));
+      results.push_back(measure(
+          "kb: AIR-lab from_snapshot() (a trial's copy)",
+          [&] { (void)kn::KnowledgeBase::from_snapshot(snap); }, 2000, 50));
+      auto trial = kn::KnowledgeBase::from_snapshot(snap);
+      const kn::TermId servo = trial.resolve("ServomotorLeftTiago1");
+      const kn::TermId health = trial.resolve("airet:hasHealth");
+      const kn::TermId failed = trial.resolve("airet:Failed");
+      if (servo && health && failed)
+        results.push_back(measure(
+            "kb: AIR-lab set() a health + restore()",
+            [&] {
+              trial.set(servo, health, kn::Value::resource(failed));
+              trial.restore(snap);
+            },
+            500, 20));
+      results.push_back(measure(
+          "kb: AIR-lab restore()", [&] { trial.restore(snap); }, 2000, 50));
     }
+
+    // Scale: store-shaped files of growing size, end to end, beside serdi on the same bytes.
+    std::string tbox;
+    if (!tbox_path->empty()) {
+      std::ifstream in(*tbox_path, std::ios::binary);
+      if (in) tbox.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const fs::path dir = fs::temp_directory_path() / fmt::format("airet-bench-kb-{}", ::getpid());
+    fs::create_directories(dir);
+    std::vector<ScaleRow> rows;
+    for (std::size_t n : *sizes) rows.push_back(measure_scale(n, tbox, dir));
+    fs::remove_all(dir);
+
     const std::string text = kn::synthetic_store_turtle(*triples);
     kn::KnowledgeBase big;
     results.push_back(measure(
@@ -384,7 +511,43 @@ void add_bench(CLI::App& bench) {
         },
         500, 10));
     if (sink == 42.4242) std::cerr << "";
-    print_latencies(results, *json);
+
+    auto per = [](double ms, std::size_t n) { return n ? ms * 1e3 / static_cast<double>(n) : 0.0; };
+    if (*json) {
+      nlohmann::json doc;
+      doc["machine"] = machine_description();
+      doc["results"] = nlohmann::json::array();
+      for (const auto& r : results) doc["results"].push_back(to_json(r));
+      doc["scale"] = nlohmann::json::array();
+      for (const auto& r : rows)
+        doc["scale"].push_back(
+            {{"asserted_triples", r.asserted},
+             {"inferred_triples", r.inferred},
+             {"cpu_ms", r.cpu_ms},
+             {"wall_ms", r.wall_ms},
+             {"cpu_us_per_triple", per(r.cpu_ms, r.asserted)},
+             {"triples_per_s", r.cpu_ms > 0 ? static_cast<double>(r.asserted) / r.cpu_ms * 1e3 : 0},
+             {"bytes_per_triple", r.asserted ? static_cast<double>(r.bytes) / r.asserted : 0},
+             {"teardown_ms", r.teardown_ms},
+             {"serdi_cpu_ms", r.serdi_ms ? nlohmann::json(*r.serdi_ms) : nlohmann::json()},
+             {"serdi_ratio", r.serdi_ms && *r.serdi_ms > 0 ? nlohmann::json(r.cpu_ms / *r.serdi_ms)
+                                                           : nlohmann::json()}});
+      std::cout << doc.dump(2) << "\n";
+      return;
+    }
+    print_latencies(results, false);
+    std::cout << "\nstore-shaped files, end to end (read + parse + index + entailment), CPU time:\n"
+              << fmt::format("{:>10} {:>10} {:>10} {:>9} {:>11} {:>8} {:>10} {:>9} {:>7}\n",
+                             "asserted", "inferred", "cpu ms", "us/triple", "triples/s", "B/triple",
+                             "teardown", "serdi ms", "ratio");
+    for (const auto& r : rows)
+      std::cout << fmt::format(
+          "{:>10} {:>10} {:>10.1f} {:>9.3f} {:>11.0f} {:>8.0f} {:>8.1f}ms {:>9} {:>7}\n",
+          r.asserted, r.inferred, r.cpu_ms, per(r.cpu_ms, r.asserted),
+          r.cpu_ms > 0 ? static_cast<double>(r.asserted) / r.cpu_ms * 1e3 : 0.0,
+          r.asserted ? static_cast<double>(r.bytes) / static_cast<double>(r.asserted) : 0.0,
+          r.teardown_ms, r.serdi_ms ? fmt::format("{:.1f}", *r.serdi_ms) : "n/a",
+          r.serdi_ms && *r.serdi_ms > 0 ? fmt::format("{:.2f}x", r.cpu_ms / *r.serdi_ms) : "n/a");
   });
 }
 

@@ -58,12 +58,10 @@ bool Impl::affects_schema(const Triple& t) const {
 }
 
 void Impl::rebuild_schema() {
+  auto next = std::make_shared<Schema>();
+  Schema& sc = *next;
   std::unordered_map<TermId, std::vector<TermId>> class_edges, property_edges;
-  inverses.clear();
-  domains.clear();
   ranges.clear();
-  transitive.clear();
-  symmetric.clear();
   for (const auto& [t, f] : facts) {
     if (!(f & kAsserted)) continue;
     if (t.predicate == wk.rdfs_subclass) {
@@ -77,74 +75,83 @@ void Impl::rebuild_schema() {
       add_edge(property_edges, t.subject, t.object);
       add_edge(property_edges, t.object, t.subject);
     } else if (t.predicate == wk.owl_inverse_of) {
-      add_edge(inverses, t.subject, t.object);
-      add_edge(inverses, t.object, t.subject);
+      add_edge(sc.inverses, t.subject, t.object);
+      add_edge(sc.inverses, t.object, t.subject);
     } else if (t.predicate == wk.rdfs_domain) {
-      add_edge(domains, t.subject, t.object);
+      add_edge(sc.domains, t.subject, t.object);
     } else if (t.predicate == wk.rdfs_range) {
       if (!is_literal(t.object)) add_edge(ranges, t.subject, t.object);
     } else if (t.predicate == wk.rdf_type) {
-      if (t.object == wk.owl_transitive) transitive.insert(t.subject);
-      if (t.object == wk.owl_symmetric) symmetric.insert(t.subject);
+      if (t.object == wk.owl_transitive) sc.transitive.insert(t.subject);
+      if (t.object == wk.owl_symmetric) sc.symmetric.insert(t.subject);
     }
   }
-  class_supers = close(class_edges);
-  property_supers = close(property_edges);
+  sc.class_supers = close(class_edges);
+  sc.property_supers = close(property_edges);
   // A property equivalent to (or a super-property of) a transitive/symmetric one does not inherit
   // the characteristic; but equivalent properties share it.
-  for (const auto& [p, supers] : property_supers)
+  for (const auto& [p, supers] : sc.property_supers)
     for (TermId q : supers) {
       // (an init-capture: clang 14 cannot capture a structured binding)
       const bool equivalent = [&, p = p] {
-        auto it = property_supers.find(q);
-        return it != property_supers.end() &&
+        auto it = sc.property_supers.find(q);
+        return it != sc.property_supers.end() &&
                std::find(it->second.begin(), it->second.end(), p) != it->second.end();
       }();
       if (!equivalent) continue;
-      if (transitive.count(q)) transitive.insert(p);
-      if (symmetric.count(q)) symmetric.insert(p);
+      if (sc.transitive.count(q)) sc.transitive.insert(p);
+      if (sc.symmetric.count(q)) sc.symmetric.insert(p);
     }
   // Inverses carry over to equivalent properties through the sub-property rule at instance level.
-  class_subs.clear();
-  for (const auto& [c, supers] : class_supers)
-    for (TermId d : supers) class_subs[d].push_back(c);
-  property_subs.clear();
-  for (const auto& [p, supers] : property_supers)
-    for (TermId q : supers) property_subs[q].push_back(p);
-  domain_of_class.clear();
-  range_of_class.clear();
-  for (const auto& [p, classes] : domains)
-    for (TermId c : classes) domain_of_class[c].push_back(p);
+  for (const auto& [c, supers] : sc.class_supers)
+    for (TermId d : supers) sc.class_subs[d].push_back(c);
+  for (const auto& [p, supers] : sc.property_supers)
+    for (TermId q : supers) sc.property_subs[q].push_back(p);
+  for (const auto& [p, classes] : sc.domains)
+    for (TermId c : classes) sc.domain_of_class[c].push_back(p);
   for (const auto& [p, classes] : ranges)
-    for (TermId c : classes) range_of_class[c].push_back(p);
+    for (TermId c : classes) sc.range_of_class[c].push_back(p);
+  // One byte per term says which rules can fire, so most triples skip the map lookups.
+  sc.rules.assign(terms.size(), 0);
+  auto mark = [&](const std::unordered_map<TermId, std::vector<TermId>>& m, std::uint8_t bit) {
+    for (const auto& [id, v] : m)
+      if (!v.empty()) sc.rules[id] |= bit;
+  };
+  mark(sc.property_supers, kRuleSupers);
+  mark(sc.inverses, kRuleInverse);
+  mark(sc.domains, kRuleDomain);
+  mark(ranges, kRuleRange);
+  mark(sc.class_supers, kRuleClassSupers);
+  for (TermId p : sc.symmetric) sc.rules[p] |= kRuleSymmetric;
+  for (TermId p : sc.transitive) sc.rules[p] |= kRuleTransitive;
+  schema = std::move(next);
 }
 
 bool Impl::derivable(const Triple& t) const {
+  const Schema& sc = *schema;
   const TermId s = t.subject, q = t.predicate, o = t.object;
   auto present = [&](const Triple& x) { return flags(x) != 0; };
   if (q == wk.rdf_type) {
-    if (auto it = class_subs.find(o); it != class_subs.end())
-      for (TermId d : it->second)
+    if (const auto* subs = Schema::find(sc.class_subs, o))
+      for (TermId d : *subs)
         if (present({s, q, d})) return true;
-    if (auto it = domain_of_class.find(o); it != domain_of_class.end())
-      for (TermId p : it->second)
-        if (auto sp = sp_index.find(pair_key(s, p)); sp != sp_index.end() && !sp->second.empty())
-          return true;
-    if (auto it = range_of_class.find(o); it != range_of_class.end())
-      for (TermId p : it->second)
-        if (auto po = po_index.find(pair_key(p, s)); po != po_index.end() && !po->second.empty())
-          return true;
+    if (const auto* props = Schema::find(sc.domain_of_class, o))
+      for (TermId p : *props)
+        if (objects(s, p)) return true;
+    if (const auto* props = Schema::find(sc.range_of_class, o))
+      for (TermId p : *props)
+        if (subjects(p, s)) return true;
     return false;
   }
-  if (auto it = property_subs.find(q); it != property_subs.end())
-    for (TermId p : it->second)
+  if (const auto* subs = Schema::find(sc.property_subs, q))
+    for (TermId p : *subs)
       if (present({s, p, o})) return true;
   if (!is_literal(o)) {
-    if (auto it = inverses.find(q); it != inverses.end())
-      for (TermId p : it->second)
+    if (const auto* inv = Schema::find(sc.inverses, q))
+      for (TermId p : *inv)
         if (present({o, p, s})) return true;
-    if (symmetric.count(q) && present({o, q, s})) return true;
-    if (transitive.count(q))
+    if (sc.symmetric.count(q) && present({o, q, s})) return true;
+    if (sc.transitive.count(q))
       if (const auto* mids = objects(s, q))
         for (TermId z : *mids)
           if (z != o && present({z, q, o})) return true;
@@ -153,6 +160,7 @@ bool Impl::derivable(const Triple& t) const {
 }
 
 void Impl::retract(const std::vector<Triple>& removed, std::unordered_set<TermId>* changed) {
+  const Schema& sc = *schema;
   // Over-delete: every inferred-only triple reachable from the removed ones by a rule.
   std::unordered_set<Triple, TripleHash> doomed;
   std::vector<Triple> queue(removed.begin(), removed.end());
@@ -165,19 +173,19 @@ void Impl::retract(const std::vector<Triple>& removed, std::unordered_set<TermId
     queue.pop_back();
     const TermId s = t.subject, p = t.predicate, o = t.object;
     if (p == wk.rdf_type) {
-      if (auto it = class_supers.find(o); it != class_supers.end())
-        for (TermId d : it->second) consider({s, p, d});
+      if (const auto* supers = Schema::find(sc.class_supers, o))
+        for (TermId d : *supers) consider({s, p, d});
       continue;
     }
     if (is_schema_predicate(p)) continue;
-    if (auto it = property_supers.find(p); it != property_supers.end())
-      for (TermId q : it->second) consider({s, q, o});
+    if (const auto* supers = Schema::find(sc.property_supers, p))
+      for (TermId q : *supers) consider({s, q, o});
     const bool resource_object = !is_literal(o);
     if (resource_object) {
-      if (auto it = inverses.find(p); it != inverses.end())
-        for (TermId q : it->second) consider({o, q, s});
-      if (symmetric.count(p)) consider({o, p, s});
-      if (transitive.count(p)) {
+      if (const auto* inv = Schema::find(sc.inverses, p))
+        for (TermId q : *inv) consider({o, q, s});
+      if (sc.symmetric.count(p)) consider({o, p, s});
+      if (sc.transitive.count(p)) {
         if (const auto* next = objects(o, p)) {
           scratch.assign(next->begin(), next->end());
           for (TermId z : scratch) consider({s, p, z});
@@ -190,8 +198,8 @@ void Impl::retract(const std::vector<Triple>& removed, std::unordered_set<TermId
       if (auto it = ranges.find(p); it != ranges.end())
         for (TermId c : it->second) consider({o, wk.rdf_type, c});
     }
-    if (auto it = domains.find(p); it != domains.end())
-      for (TermId c : it->second) consider({s, wk.rdf_type, c});
+    if (const auto* doms = Schema::find(sc.domains, p))
+      for (TermId c : *doms) consider({s, wk.rdf_type, c});
   }
   for (const auto& t : doomed) erase(t);
   // Re-derive: what still follows in one step goes back, and its consequences with it.
@@ -225,6 +233,7 @@ void Impl::retract(const std::vector<Triple>& removed, std::unordered_set<TermId
 }
 
 void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId>* changed) {
+  const Schema& sc = *schema;
   auto derive = [&](const Triple& t) {
     if (is_literal(t.subject)) return;
     if (insert(t, kInferred)) {
@@ -238,20 +247,22 @@ void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId
     queue.pop_back();
     const TermId s = t.subject, p = t.predicate, o = t.object;
     if (p == wk.rdf_type) {
-      if (auto it = class_supers.find(o); it != class_supers.end())
-        for (TermId d : it->second) derive({s, p, d});
+      if (sc.rules_of(o) & kRuleClassSupers)
+        for (TermId d : sc.class_supers.find(o)->second) derive({s, p, d});
       continue;
     }
-    if (is_schema_predicate(p)) continue;  // closed in rebuild_schema()
-    if (auto it = property_supers.find(p); it != property_supers.end())
-      for (TermId q : it->second) derive({s, q, o});
+    const std::uint8_t rules = sc.rules_of(p);
+    if (rules == 0) continue;  // also every schema predicate: closed in rebuild_schema()
+    if (is_schema_predicate(p)) continue;
+    if (rules & kRuleSupers)
+      for (TermId q : sc.property_supers.find(p)->second) derive({s, q, o});
     const bool resource_object = !is_literal(o);
     if (resource_object) {
-      if (auto it = inverses.find(p); it != inverses.end())
-        for (TermId q : it->second) derive({o, q, s});
-      if (symmetric.count(p)) derive({o, p, s});
+      if (rules & kRuleInverse)
+        for (TermId q : sc.inverses.find(p)->second) derive({o, q, s});
+      if (rules & kRuleSymmetric) derive({o, p, s});
     }
-    if (resource_object && transitive.count(p)) {
+    if (resource_object && (rules & kRuleTransitive)) {
       if (const auto* next = objects(o, p)) {
         scratch.assign(next->begin(), next->end());
         for (TermId z : scratch) derive({s, p, z});
@@ -261,28 +272,28 @@ void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId
         for (TermId w : scratch) derive({w, p, o});
       }
     }
-    if (auto it = domains.find(p); it != domains.end())
-      for (TermId c : it->second) derive({s, wk.rdf_type, c});
-    if (resource_object)
-      if (auto it = ranges.find(p); it != ranges.end())
-        for (TermId c : it->second) derive({o, wk.rdf_type, c});
+    if (rules & kRuleDomain)
+      for (TermId c : sc.domains.find(p)->second) derive({s, wk.rdf_type, c});
+    if (resource_object && (rules & kRuleRange))
+      for (TermId c : ranges.find(p)->second) derive({o, wk.rdf_type, c});
   }
 }
 
-std::unordered_set<TermId> Impl::materialise_all() {
+std::unordered_set<TermId> Impl::materialise_all(bool report_changes) {
   const auto start = std::chrono::steady_clock::now();
   // Remember what was inferred to report which subjects changed.
-  std::unordered_set<Triple, TripleHash> before;
+  FactTable before;
   std::vector<Triple> inferred_only;
   for (const auto& [t, f] : facts) {
     if (f == kInferred) inferred_only.push_back(t);
-    if (f & kInferred) before.insert(t);
+    if (report_changes && (f & kInferred)) before.try_emplace(t, 1);
   }
   for (const auto& t : inferred_only) erase(t);
-  for (auto& [t, f] : facts) f = kAsserted;
+  for (auto& [t, f] : facts.write()) f = kAsserted;
   inferred_count = 0;
 
   rebuild_schema();
+  const Schema& sc = *schema;
   std::vector<Triple> queue;
   queue.reserve(facts.size());
   for (const auto& [t, f] : facts) {
@@ -290,18 +301,23 @@ std::unordered_set<TermId> Impl::materialise_all() {
     queue.push_back(t);
   }
   // Schema closure as triples, so that queries on rdfs:subClassOf see the hierarchy.
-  for (const auto& [c, supers] : class_supers)
+  for (const auto& [c, supers] : sc.class_supers)
     for (TermId d : supers) insert({c, wk.rdfs_subclass, d}, kInferred);
-  for (const auto& [p, supers] : property_supers)
+  for (const auto& [p, supers] : sc.property_supers)
     for (TermId q : supers) insert({p, wk.rdfs_subproperty, q}, kInferred);
   // A triple both asserted and entailed keeps the inferred bit for the change report below.
   materialise_from(std::move(queue), nullptr);
+  compact_indexes();
 
   std::unordered_set<TermId> changed;
-  for (const auto& [t, f] : facts)
-    if ((f & kInferred) && !before.count(t)) changed.insert(t.subject);
-  for (const auto& t : before)
-    if (!(flags(t) & kInferred)) changed.insert(t.subject);
+  if (report_changes) {
+    for (const auto& [t, f] : facts)
+      if ((f & kInferred) && !before.count(t)) changed.insert(t.subject);
+    for (const auto& [t, unused] : before) {
+      (void)unused;
+      if (!(flags(t) & kInferred)) changed.insert(t.subject);
+    }
+  }
   entailment_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return changed;

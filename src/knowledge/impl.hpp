@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "airet/knowledge/knowledge_base.hpp"
+#include "flat_tables.hpp"
 
 namespace airet::knowledge::detail {
 
@@ -40,14 +41,18 @@ struct IdHash {
 inline constexpr std::uint8_t kAsserted = 1;
 inline constexpr std::uint8_t kInferred = 2;
 
-// Lets the term tables be searched with a string_view (no allocation per lookup).
-struct StringHash {
-  using is_transparent = void;
-  std::size_t operator()(std::string_view s) const noexcept {
-    return std::hash<std::string_view>{}(s);
-  }
-};
-using TermTable = std::unordered_map<std::string, TermId, StringHash, std::equal_to<>>;
+inline std::uint32_t text_hash(std::string_view s) {
+  const std::uint64_t h = std::hash<std::string_view>{}(s);
+  return static_cast<std::uint32_t>(h ^ (h >> 32));
+}
+
+inline std::uint32_t literal_hash(std::string_view lexical, TermId datatype,
+                                  std::string_view language) {
+  std::uint64_t h = std::hash<std::string_view>{}(lexical) ^ (datatype * 0x9E3779B97F4A7C15ULL);
+  if (!language.empty()) h ^= std::hash<std::string_view>{}(language)*0xC2B2AE3D27D4EB4FULL;
+  h ^= h >> 29;
+  return static_cast<std::uint32_t>(h ^ (h >> 32));
+}
 
 struct CompactLocation {
   std::uint32_t file = 0;  // index into Impl::files + 1; 0 = unknown
@@ -64,37 +69,172 @@ struct WellKnown {
       rdf_lang_string;
 };
 
+// Interning index: open addressing over term ids with their 32-bit hash; the key text lives in
+// the Term itself, so an entry is 8 bytes and a lookup allocates nothing.
+class TermIndex {
+ public:
+  template <class Equal>
+  TermId find(std::uint32_t hash, Equal&& equal) const {
+    if (slots_.empty()) return kNoTerm;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+      const Slot& s = slots_[i];
+      if (s.id == kNoTerm) return kNoTerm;
+      if (s.hash == hash && equal(s.id)) return s.id;
+    }
+  }
+  void insert(std::uint32_t hash, TermId id);  // id must be absent
+  void reserve(std::size_t n);
+  [[nodiscard]] std::size_t size() const { return size_; }
+
+ private:
+  struct Slot {
+    TermId id = kNoTerm;
+    std::uint32_t hash = 0;
+  };
+  void rehash(std::size_t capacity);
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+};
+
+// Terms in fixed-size chunks: O(1) indexing (cheaper than std::deque's) and stable addresses.
+class TermChunks {
+ public:
+  TermChunks() = default;
+  TermChunks(const TermChunks& other) { *this = other; }
+  TermChunks& operator=(const TermChunks& other) {
+    if (this == &other) return *this;
+    clear();
+    for (std::size_t i = 0; i < other.size(); ++i) push_back(other[i]);
+    return *this;
+  }
+  TermChunks(TermChunks&&) noexcept = default;
+  TermChunks& operator=(TermChunks&&) noexcept = default;
+
+  [[nodiscard]] std::size_t size() const { return size_; }
+  [[nodiscard]] bool empty() const { return size_ == 0; }
+  const Term& operator[](std::size_t i) const { return chunks_[i >> kShift][i & kMask]; }
+  void push_back(Term term) {
+    if ((size_ >> kShift) == chunks_.size()) chunks_.push_back(std::make_unique<Term[]>(kChunk));
+    chunks_[size_ >> kShift][size_ & kMask] = std::move(term);
+    ++size_;
+  }
+  void emplace_back() { push_back(Term{}); }
+  void clear() {
+    chunks_.clear();
+    size_ = 0;
+  }
+
+ private:
+  static constexpr std::size_t kShift = 8;
+  static constexpr std::size_t kChunk = std::size_t{1} << kShift;
+  static constexpr std::size_t kMask = kChunk - 1;
+  std::vector<std::unique_ptr<Term[]>> chunks_;
+  std::size_t size_ = 0;
+};
+
+// Terms frozen for sharing: snapshots and the knowledge bases restored from them read the same
+// terms instead of copying every string. Never changed once shared.
+struct TermBase {
+  TermChunks terms;  // index = TermId; [0] is "no term"
+  TermIndex iri, blank, literal;
+  std::unordered_map<std::string, std::vector<TermId>> local_index;  // local name -> IRIs
+};
+
+// The term table: a shared frozen base plus the terms interned since (stable addresses, so
+// `const Term&` stays valid while more terms are interned).
+struct Unfilled {};  // tag: construct empty, to be filled by copy_state_from()
+
+class TermStore {
+ public:
+  TermStore();
+  explicit TermStore(Unfilled) {}
+  [[nodiscard]] std::size_t size() const { return base_size_ + own_.size(); }
+  const Term& operator[](std::size_t id) const {
+    return id < base_size_ ? base_->terms[id] : own_[id - base_size_];
+  }
+  TermId find(TermKind kind, std::string_view text, TermId datatype, std::string_view language,
+              std::uint32_t hash) const;
+  TermId add(Term term, std::uint32_t hash);
+  void reserve(std::size_t more_terms);
+  // The terms as a shared base (a new one when terms were interned since the last freeze).
+  [[nodiscard]] std::shared_ptr<const TermBase> frozen() const;
+  void reset_to(std::shared_ptr<const TermBase> base);
+  // IRIs whose local name (after the last '#', '/' or ':') is `local`.
+  [[nodiscard]] std::vector<TermId> with_local_name(std::string_view local) const;
+  // Every local name with its IRIs.
+  [[nodiscard]] std::unordered_map<std::string, std::vector<TermId>> all_local_names() const;
+
+ private:
+  TermIndex& index_of(TermKind kind);
+  void build_own_local_index() const;
+
+  std::shared_ptr<const TermBase> base_;
+  std::size_t base_size_ = 0;
+  TermChunks own_;
+  TermIndex iri_, blank_, literal_;  // own terms only
+  mutable std::unordered_map<std::string, std::vector<TermId>> own_local_;
+  mutable std::size_t own_local_done_ = 0;
+};
+
+// Entailment rules that apply to a term, one bit each (Schema::rules, indexed by TermId).
+inline constexpr std::uint8_t kRuleSupers = 1;        // property with super-properties
+inline constexpr std::uint8_t kRuleInverse = 2;       // property with inverses
+inline constexpr std::uint8_t kRuleSymmetric = 4;     // symmetric property
+inline constexpr std::uint8_t kRuleTransitive = 8;    // transitive property
+inline constexpr std::uint8_t kRuleDomain = 16;       // property with a domain
+inline constexpr std::uint8_t kRuleRange = 32;        // property with a (class) range
+inline constexpr std::uint8_t kRuleClassSupers = 64;  // class with superclasses
+
+// The closed schema, rebuilt as a whole from the asserted schema triples (so copies of a
+// knowledge base share it until one of them changes its schema).
+struct Schema {
+  std::unordered_map<TermId, std::vector<TermId>> class_supers, class_subs;  // strict, closed
+  std::unordered_map<TermId, std::vector<TermId>> property_supers;           // strict, closed
+  std::unordered_map<TermId, std::vector<TermId>> property_subs;             // strict, closed
+  std::unordered_map<TermId, std::vector<TermId>> inverses, domains;
+  std::unordered_map<TermId, std::vector<TermId>> domain_of_class, range_of_class;  // reverse
+  std::unordered_set<TermId> transitive, symmetric;
+  std::vector<std::uint8_t> rules;  // kRule* bits by TermId; ids past the end: none
+
+  [[nodiscard]] std::uint8_t rules_of(TermId id) const {
+    return id < rules.size() ? rules[id] : std::uint8_t{0};
+  }
+  static const std::vector<TermId>* find(const std::unordered_map<TermId, std::vector<TermId>>& m,
+                                         TermId id) {
+    auto it = m.find(id);
+    return it == m.end() ? nullptr : &it->second;
+  }
+};
+
 struct Subscriber {
   std::uint64_t id;
   TermId subject;  // kNoTerm: every subject
   ChangeCallback callback;
 };
 
+using FactTable = FlatMap<Triple, std::uint8_t, TripleHash>;
+using LocationTable = FlatMap<Triple, CompactLocation, TripleHash>;
+using IdIndex = IdListMap<IdHash>;
+
 struct Impl {
   // ---- terms
-  std::deque<Term> terms;  // deque: stable addresses; index = TermId
-  TermTable iri_ids, blank_ids, literal_ids;
-  std::string key_buffer;                                            // scratch for literal keys
-  std::unordered_map<std::string, std::vector<TermId>> local_index;  // built lazily
-  std::size_t local_indexed = 1;
+  TermStore terms;
   std::map<std::string, std::string> prefixes;  // prefix -> namespace IRI
   WellKnown wk{};
 
-  // ---- triples
-  std::unordered_map<Triple, std::uint8_t, TripleHash> facts;
-  std::unordered_map<std::uint64_t, std::vector<TermId>, IdHash> sp_index, po_index;
-  std::unordered_map<TermId, std::vector<TermId>> subject_predicates;
-  std::unordered_map<Triple, CompactLocation, TripleHash> locations;
+  // ---- triples: flat tables (flat_tables.hpp), no heap node per triple
+  // (copy-on-write: a snapshot and the knowledge bases restored from it share them)
+  Cow<FactTable> facts;             // triple -> kAsserted | kInferred
+  Cow<IdIndex> sp_index, po_index;  // (s,p) -> objects, (p,o) -> subjects
+  Cow<IdIndex> subject_predicates;  // s -> predicates with a non-empty (s,p) list
+  Cow<LocationTable> locations;     // asserted triples read from a file
   std::size_t asserted_count = 0;
   std::size_t inferred_count = 0;
 
   // ---- entailment schema (recomputed from the asserted schema triples)
-  std::unordered_map<TermId, std::vector<TermId>> class_supers, class_subs;  // strict, closed
-  std::unordered_map<TermId, std::vector<TermId>> property_supers;           // strict, closed
-  std::unordered_map<TermId, std::vector<TermId>> property_subs;             // strict, closed
-  std::unordered_map<TermId, std::vector<TermId>> inverses, domains, ranges;
-  std::unordered_map<TermId, std::vector<TermId>> domain_of_class, range_of_class;  // reverse
-  std::unordered_set<TermId> transitive, symmetric;
+  std::shared_ptr<const Schema> schema = std::make_shared<Schema>();
+  std::unordered_map<TermId, std::vector<TermId>> ranges;  // class ranges (also read by checks)
 
   // ---- files and diagnostics
   std::vector<std::filesystem::path> files;
@@ -105,6 +245,7 @@ struct Impl {
   // ---- updates
   std::uint64_t version = 0;
   std::unordered_map<TermId, std::uint64_t> subject_versions;
+  // Not copied by snapshots: they belong to one KnowledgeBase object.
   std::vector<Subscriber> subscribers;
   std::shared_ptr<int> alive =
       std::make_shared<int>(0);  // subscriptions check it before cancelling
@@ -113,7 +254,10 @@ struct Impl {
   std::optional<std::filesystem::path> journal;
 
   Impl();
+  explicit Impl(Unfilled) : terms(Unfilled{}) {}
   ~Impl();
+  // Everything but subscribers and the journal, which belong to one KnowledgeBase object.
+  void copy_state_from(const Impl& other);
 
   // terms
   TermId intern_iri(std::string_view iri);
@@ -123,23 +267,18 @@ struct Impl {
   void reserve(std::size_t more_triples);
   const Term& term(TermId id) const { return terms[id]; }
   bool is_literal(TermId id) const { return terms[id].kind == TermKind::Literal; }
-  void build_local_index();
 
   // triples: low-level index maintenance
   bool insert(const Triple& t, std::uint8_t flag);  // true if the triple is new to the graph
   void erase(const Triple& t);
   std::uint8_t flags(const Triple& t) const {
-    auto it = facts.find(t);
-    return it == facts.end() ? 0 : it->second;
+    const std::uint8_t* f = facts.find_value(t);
+    return f ? *f : std::uint8_t{0};
   }
-  const std::vector<TermId>* objects(TermId s, TermId p) const {
-    auto it = sp_index.find(pair_key(s, p));
-    return it == sp_index.end() ? nullptr : &it->second;
-  }
-  const std::vector<TermId>* subjects(TermId p, TermId o) const {
-    auto it = po_index.find(pair_key(p, o));
-    return it == po_index.end() ? nullptr : &it->second;
-  }
+  const IdList* objects(TermId s, TermId p) const { return sp_index.find_list(pair_key(s, p)); }
+  const IdList* subjects(TermId p, TermId o) const { return po_index.find_list(pair_key(p, o)); }
+  // Lays the index lists out contiguously and fits the tables after a bulk load.
+  void compact_indexes();
 
   // asserted triples, with provenance
   bool assert_triple(const Triple& t, CompactLocation where);
@@ -148,8 +287,9 @@ struct Impl {
   bool is_schema_predicate(TermId p) const;
   bool affects_schema(const Triple& t) const;
   void rebuild_schema();
-  // Recomputes every inferred triple; returns the subjects whose facts changed.
-  std::unordered_set<TermId> materialise_all();
+  // Recomputes every inferred triple; returns the subjects whose facts changed (only when
+  // report_changes: a fresh load has no one to tell).
+  std::unordered_set<TermId> materialise_all(bool report_changes = true);
   // Adds the consequences of newly asserted triples (monotonic); collects changed subjects.
   void materialise_from(std::vector<Triple> queue, std::unordered_set<TermId>* changed);
   // Delete-and-rederive after the asserted triples `removed` were erased (no schema change):

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <charconv>
 #include <string>
@@ -23,8 +24,151 @@ std::string cat(std::string_view a, std::string_view b) {
 }
 }  // namespace
 
+// ---- TermIndex, TermStore ---------------------------------------------------------------
+
+void TermIndex::insert(std::uint32_t hash, TermId id) {
+  if ((size_ + 1) * 5 > slots_.size() * 4) rehash(std::max<std::size_t>(64, slots_.size() * 2));
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t i = hash & mask;
+  while (slots_[i].id != kNoTerm) i = (i + 1) & mask;
+  slots_[i] = {id, hash};
+  ++size_;
+}
+
+void TermIndex::reserve(std::size_t n) {
+  if (n * 5 > slots_.size() * 4) rehash(std::bit_ceil(std::max<std::size_t>(64, n * 5 / 4 + 1)));
+}
+
+void TermIndex::rehash(std::size_t capacity) {
+  std::vector<Slot> old(capacity);
+  old.swap(slots_);
+  const std::size_t mask = slots_.size() - 1;
+  for (const Slot& s : old) {
+    if (s.id == kNoTerm) continue;
+    std::size_t i = s.hash & mask;
+    while (slots_[i].id != kNoTerm) i = (i + 1) & mask;
+    slots_[i] = s;
+  }
+}
+
+static std::string_view local_of(std::string_view iri) {
+  const auto cut = iri.find_last_of("#/:");
+  if (cut == std::string_view::npos || cut + 1 >= iri.size()) return iri;
+  return iri.substr(cut + 1);
+}
+
+TermStore::TermStore() {
+  own_.emplace_back();  // id 0: no term
+}
+
+TermIndex& TermStore::index_of(TermKind kind) {
+  return kind == TermKind::Iri ? iri_ : kind == TermKind::Blank ? blank_ : literal_;
+}
+
+TermId TermStore::find(TermKind kind, std::string_view text, TermId datatype,
+                       std::string_view language, std::uint32_t hash) const {
+  auto same = [&](TermId id) {
+    const Term& t = (*this)[id];
+    return t.text == text && t.datatype == datatype && t.language == language;
+  };
+  if (base_) {
+    const TermIndex& in = kind == TermKind::Iri     ? base_->iri
+                          : kind == TermKind::Blank ? base_->blank
+                                                    : base_->literal;
+    if (TermId id = in.find(hash, same)) return id;
+  }
+  const TermIndex& own = kind == TermKind::Iri ? iri_ : kind == TermKind::Blank ? blank_ : literal_;
+  return own.find(hash, same);
+}
+
+TermId TermStore::add(Term term, std::uint32_t hash) {
+  const auto id = static_cast<TermId>(size());
+  index_of(term.kind).insert(hash, id);
+  own_.push_back(std::move(term));
+  return id;
+}
+
+void TermStore::reserve(std::size_t more_terms) {
+  iri_.reserve(iri_.size() + more_terms);
+  literal_.reserve(literal_.size() + more_terms / 2);
+}
+
+std::shared_ptr<const TermBase> TermStore::frozen() const {
+  if (base_ && own_.empty()) return base_;
+  auto base = std::make_shared<TermBase>();
+  if (base_) {
+    base->terms = base_->terms;
+    base->iri = base_->iri;
+    base->blank = base_->blank;
+    base->literal = base_->literal;
+    base->local_index = base_->local_index;
+  }
+  for (std::size_t i = 0; i < own_.size(); ++i) {
+    const Term& t = own_[i];
+    const auto id = static_cast<TermId>(base_size_ + i);
+    base->terms.push_back(t);
+    if (id == kNoTerm) continue;
+    TermIndex& in = t.kind == TermKind::Iri     ? base->iri
+                    : t.kind == TermKind::Blank ? base->blank
+                                                : base->literal;
+    std::uint32_t hash = 0;
+    if (t.kind == TermKind::Literal) {
+      hash = literal_hash(t.text, t.datatype, t.language);
+    } else {
+      hash = text_hash(t.text);
+    }
+    in.insert(hash, id);
+    if (t.kind == TermKind::Iri) base->local_index[std::string(local_of(t.text))].push_back(id);
+  }
+  return base;
+}
+
+void TermStore::reset_to(std::shared_ptr<const TermBase> base) {
+  base_ = std::move(base);
+  base_size_ = base_ ? base_->terms.size() : 0;
+  own_.clear();
+  if (!base_) own_.emplace_back();
+  iri_ = {};
+  blank_ = {};
+  literal_ = {};
+  own_local_.clear();
+  own_local_done_ = 0;
+}
+
+void TermStore::build_own_local_index() const {
+  for (; own_local_done_ < own_.size(); ++own_local_done_) {
+    const Term& t = own_[own_local_done_];
+    const auto id = static_cast<TermId>(base_size_ + own_local_done_);
+    if (id == kNoTerm || t.kind != TermKind::Iri) continue;
+    own_local_[std::string(local_of(t.text))].push_back(id);
+  }
+}
+
+std::vector<TermId> TermStore::with_local_name(std::string_view local) const {
+  build_own_local_index();
+  std::vector<TermId> out;
+  const std::string key(local);
+  if (base_)
+    if (auto it = base_->local_index.find(key); it != base_->local_index.end()) out = it->second;
+  if (auto it = own_local_.find(key); it != own_local_.end())
+    out.insert(out.end(), it->second.begin(), it->second.end());
+  return out;
+}
+
+std::unordered_map<std::string, std::vector<TermId>> TermStore::all_local_names() const {
+  build_own_local_index();
+  if (!base_) return own_local_;
+  auto out = base_->local_index;
+  for (const auto& [local, ids] : own_local_) {
+    auto& v = out[local];
+    v.insert(v.end(), ids.begin(), ids.end());
+  }
+  return out;
+}
+
+// ---- Impl -------------------------------------------------------------------------------------
+
 Impl::Impl() {
-  terms.emplace_back();  // id 0: no term
   auto r = [&](std::string_view local) { return intern_iri(cat(vocab::rdf, local)); };
   auto rs = [&](std::string_view local) { return intern_iri(cat(vocab::rdfs, local)); };
   auto o = [&](std::string_view local) { return intern_iri(cat(vocab::owl, local)); };
@@ -67,87 +211,85 @@ Impl::~Impl() {
   if (journal_fd >= 0) ::close(journal_fd);
 }
 
+void Impl::copy_state_from(const Impl& other) {
+  terms.reset_to(other.terms.frozen());
+  prefixes = other.prefixes;
+  wk = other.wk;
+  facts = other.facts;
+  sp_index = other.sp_index;
+  po_index = other.po_index;
+  subject_predicates = other.subject_predicates;
+  locations = other.locations;
+  asserted_count = other.asserted_count;
+  inferred_count = other.inferred_count;
+  schema = other.schema;
+  ranges = other.ranges;
+  files = other.files;
+  diagnostics = other.diagnostics;
+  load_ms = other.load_ms;
+  entailment_ms = other.entailment_ms;
+  version = other.version;
+  subject_versions = other.subject_versions;
+}
+
 void Impl::reserve(std::size_t more_triples) {
   // Entailment roughly doubles the graph; reserving avoids rehashing while loading.
   facts.reserve(facts.size() + 2 * more_triples);
   sp_index.reserve(sp_index.size() + more_triples);
-  po_index.reserve(po_index.size() + 2 * more_triples);
+  po_index.reserve(po_index.size() + more_triples);
+  subject_predicates.reserve(subject_predicates.size() + more_triples / 4);
   locations.reserve(locations.size() + more_triples);
-  iri_ids.reserve(iri_ids.size() + more_triples / 2);
-  literal_ids.reserve(literal_ids.size() + more_triples / 2);
+  terms.reserve(more_triples / 2);
+}
+
+void Impl::compact_indexes() {
+  facts.write().shrink_to_fit();
+  locations.write().shrink_to_fit();
+  sp_index.write().compact();
+  po_index.write().compact();
+  subject_predicates.write().compact();
 }
 
 TermId Impl::intern_iri(std::string_view iri) {
-  if (auto found = iri_ids.find(iri); found != iri_ids.end()) return found->second;
-  auto [it, fresh] = iri_ids.try_emplace(std::string(iri), static_cast<TermId>(terms.size()));
-  if (fresh) {
-    Term t;
-    t.kind = TermKind::Iri;
-    t.text = std::string(iri);
-    terms.push_back(std::move(t));
-  }
-  return it->second;
+  const std::uint32_t hash = text_hash(iri);
+  if (TermId id = terms.find(TermKind::Iri, iri, kNoTerm, {}, hash)) return id;
+  Term t;
+  t.kind = TermKind::Iri;
+  t.text = std::string(iri);
+  return terms.add(std::move(t), hash);
 }
 
 TermId Impl::intern_blank(std::string_view label) {
-  if (auto found = blank_ids.find(label); found != blank_ids.end()) return found->second;
-  auto [it, fresh] = blank_ids.try_emplace(std::string(label), static_cast<TermId>(terms.size()));
-  if (fresh) {
-    Term t;
-    t.kind = TermKind::Blank;
-    t.text = std::string(label);
-    terms.push_back(std::move(t));
-  }
-  return it->second;
+  const std::uint32_t hash = text_hash(label);
+  if (TermId id = terms.find(TermKind::Blank, label, kNoTerm, {}, hash)) return id;
+  Term t;
+  t.kind = TermKind::Blank;
+  t.text = std::string(label);
+  return terms.add(std::move(t), hash);
 }
 
 TermId Impl::intern_literal(std::string_view lexical, TermId datatype, std::string_view language) {
   if (datatype == kNoTerm) datatype = language.empty() ? wk.xsd_string : wk.rdf_lang_string;
-  std::string& key = key_buffer;
-  key.clear();
-  key.append(reinterpret_cast<const char*>(&datatype), sizeof datatype);
-  key += language;
-  key += '\x1f';
-  key += lexical;
-  if (auto found = literal_ids.find(std::string_view(key)); found != literal_ids.end())
-    return found->second;
-  auto [it, fresh] = literal_ids.try_emplace(key, static_cast<TermId>(terms.size()));
-  if (fresh) {
-    Term t;
-    t.kind = TermKind::Literal;
-    t.text = std::string(lexical);
-    t.datatype = datatype;
-    t.language = std::string(language);
-    (void)check_lexical(t.text, terms[datatype].text, &t.number, &t.has_number);
-    terms.push_back(std::move(t));
-  }
-  return it->second;
+  const std::uint32_t hash = literal_hash(lexical, datatype, language);
+  if (TermId id = terms.find(TermKind::Literal, lexical, datatype, language, hash)) return id;
+  Term t;
+  t.kind = TermKind::Literal;
+  t.text = std::string(lexical);
+  t.datatype = datatype;
+  t.language = std::string(language);
+  (void)check_lexical(t.text, terms[datatype].text, &t.number, &t.has_number);
+  return terms.add(std::move(t), hash);
 }
 
 TermId Impl::find_iri(std::string_view iri) const {
-  auto it = iri_ids.find(iri);
-  return it == iri_ids.end() ? kNoTerm : it->second;
-}
-
-static std::string_view local_of(std::string_view iri) {
-  const auto cut = iri.find_last_of("#/:");
-  if (cut == std::string_view::npos || cut + 1 >= iri.size()) return iri;
-  return iri.substr(cut + 1);
-}
-
-void Impl::build_local_index() {
-  for (; local_indexed < terms.size(); ++local_indexed) {
-    const Term& t = terms[local_indexed];
-    if (t.kind != TermKind::Iri) continue;
-    local_index[std::string(local_of(t.text))].push_back(static_cast<TermId>(local_indexed));
-  }
+  return terms.find(TermKind::Iri, iri, kNoTerm, {}, text_hash(iri));
 }
 
 bool Impl::insert(const Triple& t, std::uint8_t flag) {
-  auto [it, fresh] = facts.try_emplace(t, flag);
+  auto [f, fresh] = facts.try_emplace(t, flag);
   if (!fresh) {
-    const std::uint8_t before = it->second;
-    it->second |= flag;
+    const std::uint8_t before = *f;
+    *f |= flag;
     if (!(before & kAsserted) && (flag & kAsserted)) {
       ++asserted_count;
       if (before & kInferred) --inferred_count;  // counted once, as asserted
@@ -158,43 +300,23 @@ bool Impl::insert(const Triple& t, std::uint8_t flag) {
     ++asserted_count;
   else
     ++inferred_count;
-  auto& objs = sp_index[pair_key(t.subject, t.predicate)];
-  if (objs.empty()) subject_predicates[t.subject].push_back(t.predicate);
-  objs.push_back(t.object);
-  po_index[pair_key(t.predicate, t.object)].push_back(t.subject);
+  if (sp_index.append(pair_key(t.subject, t.predicate), t.object))
+    subject_predicates.append(t.subject, t.predicate);
+  po_index.append(pair_key(t.predicate, t.object), t.subject);
   return true;
 }
 
-static void erase_value(std::vector<TermId>& v, TermId x) {
-  auto it = std::find(v.begin(), v.end(), x);
-  if (it != v.end()) v.erase(it);
-}
-
 void Impl::erase(const Triple& t) {
-  auto it = facts.find(t);
-  if (it == facts.end()) return;
-  if (it->second & kAsserted)
+  const std::uint8_t* f = facts.find_value(t);
+  if (!f) return;
+  if (*f & kAsserted)
     --asserted_count;
   else
     --inferred_count;
-  facts.erase(it);
-  auto sp = sp_index.find(pair_key(t.subject, t.predicate));
-  if (sp != sp_index.end()) {
-    erase_value(sp->second, t.object);
-    if (sp->second.empty()) {
-      sp_index.erase(sp);
-      auto sub = subject_predicates.find(t.subject);
-      if (sub != subject_predicates.end()) {
-        erase_value(sub->second, t.predicate);
-        if (sub->second.empty()) subject_predicates.erase(sub);
-      }
-    }
-  }
-  auto po = po_index.find(pair_key(t.predicate, t.object));
-  if (po != po_index.end()) {
-    erase_value(po->second, t.subject);
-    if (po->second.empty()) po_index.erase(po);
-  }
+  facts.erase(t);
+  if (sp_index.remove(pair_key(t.subject, t.predicate), t.object))
+    subject_predicates.remove(t.subject, t.predicate);
+  po_index.remove(pair_key(t.predicate, t.object), t.subject);
 }
 
 bool Impl::assert_triple(const Triple& t, CompactLocation where) {
@@ -316,6 +438,7 @@ void Subscription::reset() {
 // ---- KnowledgeBase: terms -------------------------------------------------------------------
 
 KnowledgeBase::KnowledgeBase() : impl_(std::make_unique<Impl>()) {}
+KnowledgeBase::KnowledgeBase(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 KnowledgeBase::~KnowledgeBase() = default;
 KnowledgeBase::KnowledgeBase(KnowledgeBase&&) noexcept = default;
 KnowledgeBase& KnowledgeBase::operator=(KnowledgeBase&&) noexcept = default;
@@ -399,12 +522,11 @@ TermId KnowledgeBase::resolve(std::string_view name) const {
     if (it == impl_->prefixes.end()) return kNoTerm;
     return impl_->find_iri(it->second + std::string(name.substr(colon + 1)));
   }
-  impl_->build_local_index();
-  auto it = impl_->local_index.find(std::string(name));
-  if (it == impl_->local_index.end()) return kNoTerm;
-  if (it->second.size() == 1) return it->second.front();
+  const std::vector<TermId> ids = impl_->terms.with_local_name(name);
+  if (ids.empty()) return kNoTerm;
+  if (ids.size() == 1) return ids.front();
   TermId chosen = kNoTerm;
-  for (TermId id : it->second) {
+  for (TermId id : ids) {
     if (!described(*impl_, id)) continue;
     if (chosen != kNoTerm) return kNoTerm;  // ambiguous
     chosen = id;
@@ -414,13 +536,12 @@ TermId KnowledgeBase::resolve(std::string_view name) const {
 
 std::vector<std::string> KnowledgeBase::closest_names(std::string_view name,
                                                       std::size_t max_results) const {
-  impl_->build_local_index();
   std::string_view key = name;
   if (auto colon = key.find(':'); colon != std::string_view::npos && key.find("://") == key.npos)
     key = key.substr(colon + 1);
   const std::size_t limit = std::max<std::size_t>(2, (key.size() + 2) / 3);
   std::vector<std::pair<std::size_t, std::string>> scored;
-  for (const auto& [local, ids] : impl_->local_index) {
+  for (const auto& [local, ids] : impl_->terms.all_local_names()) {
     if (local.empty()) continue;
     const std::size_t diff =
         local.size() > key.size() ? local.size() - key.size() : key.size() - local.size();
@@ -447,12 +568,11 @@ TermId KnowledgeBase::require(std::string_view name) const {
   const TermId id = resolve(name);
   if (id != kNoTerm) return id;
   std::string message;
-  impl_->build_local_index();
-  auto it = impl_->local_index.find(std::string(name));
+  const std::vector<TermId> same_local = impl_->terms.with_local_name(name);
   std::vector<std::string> suggestions;
-  if (it != impl_->local_index.end() && it->second.size() > 1) {
+  if (same_local.size() > 1) {
     message = "ambiguous name '" + std::string(name) + "': it could be";
-    for (TermId cand : it->second) {
+    for (TermId cand : same_local) {
       suggestions.push_back(impl_->display(cand));
       message += " " + suggestions.back();
     }
@@ -474,11 +594,11 @@ TermId KnowledgeBase::require(std::string_view name) const {
 
 std::span<const TermId> KnowledgeBase::objects(TermId subject, TermId predicate) const {
   const auto* v = impl_->objects(subject, predicate);
-  return v ? std::span<const TermId>(*v) : std::span<const TermId>();
+  return v ? std::span<const TermId>(v->data(), v->size()) : std::span<const TermId>();
 }
 std::span<const TermId> KnowledgeBase::subjects(TermId predicate, TermId object) const {
   const auto* v = impl_->subjects(predicate, object);
-  return v ? std::span<const TermId>(*v) : std::span<const TermId>();
+  return v ? std::span<const TermId>(v->data(), v->size()) : std::span<const TermId>();
 }
 TermId KnowledgeBase::object(TermId subject, TermId predicate) const {
   const auto* v = impl_->objects(subject, predicate);
@@ -523,24 +643,24 @@ std::span<const TermId> KnowledgeBase::instances_of(TermId cls) const {
 }
 bool KnowledgeBase::is_subclass_of(TermId sub, TermId super) const {
   if (sub == super) return true;
-  auto it = impl_->class_supers.find(sub);
-  if (it == impl_->class_supers.end()) return false;
+  auto it = impl_->schema->class_supers.find(sub);
+  if (it == impl_->schema->class_supers.end()) return false;
   return std::find(it->second.begin(), it->second.end(), super) != it->second.end();
 }
 std::span<const TermId> KnowledgeBase::superclasses(TermId cls) const {
-  auto it = impl_->class_supers.find(cls);
-  return it == impl_->class_supers.end() ? std::span<const TermId>()
-                                         : std::span<const TermId>(it->second);
+  auto it = impl_->schema->class_supers.find(cls);
+  return it == impl_->schema->class_supers.end() ? std::span<const TermId>()
+                                                 : std::span<const TermId>(it->second);
 }
 std::span<const TermId> KnowledgeBase::subclasses(TermId cls) const {
-  auto it = impl_->class_subs.find(cls);
-  return it == impl_->class_subs.end() ? std::span<const TermId>()
-                                       : std::span<const TermId>(it->second);
+  auto it = impl_->schema->class_subs.find(cls);
+  return it == impl_->schema->class_subs.end() ? std::span<const TermId>()
+                                               : std::span<const TermId>(it->second);
 }
 bool KnowledgeBase::is_subproperty_of(TermId sub, TermId super) const {
   if (sub == super) return true;
-  auto it = impl_->property_supers.find(sub);
-  if (it == impl_->property_supers.end()) return false;
+  auto it = impl_->schema->property_supers.find(sub);
+  if (it == impl_->schema->property_supers.end()) return false;
   return std::find(it->second.begin(), it->second.end(), super) != it->second.end();
 }
 
@@ -657,6 +777,37 @@ std::optional<double> KnowledgeBase::probability(TermId subject, TermId property
 
 std::optional<SourceLocation> KnowledgeBase::location(const Triple& triple) const {
   return impl_->location_of(triple);
+}
+
+// ---- snapshots -------------------------------------------------------------------------------
+
+Snapshot KnowledgeBase::snapshot() const {
+  auto state = std::make_shared<Impl>(detail::Unfilled{});
+  state->copy_state_from(*impl_);
+  Snapshot snap;
+  snap.state_ = std::move(state);
+  return snap;
+}
+
+void KnowledgeBase::restore(const Snapshot& snapshot) {
+  if (!snapshot.state_) throw KnowledgeError("restore: the snapshot is empty");
+  if (impl_->journal_fd >= 0)
+    throw KnowledgeError("restore: a journal is open (" + impl_->journal->string() +
+                         "); it could not record going back to a snapshot");
+  impl_->copy_state_from(*snapshot.state_);
+}
+
+KnowledgeBase KnowledgeBase::from_snapshot(const Snapshot& snapshot) {
+  if (!snapshot.state_) throw KnowledgeError("from_snapshot: the snapshot is empty");
+  KnowledgeBase kb(std::make_unique<Impl>(detail::Unfilled{}));
+  kb.impl_->copy_state_from(*snapshot.state_);
+  return kb;
+}
+
+KnowledgeBase KnowledgeBase::copy() const {
+  KnowledgeBase kb(std::make_unique<Impl>(detail::Unfilled{}));
+  kb.impl_->copy_state_from(*impl_);
+  return kb;
 }
 
 // ---- stats ----------------------------------------------------------------------------------

@@ -252,6 +252,17 @@ TermId serd_resource(FileParse& fp, const SerdNode* node) {
   if (node->type == SERD_BLANK)
     return fp.impl.intern_blank(
         fp.blank_prefix + std::string(reinterpret_cast<const char*>(node->buf), node->n_bytes));
+  // Hot path of every triple: build the full IRI in a reused buffer, allocating nothing.
+  thread_local std::string scratch;
+  const std::string_view written(reinterpret_cast<const char*>(node->buf), node->n_bytes);
+  if (node->type == SERD_URI && serd_uri_string_has_scheme(node->buf))
+    return fp.impl.intern_iri(written);  // absolute: nothing to resolve
+  SerdChunk head{nullptr, 0}, tail{nullptr, 0};
+  if (node->type == SERD_CURIE && serd_env_expand(fp.env, node, &head, &tail) == SERD_SUCCESS) {
+    scratch.assign(reinterpret_cast<const char*>(head.buf), head.len)
+        .append(reinterpret_cast<const char*>(tail.buf), tail.len);
+    return fp.impl.intern_iri(scratch);
+  }
   SerdNode expanded = serd_env_expand_node(fp.env, node);
   if (!expanded.buf) {
     const std::string text(reinterpret_cast<const char*>(node->buf), node->n_bytes);
@@ -591,7 +602,7 @@ void KnowledgeBase::load_text(std::string_view text, Syntax syntax, const std::s
   const auto start = std::chrono::steady_clock::now();
   const std::size_t first_diag = impl_->diagnostics.size();
   (void)parse_text(*impl_, text, syntax, name, "file:///" + name, options, nullptr);
-  (void)impl_->materialise_all();
+  (void)impl_->materialise_all(false);
   impl_->load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (options.throw_on_error) throw_first_error(*impl_, first_diag);
@@ -687,7 +698,7 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
                         "never used)"});
     }
   }
-  (void)impl.materialise_all();
+  (void)impl.materialise_all(false);
   impl.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (options.throw_on_error) throw_first_error(impl, first_diag);

@@ -81,6 +81,8 @@ class Mission {
  private:
   MissionConfig config_;
   sim::World world_;
+  // Airet mode without a journal: the knowledge as loaded once; each trial starts from it.
+  std::shared_ptr<const knowledge::Snapshot> knowledge_;
 };
 
 }  // namespace airet::agent

@@ -138,6 +138,21 @@ class Subscription {
   std::function<void()> cancel_;
 };
 
+class KnowledgeBase;
+
+// A frozen copy of a knowledge base's state: terms, asserted and inferred triples with their
+// provenance, versions, diagnostics. Cheap to copy (shared, immutable); see
+// KnowledgeBase::snapshot().
+class Snapshot {
+ public:
+  Snapshot() = default;
+  [[nodiscard]] bool empty() const { return state_ == nullptr; }
+
+ private:
+  friend class KnowledgeBase;
+  std::shared_ptr<const detail::Impl> state_;
+};
+
 class KnowledgeBase {
  public:
   KnowledgeBase();
@@ -264,7 +279,22 @@ class KnowledgeBase {
 
   [[nodiscard]] Stats stats() const;
 
+  // ---- snapshots (Monte-Carlo trials start each from the same loaded state) -------------------
+  // The state as it is now. Taking it copies the flat tables once; the terms are shared with
+  // every knowledge base later restored from it.
+  [[nodiscard]] Snapshot snapshot() const;
+  // Back to exactly the snapshot's state (triples, entailments, versions, term ids). Subscribers
+  // stay and are not notified; spans and Term references from before are invalid afterwards.
+  // Throws KnowledgeError when a journal is open (it could not describe the jump back).
+  void restore(const Snapshot& snapshot);
+  // A new knowledge base in the snapshot's state, with no subscribers and no journal.
+  [[nodiscard]] static KnowledgeBase from_snapshot(const Snapshot& snapshot);
+  // An independent copy of this one (no subscribers, no journal); updates to either do not show
+  // in the other.
+  [[nodiscard]] KnowledgeBase copy() const;
+
  private:
+  explicit KnowledgeBase(std::unique_ptr<detail::Impl> impl);
   std::unique_ptr<detail::Impl> impl_;
 };
 
