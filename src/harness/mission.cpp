@@ -100,6 +100,7 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
                          "mission");
     auto kb = knowledge::KnowledgeBase::load(config_.knowledge);
     (void)kb.require(config_.robot);  // throws naming the closest robots
+    if (!config_.journal) knowledge_ = std::make_shared<knowledge::Snapshot>(kb.snapshot());
   }
 }
 
@@ -109,13 +110,15 @@ class SimulatedTrial final : public Trial {
  public:
   SimulatedTrial(const MissionConfig& config, const sim::World& world,
                  const agent::RobotConfiguration& declared_robot, std::uint64_t seed,
-                 const std::function<void(const Event&)>& on_event, bool keep_events)
+                 const std::function<void(const Event&)>& on_event, bool keep_events,
+                 const knowledge::Snapshot* loaded)
       : config_(config), seed_(seed), sim_(world, config.robot, seed), robot_(sim_) {
     if (config.mode == Mode::Airet) {
       knowledge::LoadOptions options;
       options.journal = config.journal;
       kb_ = std::make_unique<knowledge::KnowledgeBase>(
-          knowledge::KnowledgeBase::load(config.knowledge, options));
+          loaded ? knowledge::KnowledgeBase::from_snapshot(*loaded)
+                 : knowledge::KnowledgeBase::load(config.knowledge, options));
       reasoner_ = std::make_unique<reasoner::Reasoner>(*kb_, config.reasoner);
       strategy_ = std::make_unique<agent::AiretStrategy>(*reasoner_, config.selector);
     } else {
@@ -191,7 +194,7 @@ std::unique_ptr<Trial> Mission::start(std::uint64_t seed,
                                       const std::function<void(const Event&)>& on_event,
                                       bool keep_events) const {
   return std::make_unique<SimulatedTrial>(config_, world_, declared_robot_, seed, on_event,
-                                          keep_events);
+                                          keep_events, knowledge_.get());
 }
 
 MissionResult Mission::run(std::uint64_t seed, const std::function<void(const Event&)>& on_event,

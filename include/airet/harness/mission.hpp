@@ -94,6 +94,8 @@ class Mission {
   MissionConfig config_;
   sim::World world_;
   agent::RobotConfiguration declared_robot_;  // from the world file, for the baseline
+  // Airet mode without a journal: the knowledge as loaded once; each trial starts from it.
+  std::shared_ptr<const knowledge::Snapshot> knowledge_;
 };
 
 // The robot's arms as a world file declares them (the configuration, not the simulated state).
