@@ -2,26 +2,7 @@
 
 #include <new>
 
-// Only the rooms that are built (AIRET_HAS_<ROOM>, set by src/app/CMakeLists.txt).
-#ifdef AIRET_HAS_BAYES
-#include "airet/bayes/inference.hpp"
-#include "airet/bayes/network.hpp"
-#endif
-#ifdef AIRET_HAS_BT
-#include "airet/bt/types.hpp"
-#endif
-#ifdef AIRET_HAS_INFERENCE
-#include "airet/inference/model.hpp"
-#endif
-#ifdef AIRET_HAS_KNOWLEDGE
-#include "airet/knowledge/diagnostic.hpp"
-#endif
-#ifdef AIRET_HAS_REASONER
-#include "airet/reasoner/reasoner.hpp"
-#endif
-#ifdef AIRET_HAS_SIM
-#include "airet/sim/world.hpp"
-#endif
+#include "airet/error.hpp"
 
 #include <charconv>
 
@@ -87,30 +68,8 @@ nlohmann::ordered_json error_document(std::string_view kind, std::string_view me
 
 namespace {
 
-// The kind of a room error that does not derive from airet::Error yet (the rooms move to the
-// one root one by one; until then the command line names them here).
-std::string_view legacy_kind(const std::exception& e) {
-#ifdef AIRET_HAS_KNOWLEDGE
-  if (dynamic_cast<const knowledge::UnknownNameError*>(&e) != nullptr) return "unknown_name";
-  if (dynamic_cast<const knowledge::KnowledgeError*>(&e) != nullptr) return "knowledge";
-#endif
-#ifdef AIRET_HAS_REASONER
-  if (dynamic_cast<const reasoner::QueryError*>(&e) != nullptr) return "query";
-#endif
-#ifdef AIRET_HAS_SIM
-  if (dynamic_cast<const sim::WorldError*>(&e) != nullptr) return "world";
-#endif
-#ifdef AIRET_HAS_INFERENCE
-  if (dynamic_cast<const inference::ModelError*>(&e) != nullptr) return "model";
-#endif
-#ifdef AIRET_HAS_BAYES
-  if (dynamic_cast<const bayes::ValidationError*>(&e) != nullptr) return "network";
-  if (dynamic_cast<const bayes::ImpossibleEvidence*>(&e) != nullptr) return "evidence";
-#endif
-#ifdef AIRET_HAS_BT
-  if (dynamic_cast<const bt::RuntimeError*>(&e) != nullptr) return "tree";
-  if (dynamic_cast<const bt::LogicError*>(&e) != nullptr) return "tree_logic";
-#endif
+// Every room's errors derive from airet::Error; what is left is the standard library's.
+std::string_view standard_kind(const std::exception& e) {
   if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) return "out_of_memory";
   return "error";
 }
@@ -120,7 +79,7 @@ std::string_view legacy_kind(const std::exception& e) {
 nlohmann::ordered_json error_document(const std::exception& error) {
   if (const auto* e = dynamic_cast<const Error*>(&error))
     return error_document(e->kind(), e->what(), e->location());
-  return error_document(legacy_kind(error), error.what());
+  return error_document(standard_kind(error), error.what());
 }
 
 }  // namespace airet::app

@@ -42,10 +42,11 @@ static std::string located(const SourceLocation& where, const std::string& messa
 }
 
 KnowledgeError::KnowledgeError(const SourceLocation& where, const std::string& message)
-    : std::runtime_error(located(where, message)) {}
+    : airet::Error(located(where, message), "knowledge",
+                   airet::SourceLocation{where.file, static_cast<int>(where.line), 0}) {}
 
 UnknownNameError::UnknownNameError(const std::string& name, std::vector<std::string> suggestions,
                                    const std::string& message)
-    : KnowledgeError(message), name_(name), suggestions_(std::move(suggestions)) {}
+    : KnowledgeError(message, "unknown_name"), name_(name), suggestions_(std::move(suggestions)) {}
 
 }  // namespace airet::knowledge

@@ -39,7 +39,9 @@ std::optional<Task> parse_task(std::string_view text) {
 
 QueryError::QueryError(const std::string& message, std::string name,
                        std::vector<std::string> suggestions)
-    : std::runtime_error(message), name_(std::move(name)), suggestions_(std::move(suggestions)) {}
+    : airet::Error(message, "query"),
+      name_(std::move(name)),
+      suggestions_(std::move(suggestions)) {}
 
 namespace {
 

@@ -17,8 +17,8 @@
 namespace airet::sim {
 
 WorldError::WorldError(std::string file, int line, const std::string& what)
-    : std::runtime_error(line > 0 ? file + ":" + std::to_string(line) + ": " + what
-                                  : file + ": " + what),
+    : airet::Error(line > 0 ? file + ":" + std::to_string(line) + ": " + what : file + ": " + what,
+                   "world", airet::SourceLocation{file, line, 0}),
       file_(std::move(file)),
       line_(line) {}
 

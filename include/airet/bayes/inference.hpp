@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "airet/bayes/network.hpp"
+#include "airet/error.hpp"
 
 namespace airet::bayes {
 
@@ -16,9 +17,9 @@ struct Observation {
 };
 
 // The evidence has probability zero under the network, so nothing can be conditioned on it.
-class ImpossibleEvidence : public std::runtime_error {
+class ImpossibleEvidence : public airet::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ImpossibleEvidence(const std::string& message) : airet::Error(message, "evidence") {}
 };
 
 // P(query | evidence) for a conjunction of observations, exactly, by variable elimination over the

@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "airet/error.hpp"
+
 namespace airet::bayes {
 
 using VariableId = std::uint32_t;
@@ -26,9 +28,9 @@ struct Variable {
 
 // Thrown by Network::validate and by inference on an invalid network. what() names the variable
 // and the row at fault.
-class ValidationError : public std::runtime_error {
+class ValidationError : public airet::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ValidationError(const std::string& message) : airet::Error(message, "network") {}
 };
 
 // A directed cycle; cycle() lists the variable names along it, first name repeated at the end.

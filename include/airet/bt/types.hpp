@@ -20,6 +20,8 @@
 #include <variant>
 #include <vector>
 
+#include "airet/error.hpp"
+
 namespace airet::bt {
 
 enum class NodeStatus { IDLE = 0, RUNNING = 1, SUCCESS = 2, FAILURE = 3, SKIPPED = 4 };
@@ -37,13 +39,14 @@ inline bool isStatusActive(NodeStatus s) {
 }
 
 // Thrown for errors in the tree definition (load time) and for misuse at tick time.
-class RuntimeError : public std::runtime_error {
+class RuntimeError : public airet::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit RuntimeError(const std::string& message) : airet::Error(message, "tree") {}
 };
-class LogicError : public std::logic_error {
+// Misuse of the API (a bad registration, a wrong port type in C++): a programming error.
+class LogicError : public airet::Error {
  public:
-  using std::logic_error::logic_error;
+  explicit LogicError(const std::string& message) : airet::Error(message, "tree_api") {}
 };
 
 // Value-or-error, as returned by TreeNode::getInput (std::expected is C++23).

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "airet/error.hpp"
 #include "airet/inference/maths.hpp"
 
 namespace airet::inference {
@@ -64,9 +65,9 @@ struct GenerativeModel {
 
 // Thrown for an invalid model; what() is "<path>: <problem>", e.g. "A[1][:][0][2]: column sums to
 // 0.93, not 1". The loader prefixes the file name.
-class ModelError : public std::runtime_error {
+class ModelError : public airet::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ModelError(const std::string& message) : airet::Error(message, "model") {}
 };
 
 // pymdp's np.allclose(sum, 1): |sum - 1| <= 1e-8 + 1e-5.

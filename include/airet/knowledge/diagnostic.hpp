@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "airet/error.hpp"
+
 namespace airet::knowledge {
 
 enum class Severity : std::uint8_t { Error, Warning, Note };
@@ -32,10 +34,14 @@ struct Diagnostic {
 [[nodiscard]] bool has_errors(const std::vector<Diagnostic>& diagnostics);
 
 // Thrown for malformed input and for invalid requests; what() is "FILE:LINE: what is wrong".
-class KnowledgeError : public std::runtime_error {
+class KnowledgeError : public airet::Error {
  public:
-  explicit KnowledgeError(const std::string& message) : std::runtime_error(message) {}
+  explicit KnowledgeError(const std::string& message) : airet::Error(message, "knowledge") {}
   KnowledgeError(const SourceLocation& where, const std::string& message);
+
+ protected:
+  KnowledgeError(const std::string& message, std::string kind)
+      : airet::Error(message, std::move(kind)) {}
 };
 
 // A name (local, prefixed or full IRI) that matches no term, or more than one.

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "airet/error.hpp"
 #include "airet/knowledge/knowledge_base.hpp"
 
 namespace airet::reasoner {
@@ -93,7 +94,7 @@ struct Options {
 };
 
 // Bad query: an unknown or wrongly typed name. what() names it and lists the closest names.
-class QueryError : public std::runtime_error {
+class QueryError : public airet::Error {
  public:
   QueryError(const std::string& message, std::string name, std::vector<std::string> suggestions);
   [[nodiscard]] const std::string& name() const { return name_; }

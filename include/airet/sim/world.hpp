@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "airet/error.hpp"
+
 namespace airet::sim {
 
 using Index = std::uint32_t;
@@ -18,7 +20,7 @@ inline constexpr Index no_index = std::numeric_limits<Index>::max();
 inline constexpr double never = std::numeric_limits<double>::infinity();
 
 // "FILE:LINE: what is wrong" (LINE is 1-based; 0 when the problem has no line).
-class WorldError : public std::runtime_error {
+class WorldError : public airet::Error {
  public:
   WorldError(std::string file, int line, const std::string& what);
   const std::string& file() const { return file_; }
