@@ -10,6 +10,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(GNUInstallDirs)
+# An installed airet (and anything installed beside it) finds shared rooms relative to itself.
+if(NOT CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 # Every build goes through ccache when it is installed (scripts/install-deps.sh installs it).
 find_program(AIRET_CCACHE ccache)
 if(AIRET_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -28,7 +32,7 @@ option(BUILD_SHARED_LIBS "Build the rooms as shared libraries (versioned, with a
 set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harness)
 set(AIRET_ROOMS "${AIRET_ALL_ROOMS}" CACHE STRING "Rooms to build (subset of ${AIRET_ALL_ROOMS})")
 # The harness room was split out of agent: a build configured before the split still gets it.
-if("agent" IN_LIST AIRET_ROOMS AND NOT "harness" IN_LIST AIRET_ROOMS)
+if("agent" IN_LIST AIRET_ROOMS AND "sim" IN_LIST AIRET_ROOMS AND NOT "harness" IN_LIST AIRET_ROOMS)
   list(APPEND AIRET_ROOMS harness)
 endif()
 
@@ -58,7 +62,10 @@ if(AIRET_BUILD_TESTS)
       add_subdirectory(tests/${room})
     endif()
   endforeach()
-  add_subdirectory(tests/package)
+  # The installed package is checked when the rooms the consumer links are built.
+  if("reasoner" IN_LIST AIRET_BUILT_ROOMS AND "harness" IN_LIST AIRET_BUILT_ROOMS)
+    add_subdirectory(tests/package)
+  endif()
 endif()
 # The `airet` Python module (option AIRET_PYTHON, docs/python.md) and its pytest suite.
 if(EXISTS ${CMAKE_SOURCE_DIR}/src/python/CMakeLists.txt)

@@ -11,7 +11,7 @@ packages=(
   libzmq3-dev cppzmq-dev
   konclude
   clang clang-format libclang-rt-14-dev
-  raptor2-utils
+  raptor2-utils serdi
   pybind11-dev python3-dev python3-numpy python3-pytest
 )
 

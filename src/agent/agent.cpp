@@ -38,7 +38,8 @@ bool Agent::wait() {
   // The next thing that can change what the tree decides: a running skill ending (an idle
   // decision is a running idle skill), or else the next perception period.
   double next = backend_.next_skill_end().value_or(now + options_.tick_period_s);
-  next = std::clamp(next, now + 1e-3, options_.time_budget_s);
+  // Not std::clamp: its bounds cross when `now` is within 1 ms of the budget.
+  next = std::min(std::max(next, now + 1e-3), options_.time_budget_s);
   backend_.wait_until(next);
   return true;
 }

@@ -244,13 +244,16 @@ class DesiredStateNode : public bt::StatefulActionNode {
     a.object = spec_.object;
     a.target = spec_.target;
     const bool success = status.state == skills::SkillState::succeeded;
+    // A skill the tree halted (cause "cancelled") is logged as not succeeded, as the scenarios
+    // judge it, but says nothing about the action's reliability: it is not learned as a failure.
+    const bool cancelled = status.state == skills::SkillState::cancelled;
     a.outcome = success ? "success" : "fail";
     a.cause = std::string(status.cause);
     a.started_at = running_->started_at;
     a.ended_at = context_.now();
     if (success && b.task == "pick") context_.held_by[spec_.object] = b.candidate.arm;
     if (success && b.task == "place") context_.held_by.erase(spec_.object);
-    if (context_.strategy != nullptr && (b.task == "pick" || b.task == "place"))
+    if (context_.strategy != nullptr && !cancelled && (b.task == "pick" || b.task == "place"))
       context_.strategy->on_outcome(b.candidate, success);
 
     Event e;

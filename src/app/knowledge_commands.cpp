@@ -27,6 +27,7 @@
 #include "airet/knowledge/knowledge.hpp"
 #include "bench_timing.hpp"
 #include "command.hpp"
+#include "kb_loading.hpp"
 
 namespace airet::app {
 
@@ -58,46 +59,16 @@ void add_kb_options(CLI::App* cmd, KbArgs& args, bool has_positionals = false) {
   cmd->add_flag("--json", args.json, "Print one JSON document on stdout");
 }
 
-// The journal that belongs to one --kb path.
-fs::path journal_beside(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return path / "airet-updates.journal";
-  return fs::path(path.string() + ".journal");
-}
-
 bool same_file(const fs::path& a, const fs::path& b) {
   std::error_code ec;
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
 }
 
-// Loads the knowledge base and replays the journals that belong to it: --journal if given, else
-// the journal beside every --kb path, except `skip` (which the caller opens itself). Each replay
-// is announced on stderr, so a changed value never comes back silently.
 kn::KnowledgeBase load(const KbArgs& args, bool collect_errors,
                        const std::optional<fs::path>& skip = std::nullopt, bool announce = true) {
-  kn::LoadOptions options;
-  for (const auto& c : args.catalogs) options.catalogs.emplace_back(c);
-  options.throw_on_error = !collect_errors;
-  std::vector<fs::path> paths(args.paths.begin(), args.paths.end());
-  auto kb = kn::KnowledgeBase::load(paths, options);
-  std::vector<fs::path> journals;
-  if (!args.journal.empty())
-    journals.emplace_back(args.journal);
-  else
-    for (const auto& p : paths) journals.push_back(journal_beside(p));
-  std::vector<fs::path> replayed;
-  for (const auto& journal : journals) {
-    if ((skip && same_file(journal, *skip)) ||
-        std::any_of(replayed.begin(), replayed.end(),
-                    [&](const fs::path& r) { return same_file(r, journal); }))
-      continue;
-    const std::size_t records = kb.replay_journal(journal);
-    replayed.push_back(journal);
-    if (records > 0 && announce)
-      std::cerr << "airet: replayed " << records << " update(s) from " << journal.string()
-                << " (delete it to return to the files as written)\n";
-  }
-  return kb;
+  return load_with_journals(std::vector<fs::path>(args.paths.begin(), args.paths.end()),
+                            std::vector<fs::path>(args.catalogs.begin(), args.catalogs.end()),
+                            args.journal, collect_errors, skip, announce);
 }
 
 // Where `kb set` journals an update of `subject`: --journal, else the journal of the --kb path
@@ -718,6 +689,40 @@ void add_knowledge_commands(CLI::App& app, CLI::App& bench) {
   add_set(*kb);
   add_stats(*kb);
   add_bench(bench);
+}
+
+fs::path journal_beside(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return path / "airet-updates.journal";
+  return fs::path(path.string() + ".journal");
+}
+
+kn::KnowledgeBase load_with_journals(const std::vector<fs::path>& paths,
+                                     const std::vector<fs::path>& catalogs, const fs::path& journal,
+                                     bool collect_errors, const std::optional<fs::path>& skip,
+                                     bool announce) {
+  kn::LoadOptions options;
+  for (const auto& c : catalogs) options.catalogs.emplace_back(c);
+  options.throw_on_error = !collect_errors;
+  auto kb = kn::KnowledgeBase::load(paths, options);
+  std::vector<fs::path> journals;
+  if (!journal.empty())
+    journals.push_back(journal);
+  else
+    for (const auto& p : paths) journals.push_back(journal_beside(p));
+  std::vector<fs::path> replayed;
+  for (const auto& j : journals) {
+    if ((skip && same_file(j, *skip)) ||
+        std::any_of(replayed.begin(), replayed.end(),
+                    [&](const fs::path& r) { return same_file(r, j); }))
+      continue;
+    const std::size_t records = kb.replay_journal(j);
+    replayed.push_back(j);
+    if (records > 0 && announce)
+      std::cerr << "airet: replayed " << records << " update(s) from " << j.string()
+                << " (delete it to return to the files as written)\n";
+  }
+  return kb;
 }
 
 }  // namespace airet::app

@@ -14,6 +14,7 @@
 #include "airet/reasoner/synthetic_store.hpp"
 #include "bench_timing.hpp"
 #include "command.hpp"
+#include "kb_loading.hpp"
 
 namespace airet::app {
 
@@ -34,8 +35,9 @@ struct ReasonArgs {
 void run_reason(const ReasonArgs& args) {
   const auto task = reasoner::parse_task(args.task);
   if (!task) throw CLI::ValidationError("--task", "must be pick, place or move");
+  // The same knowledge as `kb show` sees: the files plus the journals `kb set` wrote beside them.
   std::vector<std::filesystem::path> paths(args.kb.begin(), args.kb.end());
-  auto kb = knowledge::KnowledgeBase::load(paths);
+  auto kb = load_with_journals(paths, {}, {}, false, std::nullopt, true);
   const auto constraint_class =
       kb.find_iri(std::string(knowledge::vocab::airet) + "HardConstraint");
   if (constraint_class == knowledge::kNoTerm || kb.instances_of(constraint_class).empty())
@@ -99,6 +101,7 @@ Latency latency_of(std::string name, std::vector<double> us) {
   Latency l;
   l.name = std::move(name);
   l.samples = us.size();
+  if (us.empty()) return l;  // --samples 0: nothing measured
   l.p50_us = us[us.size() / 2];
   l.p99_us = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   l.min_us = us.front();

@@ -112,7 +112,7 @@ class SimulatedTrial final : public Trial {
                  const agent::RobotConfiguration& declared_robot, std::uint64_t seed,
                  const std::function<void(const Event&)>& on_event, bool keep_events,
                  const knowledge::Snapshot* loaded)
-      : config_(config), seed_(seed), sim_(world, config.robot, seed), robot_(sim_) {
+      : seed_(seed), sim_(world, config.robot, seed), robot_(sim_) {
     if (config.mode == Mode::Airet) {
       knowledge::LoadOptions options;
       options.journal = config.journal;
@@ -178,7 +178,6 @@ class SimulatedTrial final : public Trial {
   }
 
  private:
-  const MissionConfig& config_;
   std::uint64_t seed_;
   sim::Simulator sim_;
   SimulatedRobot robot_;

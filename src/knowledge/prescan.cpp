@@ -3,6 +3,7 @@
 #include "prescan.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -71,6 +72,23 @@ class XmlScan {
     line_ += count_lines(s_, i_, stop);
     i_ = stop - 1;
   }
+  // libxml2 decodes a declared encoding (UTF-7, EBCDIC, …) before it parses: markup this byte
+  // scan cannot see. Only UTF-8 and its subset US-ASCII are read.
+  void declared_encoding() {
+    const auto end = s_.find("?>", i_);
+    const std::string_view decl = s_.substr(i_, end == std::string_view::npos ? s_.npos : end - i_);
+    const auto key = decl.find("encoding");
+    if (key == std::string_view::npos) return;
+    std::size_t j = key + 8;
+    while (j < decl.size() && (is_space(decl[j]) || decl[j] == '=')) ++j;
+    if (j >= decl.size() || (decl[j] != '"' && decl[j] != '\'')) return;  // libxml2 says so
+    const char quote = decl[j++];
+    const auto close = decl.find(quote, j);
+    std::string name(decl.substr(j, close == std::string_view::npos ? decl.npos : close - j));
+    for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (name != "utf-8" && name != "utf8" && name != "us-ascii" && name != "ascii")
+      fail(line_, "encoding '" + name + "' is not supported: save the document as UTF-8");
+  }
   void skip_space(std::size_t& j) {
     while (j < s_.size() && is_space(s_[j])) {
       if (s_[j] == '\n') ++line_;
@@ -89,6 +107,7 @@ class XmlScan {
     if (starts(i_, "<!--")) {
       skip_to("-->");
     } else if (starts(i_, "<?")) {
+      if (starts(i_, "<?xml") && i_ + 5 < s_.size() && is_space(s_[i_ + 5])) declared_encoding();
       skip_to("?>");
     } else if (starts(i_, "<![CDATA[")) {
       skip_to("]]>");
@@ -296,6 +315,12 @@ class XmlScan {
     }
     if (j >= s_.size() || (s_[j] != '"' && s_[j] != '\'')) return;  // malformed: libxml2 says so
     const std::string_view value = quoted(j, false);
+    // Markup inside an entity value would be parsed where the entity is used, out of sight of
+    // this scan (a long xml:lang, deep nesting): refused.
+    if (value.find('<') != std::string_view::npos) {
+      fail(at, "entity '" + name + "' holds markup ('<') in its value: refused");
+      return;
+    }
     // A character reference to '&', '<' or '%' would make markup appear after declaration and
     // hide references from the expansion count.
     for (std::size_t k = value.find("&#"); k != std::string_view::npos;

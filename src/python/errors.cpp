@@ -1,17 +1,16 @@
 // Every C++ exception the rooms throw becomes a Python exception here, and only here.
 //
-//   airet.Error                      root (the C++ airet::Error root, once it exists)
+//   airet.Error                      airet::Error, the root of every room's errors
 //   ├── airet.KnowledgeError         knowledge::KnowledgeError ("FILE:LINE: what")
 //   │   └── airet.UnknownNameError   knowledge::UnknownNameError (also LookupError; .suggestions)
 //   ├── airet.QueryError             reasoner::QueryError (also LookupError; .name, .suggestions)
 //   ├── airet.ModelError             inference::ModelError (also ValueError: "A[0][:][1]: ...")
 //   └── airet.TreeError              bt::RuntimeError / bt::LogicError (also RuntimeError)
 //
-// When include/airet/error.hpp introduces airet::Error, add one `catch (const airet::Error&)`
-// after the specific ones below; nothing else changes.
 #include <exception>
 
 #include "airet/bt/types.hpp"
+#include "airet/error.hpp"
 #include "airet/inference/model.hpp"
 #include "airet/knowledge/diagnostic.hpp"
 #include "airet/reasoner/reasoner.hpp"
@@ -85,6 +84,8 @@ void bind_errors(py::module_& m) {
       PyErr_SetString(g_tree, e.what());
     } catch (const bt::LogicError& e) {
       PyErr_SetString(g_tree, e.what());
+    } catch (const airet::Error& e) {  // every other room's error
+      PyErr_SetString(g_error, e.what());
     }
   });
 }

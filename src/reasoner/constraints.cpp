@@ -1,6 +1,7 @@
 // Hard constraints and component requirements: read from their individuals (knowledge, not C++)
 // and evaluated on one candidate action. docs/reasoner.md §2-3.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
@@ -195,7 +196,7 @@ std::optional<double> quantity(const Context& c, const Constraint& k, TermId who
   std::optional<double> out;
   for (TermId p : k.quantity_properties) {
     const auto v = c.kb.number(who, p);
-    if (!v) {
+    if (!v || !std::isfinite(*v)) {  // NaN would silently lose every comparison: not decidable
       lacking = p;
       return std::nullopt;
     }
@@ -215,7 +216,8 @@ void check_compare(const Context& c, const Constraint& k, TermId who, TermId who
                    Action& a) {
   TermId lacking = kNoTerm;
   const auto value = quantity(c, k, who, lacking);
-  const auto limit = c.kb.number(whose_limit, k.limit_property);
+  auto limit = c.kb.number(whose_limit, k.limit_property);
+  if (limit && !std::isfinite(*limit)) limit.reset();
   if (!value) return not_decidable(c, k, who, who, lacking, a, value, limit);
   if (!limit) return not_decidable(c, k, who, whose_limit, k.limit_property, a, value, limit);
   if (compare(c.terms, k.comparator, *value, *limit)) return;

@@ -513,6 +513,10 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
             fmt::format("{}prior node {} has no sub-factors and no airet:valuePriorPlan",
                         where(kb, g.nodes[i]), kb.display(g.nodes[i])));
     }
+    // A component that has a prior node in the action's network is one the action uses: out of
+    // service, it refuses the action like any required part (a fault report only lowers E).
+    for (std::size_t i = 0; i < action_nodes; ++i)
+      if (of[i] != kNoTerm && !contains(used, of[i])) used.push_back(of[i]);
     a.factors.reserve(action_nodes);
     for (std::size_t i = 0; i < action_nodes; ++i) {
       const int parent = g.first_parent[i];

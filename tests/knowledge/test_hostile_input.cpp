@@ -192,3 +192,33 @@ TEST(KnowledgeHostile, LongTurtleLanguageTagIsRefusedToo) {
   EXPECT_EQ(errors[0].line, 1U);
   EXPECT_NE(errors[0].message.find("language tag"), std::string::npos) << errors[0].message;
 }
+
+TEST(KnowledgeHostile, MarkupHiddenInAnEntityValueIsRefused) {
+  // The element (with a tag that would overflow raptor) appears only where &e; is expanded.
+  TempDir dir;
+  const auto file = dir.write(
+      "entity.rdf",
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE rdf:RDF [\n<!ENTITY e \"<ex:p xml:lang='" +
+          std::string(300, 'a') + "'>v</ex:p>\">\n]>\n" + kRdfOpen +
+          "<rdf:Description rdf:about=\"http://x/a\">&e;</rdf:Description>\n</rdf:RDF>\n");
+  const auto errors = errors_of(file);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors[0].line, 3U);
+  EXPECT_NE(errors[0].message.find("markup"), std::string::npos) << errors[0].message;
+}
+
+TEST(KnowledgeHostile, OnlyUtf8EncodingsAreRead) {
+  // In UTF-7, "+ADw-" is '<': markup the byte scan could not see.
+  TempDir dir;
+  const auto utf7 =
+      dir.write("utf7.rdf", std::string("<?xml version=\"1.0\" encoding=\"UTF-7\"?>\n") + kRdfOpen +
+                                "</rdf:RDF>\n");
+  const auto errors = errors_of(utf7);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors[0].line, 1U);
+  EXPECT_NE(errors[0].message.find("UTF-8"), std::string::npos) << errors[0].message;
+  const auto utf8 =
+      dir.write("utf8.rdf", std::string("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n") + kRdfOpen +
+                                "</rdf:RDF>\n");
+  EXPECT_TRUE(errors_of(utf8).empty());
+}

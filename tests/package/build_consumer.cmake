@@ -11,7 +11,7 @@ endfunction()
 
 file(REMOVE_RECURSE ${BUILD})
 step(${CMAKE_COMMAND} -S ${SOURCE} -B ${BUILD} -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${PREFIX}
-     -DCMAKE_BUILD_TYPE=Release)
+     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
 step(${CMAKE_COMMAND} --build ${BUILD})
 step(${BUILD}/consumer)
 if(NOT step_output MATCHES "PickVacBox")

@@ -124,6 +124,23 @@ TEST(ReasonerRefusals, OutOfServiceIsNotAFaultReport) {
   }
 }
 
+TEST(ReasonerRefusals, OutOfServiceComponentKnownOnlyByItsPriorNodeRefusesToo) {
+  // No requirement names the torso; its prior node sits in both arms' networks.
+  auto kb = load_airlab();
+  reasoner::Reasoner r(kb);
+  r.report_out_of_service("TorsoTiago1");
+  const auto answer = r.reason(pick("Tiago1", "TomatoBox1"));
+  ASSERT_FALSE(answer.actions.empty());
+  for (const auto& a : answer.actions) {
+    EXPECT_FALSE(a.feasible) << a.id;
+    EXPECT_TRUE(names(a, "ComponentInService")) << a.id;
+  }
+  // A fault report on it only lowers E (thesis case 4's rule).
+  r.report_repair("TorsoTiago1");
+  r.report_fault("TorsoTiago1");
+  EXPECT_TRUE(action_on(r.reason(pick("Tiago1", "TomatoBox1")), "right").feasible);
+}
+
 TEST(ReasonerRefusals, ArmRequirementsMustBePartsOfThatArm) {
   auto kb = load_airlab();
   reasoner::Reasoner r(kb);

@@ -288,6 +288,8 @@ class KnowledgeBase {
   [[nodiscard]] Snapshot snapshot() const;
   // Back to exactly the snapshot's state (triples, entailments, versions, term ids). Subscribers
   // stay and are not notified; spans and Term references from before are invalid afterwards.
+  // Versions go back too, so a cache keyed on them (a Reasoner) must be invalidated by its owner
+  // after a restore; a trial that needs none of that starts from from_snapshot() instead.
   // Throws KnowledgeError when a journal is open (it could not describe the jump back).
   void restore(const Snapshot& snapshot);
   // A new knowledge base in the snapshot's state, with no subscribers and no journal.
