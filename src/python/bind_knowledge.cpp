@@ -139,10 +139,8 @@ template <class Getter>
 auto typed(Getter getter) {
   return [getter](Handle& h, const std::string& subject, const std::string& property) {
     return locked(h.mutex, [&] {
-      return [&] {
-        const auto ids = require2(h.kb, subject, property);
-        return (h.kb.*getter)(ids.first, ids.second);
-      }();
+      const auto ids = require2(h.kb, subject, property);
+      return (h.kb.*getter)(ids.first, ids.second);
     });
   };
 }
@@ -305,10 +303,8 @@ void bind_knowledge(py::module_& m) {
           "is_instance_of",
           [](Handle& h, const std::string& i, const std::string& c) {
             return locked(h.mutex, [&] {
-              return [&] {
-                const auto ids = require2(h.kb, i, c);
-                return h.kb.is_instance_of(ids.first, ids.second);
-              }();
+              const auto ids = require2(h.kb, i, c);
+              return h.kb.is_instance_of(ids.first, ids.second);
             });
           },
           py::arg("individual"), py::arg("cls"))
@@ -363,10 +359,8 @@ void bind_knowledge(py::module_& m) {
           "clear",
           [](Handle& h, const std::string& s, const std::string& p) {
             return without_gil(h.mutex, [&] {
-              return [&] {
-                const auto ids = require2(h.kb, s, p);
-                return h.kb.clear(ids.first, ids.second);
-              }();
+              const auto ids = require2(h.kb, s, p);
+              return h.kb.clear(ids.first, ids.second);
             });
           },
           py::arg("subject"), py::arg("property"))
