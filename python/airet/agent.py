@@ -36,6 +36,43 @@ def _model_array(value, name, required=False):
     return out
 
 
+def _pymdp_softmax(x):
+    """pymdp's maths.softmax on a vector."""
+    e = np.exp(x - x.max())
+    return e / e.sum()
+
+
+def _pymdp_sample(p):
+    """pymdp's utils.sample: one draw of numpy's global np.random.multinomial(1, p)."""
+    p = p.squeeze() if len(p) > 1 else p
+    return int(np.where(np.random.multinomial(1, p) == 1)[0][0])
+
+
+def _pymdp_sample_action(q_pi, policies, num_controls, action_selection, sampling_mode, alpha):
+    """pymdp 0.0.7.1's control.sample_action (marginal) and control.sample_policy (full): the
+    deterministic choice is np.argmax (no draw), the stochastic one one multinomial draw from
+    numpy's global RNG per factor (or per policy choice), as there. (Later pymdp releases break
+    deterministic ties with a random draw; 0.0.7.1 does not.)"""
+    if sampling_mode == "full":
+        if action_selection == "deterministic":
+            index = int(np.argmax(q_pi))
+        else:
+            index = _pymdp_sample(_pymdp_softmax(np.log(q_pi + 1e-16) * alpha))
+        return np.asarray(policies[index][0, :], dtype=float)
+    marginals = [np.zeros(n) for n in num_controls]
+    for q, policy in zip(q_pi, policies):
+        for f, a in enumerate(policy[0, :]):
+            marginals[f][int(a)] += q
+    action = np.zeros(len(num_controls))
+    for f, m in enumerate(marginals):
+        m = m / m.sum()
+        if action_selection == "deterministic":
+            action[f] = int(np.argmax(m))
+        else:
+            action[f] = _pymdp_sample(_pymdp_softmax(np.log(m + 1e-16) * alpha))
+    return action
+
+
 def construct_policies(num_controls, policy_len=1):
     """Every control sequence, in pymdp's itertools.product order."""
     x = list(num_controls) * policy_len
@@ -53,7 +90,7 @@ class Agent:
                  action_selection="deterministic", sampling_mode="marginal",
                  inference_algo="VANILLA", inference_params=None, modalities_to_learn="all",
                  lr_pA=1.0, factors_to_learn="all", lr_pB=1.0, lr_pD=1.0, use_BMA=True,
-                 policy_sep_prior=False, save_belief_hist=False, *, info_gain="joint", seed=0):
+                 policy_sep_prior=False, save_belief_hist=False, *, info_gain="joint", seed=0, rng="airet"):
         if inference_algo != "VANILLA":
             raise NotImplementedError(
                 f"inference_algo={inference_algo!r}: airet.Agent implements VANILLA (fixed-point "
@@ -63,6 +100,9 @@ class Agent:
                              f"not {action_selection!r}")
         if sampling_mode not in ("marginal", "full"):
             raise ValueError(f"sampling_mode must be 'marginal' or 'full', not {sampling_mode!r}")
+        if rng not in ("airet", "numpy"):
+            raise ValueError(f"rng must be 'airet' (the engine's seeded generator) or 'numpy' "
+                             f"(numpy's global np.random, as pymdp), not {rng!r}")
 
         self.A = _model_array(A, "A", required=True)
         self.B = _model_array(B, "B", required=True)
@@ -129,6 +169,7 @@ class Agent:
         self.lr_pD = lr_pD
         self.save_belief_hist = save_belief_hist
         self.seed = seed
+        self.rng = rng
 
         self.qs = None
         self.q_pi = None
@@ -169,14 +210,24 @@ class Agent:
 
     def infer_policies(self):
         """(q_pi, G): the policy posterior and pymdp's G (negative expected free energy)."""
-        q_pi, G = self._core.infer_policies(self)
+        result = self._core.infer_policies(self)  # (q_pi, G)
         if self.save_belief_hist:
-            self.q_pi_hist.append(q_pi)
-        return q_pi, G
+            self.q_pi_hist.append(result[0])
+        return result
 
     def sample_action(self):
-        """The next action (float array, one entry per factor); advances time."""
-        action = self._core.sample_action(self)
+        """The next action (float array, one entry per factor); advances time. With
+        rng="numpy" it is drawn as pymdp draws it, from numpy's global np.random (seed it with
+        np.random.seed for pymdp's sequence); otherwise from the engine's generator (seed=)."""
+        if self.rng == "numpy":
+            if self.q_pi is None:
+                raise ValueError("sample_action: call infer_policies() first (q_pi is None)")
+            action = _pymdp_sample_action(np.asarray(self.q_pi, dtype=float), self.policies,
+                                          self.num_controls, self.action_selection,
+                                          self.sampling_mode, self.alpha)
+            self.action = action
+        else:
+            action = self._core.sample_action(self)
         self.step_time()
         return action
 

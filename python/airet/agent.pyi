@@ -45,6 +45,7 @@ class Agent:
     lr_pB: float
     lr_pD: float
     seed: int
+    rng: str
     qs_hist: list[np.ndarray]
     def __init__(self, A: _Obj, B: _Obj, C: Optional[_Obj] = ..., D: Optional[_Obj] = ...,
                  E: Optional[np.ndarray] = ..., pA: Optional[_Obj] = ..., pB: Optional[_Obj] = ...,
@@ -59,7 +60,8 @@ class Agent:
                  modalities_to_learn: Union[str, Sequence[int]] = ..., lr_pA: float = ...,
                  factors_to_learn: Union[str, Sequence[int]] = ..., lr_pB: float = ...,
                  lr_pD: float = ..., use_BMA: bool = ..., policy_sep_prior: bool = ...,
-                 save_belief_hist: bool = ..., *, info_gain: str = ..., seed: int = ...) -> None: ...
+                 save_belief_hist: bool = ..., *, info_gain: str = ..., seed: int = ...,
+                 rng: str = ...) -> None: ...
     def reset(self, init_qs: Optional[_Obj] = ...) -> np.ndarray: ...
     def step_time(self) -> int: ...
     def infer_states(self, observation: Sequence[int], distr_obs: bool = ...) -> np.ndarray: ...

@@ -67,6 +67,7 @@ std::shared_ptr<Blackboard::Entry> Blackboard::createEntryImpl(const std::string
                                                                const PortInfo& info) {
   std::unique_lock lock(mutex_);
   if (auto it = storage_.find(key); it != storage_.end()) {
+    std::scoped_lock entry_lock(it->second->mutex);
     const auto& prev = it->second->info;
     if (prev.type() != info.type() && prev.isStronglyTyped() && info.isStronglyTyped())
       throw LogicError("Blackboard entry [" + key +
@@ -100,16 +101,18 @@ void Blackboard::setAny(const std::string& key, const Any& value, bool raw_any,
     rootBlackboard()->setAny(key.substr(1), value, raw_any, new_info);
     return;
   }
-  std::unique_lock lock(mutex_);
-  auto it = storage_.find(key);
-  if (it == storage_.end()) {
-    lock.unlock();
+  std::shared_ptr<Entry> local;
+  {
+    std::scoped_lock lock(mutex_);
+    if (auto it = storage_.find(key); it != storage_.end()) local = it->second;
+  }
+  if (!local) {
     PortInfo info = new_info ? *new_info
                              : (value.isString() || value.empty()
                                     ? PortInfo(PortDirection::INOUT)
                                     : PortInfo(PortDirection::INOUT, value.type()));
     auto entry = createEntryImpl(key, info);
-    lock.lock();
+    std::scoped_lock entry_lock(entry->mutex);
     // An entry found through remapping may already be typed: keep its type.
     if (!entry->value.empty() && entry->info.isStronglyTyped() && !raw_any &&
         entry->value.type() != value.type()) {
@@ -127,7 +130,8 @@ void Blackboard::setAny(const std::string& key, const Any& value, bool raw_any,
     entry->stamp = std::chrono::steady_clock::now().time_since_epoch();
     return;
   }
-  Entry& entry = *it->second;
+  Entry& entry = *local;
+  std::scoped_lock entry_lock(entry.mutex);
   if (!entry.info.isStronglyTyped()) {
     if (new_info) entry.info = *new_info;
     entry.value = value;
@@ -177,7 +181,7 @@ void Blackboard::setAny(const std::string& key, const Any& value, bool raw_any,
 Any Blackboard::getAny(const std::string& key) {
   auto entry = getEntry(key);
   if (!entry) return {};
-  std::scoped_lock lock(mutex_);
+  std::scoped_lock lock(entry->mutex);
   return entry->value;
 }
 

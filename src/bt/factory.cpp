@@ -798,15 +798,19 @@ void Tree::haltTree() {
 }
 
 int Tree::addObserver(TreeContext::StatusCallback callback) {
+  std::scoped_lock lock(context_->observers_mutex);
   const int id = context_->next_observer_id++;
   context_->observers.emplace_back(id, std::move(callback));
+  context_->has_observers = true;
   return id;
 }
 
 void Tree::removeObserver(int id) {
+  std::scoped_lock lock(context_->observers_mutex);  // waits for a call in flight
   auto& obs = context_->observers;
   obs.erase(std::remove_if(obs.begin(), obs.end(), [id](const auto& p) { return p.first == id; }),
             obs.end());
+  context_->has_observers = !obs.empty();
 }
 
 }  // namespace airet::bt

@@ -146,7 +146,8 @@ struct Groot2Publisher::Impl {
         if (transitions.size() > kMaxTransitions) transitions.pop_front();
       }
     });
-    // Installed once, before any tick: the callback only looks the hooks up.
+    // The callbacks only look the hooks up; the node and the tree call them under their own
+    // mutexes, so the destructor can take them back while another thread ticks.
     for (auto& [uid, node] : nodes) {
       const uint16_t id = uid;
       node->setPreTickFunction([this, id](TreeNode&) { return onPreTick(id); });
@@ -155,9 +156,12 @@ struct Groot2Publisher::Impl {
     server = std::thread([this] { serve(); });
   }
 
+  // May run while another thread ticks the tree: release a tick blocked at a breakpoint first
+  // (the callback holds its node's pre-tick mutex while it waits), then take the callbacks back;
+  // each removal waits for a call in flight, so none runs once the members are destroyed.
   ~Impl() {
     running = false;
-    enableAll(false);  // release a tick blocked at a breakpoint
+    enableAll(false);
     if (server.joinable()) server.join();
     for (auto& [uid, node] : nodes) node->setPreTickFunction({});
     tree.removeObserver(observer);

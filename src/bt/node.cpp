@@ -67,7 +67,7 @@ std::optional<NodeStatus> TreeNode::checkPreConditions() {
     if (!env_storage) env_storage = scriptEnvironment();
     ScriptEnvironment& env = *env_storage;
     const auto id = static_cast<PreCond>(index);
-    if (status_ == NodeStatus::IDLE || status_ == NodeStatus::SKIPPED) {
+    if (status() == NodeStatus::IDLE || status() == NodeStatus::SKIPPED) {
       if (scriptResultIsTrue(fn(env))) {
         if (id == PreCond::FAILURE_IF) return NodeStatus::FAILURE;
         if (id == PreCond::SUCCESS_IF) return NodeStatus::SUCCESS;
@@ -75,7 +75,7 @@ std::optional<NodeStatus> TreeNode::checkPreConditions() {
       } else if (id == PreCond::WHILE_TRUE) {
         return NodeStatus::SKIPPED;
       }
-    } else if (status_ == NodeStatus::RUNNING && id == PreCond::WHILE_TRUE) {
+    } else if (status() == NodeStatus::RUNNING && id == PreCond::WHILE_TRUE) {
       if (!scriptResultIsTrue(fn(env))) {
         haltNode();
         return NodeStatus::SKIPPED;
@@ -100,13 +100,23 @@ void TreeNode::checkPostConditions(NodeStatus status) {
   run(PostCond::ALWAYS);
 }
 
+void TreeNode::setPreTickFunction(PreTickCallback callback) {
+  std::scoped_lock lock(pre_tick_mutex_);
+  pre_tick_ = std::move(callback);
+  has_pre_tick_.store(static_cast<bool>(pre_tick_), std::memory_order_release);
+}
+
 NodeStatus TreeNode::executeTick() {
   NodeStatus new_status;
   if (auto pre = checkPreConditions()) {
     new_status = *pre;
-  } else if (pre_tick_ && !isStatusCompleted(status_)) {
+  } else if (has_pre_tick_.load(std::memory_order_acquire) && !isStatusCompleted(status())) {
     // An injected callback (a Groot2 breakpoint) may replace the tick by SUCCESS or FAILURE.
-    const NodeStatus replaced = pre_tick_(*this);
+    NodeStatus replaced = NodeStatus::IDLE;
+    {
+      std::scoped_lock lock(pre_tick_mutex_);
+      if (pre_tick_) replaced = pre_tick_(*this);
+    }
     new_status = isStatusCompleted(replaced) ? replaced : tick();
   } else {
     new_status = tick();
@@ -130,20 +140,20 @@ void TreeNode::setStatus(NodeStatus new_status) {
     throw RuntimeError("Node [" + name_ +
                        "]: you are not allowed to set manually the status to IDLE. "
                        "If you know what you are doing (?) use resetStatus() instead.");
-  const NodeStatus prev = status_;
-  status_ = new_status;
+  const NodeStatus prev = status();
+  status_.store(new_status, std::memory_order_relaxed);
   if (prev != new_status && context_) {
     const auto now = std::chrono::system_clock::now();
-    for (const auto& [id, cb] : context_->observers) cb(now, *this, prev, new_status);
+    context_->notify(now, *this, prev, new_status);
   }
 }
 
 void TreeNode::resetStatus() {
-  const NodeStatus prev = status_;
-  status_ = NodeStatus::IDLE;
+  const NodeStatus prev = status();
+  status_.store(NodeStatus::IDLE, std::memory_order_relaxed);
   if (prev != NodeStatus::IDLE && context_) {
     const auto now = std::chrono::system_clock::now();
-    for (const auto& [id, cb] : context_->observers) cb(now, *this, prev, NodeStatus::IDLE);
+    context_->notify(now, *this, prev, NodeStatus::IDLE);
   }
 }
 

@@ -267,6 +267,7 @@ struct Name : Expr {
     }
     auto entry = env.vars ? env.vars->getEntry(name) : nullptr;
     if (!entry) throw RuntimeError("Variable not found: " + name);
+    std::scoped_lock lock(entry->mutex);
     return entry->value;
   }
 };
@@ -474,6 +475,7 @@ struct Assignment : Expr {
     }
     Any value = rhs->eval(env);
     if (value.empty()) throw RuntimeError(notInit("right", opText(op)));
+    std::scoped_lock lock(entry->mutex);
     Any& dst = entry->value;
     auto bump = [&] {
       entry->sequence_id++;

@@ -168,25 +168,22 @@ void bind_bt(py::module_& m) {
       .def(
           "get",
           [](bt::Blackboard& b, const std::string& key, const py::object& default_value) {
-            auto entry = b.getEntry(key);
-            return entry && !entry->value.empty() ? to_python(b.getAny(key)) : default_value;
+            const bt::Any value = b.getAny(key);  // empty when missing or never written
+            return value.empty() ? default_value : to_python(value);
           },
           py::arg("key"), py::arg("default") = py::none())
       .def("__getitem__",
            [](bt::Blackboard& b, const std::string& key) {
-             auto entry = b.getEntry(key);
-             if (!entry || entry->value.empty()) throw py::key_error(key);
-             return to_python(b.getAny(key));
+             const bt::Any value = b.getAny(key);
+             if (value.empty()) throw py::key_error(key);
+             return to_python(value);
            })
       .def("__setitem__",
            [](bt::Blackboard& b, const std::string& key, const py::handle& value) {
              from_python(value, [&](const auto& v) { b.set(key, v); });
            })
       .def("__contains__",
-           [](bt::Blackboard& b, const std::string& key) {
-             auto entry = b.getEntry(key);
-             return entry && !entry->value.empty();
-           })
+           [](bt::Blackboard& b, const std::string& key) { return !b.getAny(key).empty(); })
       .def("__delitem__", [](bt::Blackboard& b, const std::string& key) { b.unset(key); })
       .def("keys", &bt::Blackboard::getKeys);
 

@@ -5,13 +5,16 @@
 // buffers) and rebuilds the engine's model only when something changed.
 // Also: the thesis's textbook EFE terms (risk, ambiguity) and the `airet aif` runner.
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <ctime>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <pybind11/eigen.h>
@@ -25,6 +28,7 @@
 #include "airet/inference/learning.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "numpy_view.hpp"
 
 namespace py = pybind11;
 namespace inf = airet::inference;
@@ -67,21 +71,23 @@ struct Snapshot {
   std::vector<std::vector<py::ssize_t>> shapes;
   std::vector<std::vector<double>> data;
 
-  // True when `obj` still holds exactly these arrays (fast path: C-contiguous float64 buffers).
+  // True when `obj` still holds exactly these arrays. Object arrays of C-contiguous float64
+  // arrays (what airet.Agent stores) are read through numpy's layout; other containers take the
+  // general path.
   bool same_as(const py::handle& obj) const {
     if (obj.is_none()) return !present;
     if (!present) return false;
-    const bool bare = py::isinstance<py::array>(obj) &&
-                      py::reinterpret_borrow<py::array>(obj).dtype().kind() != 'O';
-    auto compare = [&](const py::handle& item, std::size_t i) {
-      if (!py::array_t<double, py::array::c_style>::check_(item)) return false;
-      auto a = py::reinterpret_borrow<py::array_t<double>>(item);
-      if (static_cast<std::size_t>(a.ndim()) != shapes[i].size()) return false;
-      for (py::ssize_t d = 0; d < a.ndim(); ++d)
-        if (a.shape(d) != shapes[i][static_cast<std::size_t>(d)]) return false;
-      return std::memcmp(a.data(), data[i].data(), data[i].size() * sizeof(double)) == 0;
-    };
-    if (bare) return shapes.size() == 1 && compare(obj, 0);
+    if (const auto* a = numpy_view::array(obj.ptr())) {
+      if (numpy_view::is_object_vector(a)) {
+        const auto n = static_cast<std::size_t>(a->dimensions[0]);
+        if (n != shapes.size()) return false;
+        PyObject* const* items = reinterpret_cast<PyObject* const*>(a->data);
+        for (std::size_t i = 0; i < n; ++i)
+          if (!same_item(items[i], i)) return false;
+        return true;
+      }
+      return shapes.size() == 1 && same_item(obj.ptr(), 0);
+    }
     const auto n = PyObject_Length(obj.ptr());
     if (n < 0) {
       PyErr_Clear();
@@ -90,8 +96,19 @@ struct Snapshot {
     if (static_cast<std::size_t>(n) != shapes.size()) return false;
     std::size_t i = 0;
     for (py::handle item : obj)
-      if (!compare(item, i++)) return false;
+      if (!same_item(item.ptr(), i++)) return false;
     return true;
+  }
+
+  // Item i is a C-contiguous float64 array of the same shape and contents.
+  bool same_item(PyObject* item, std::size_t i) const {
+    const auto* a = numpy_view::array(item);
+    if (!a || !numpy_view::is_float64(a)) return false;
+    const auto& shape = shapes[i];
+    if (static_cast<std::size_t>(a->nd) != shape.size()) return false;
+    for (int d = 0; d < a->nd; ++d)
+      if (a->dimensions[d] != shape[static_cast<std::size_t>(d)]) return false;
+    return std::memcmp(a->data, data[i].data(), data[i].size() * sizeof(double)) == 0;
   }
 
   void take(const std::vector<py::array_t<double>>* arrays) {
@@ -141,6 +158,30 @@ std::vector<bool> selection(const py::handle& which, std::size_t n, const char* 
   return out;
 }
 
+// One agent attribute's parsed value, parsed again only when the attribute is another object.
+// Only immutable Python scalars (float, int, bool, str) are kept: a 0-d numpy array could change
+// in place under the same identity.
+template <class T>
+class ParsedAttr {
+ public:
+  template <class Parse>
+  const T& get(const py::handle& agent, py::handle name, Parse parse) {
+    py::object obj = agent.attr(name);
+    if (!last_ || !obj.is(last_)) {
+      value_ = parse(obj);
+      PyObject* o = obj.ptr();
+      const bool immutable = PyFloat_CheckExact(o) || PyLong_CheckExact(o) || PyBool_Check(o) ||
+                             PyUnicode_CheckExact(o);
+      last_ = immutable ? std::move(obj) : py::object();
+    }
+    return value_;
+  }
+
+ private:
+  py::object last_;
+  T value_{};
+};
+
 class AgentCore {
  public:
   explicit AgentCore(const py::handle& agent)
@@ -150,7 +191,33 @@ class AgentCore {
     rebuild_model(agent);
   }
 
+  // One call at a time per agent: infer_policies releases the GIL, and without this another
+  // Python thread could rebuild the model or the evaluator it is reading. The lock is waited for
+  // with the GIL released, because its owner may need the GIL to finish; a call made from inside a
+  // call on the same thread (an attribute hook of a subclass) is an error instead of a deadlock.
+  class Call {
+   public:
+    explicit Call(AgentCore& core) : core_(core), lock_(core.mutex_, std::try_to_lock) {
+      if (!lock_.owns_lock()) {
+        if (core_.owner_.load() == std::this_thread::get_id())
+          throw py::value_error(
+              "airet.Agent: a method was called from inside another method of the same agent");
+        py::gil_scoped_release release;
+        lock_.lock();
+      }
+      core_.owner_ = std::this_thread::get_id();
+    }
+    ~Call() { core_.owner_ = std::thread::id(); }
+    Call(const Call&) = delete;
+    Call& operator=(const Call&) = delete;
+
+   private:
+    AgentCore& core_;
+    std::unique_lock<std::mutex> lock_;
+  };
+
   py::object infer_states(const py::handle& agent, const py::handle& observation) {
+    const Call call(*this);
     sync(agent);
     read_inference_params(agent);
     const std::vector<int> obs = ints_from_python(observation, "observation");
@@ -167,6 +234,7 @@ class AgentCore {
   }
 
   py::tuple infer_policies(const py::handle& agent) {
+    const Call call(*this);
     sync(agent);
     read_policy_params(agent);
     const auto qs = current_qs(agent);
@@ -186,11 +254,8 @@ class AgentCore {
   }
 
   py::object sample_action(const py::handle& agent) {
-    params_.alpha = agent.attr(AIRET_NAME("alpha")).cast<double>();
-    params_.action_selection =
-        parse_selection(agent.attr(AIRET_NAME("action_selection")).cast<std::string>());
-    params_.sampling_mode =
-        parse_sampling(agent.attr(AIRET_NAME("sampling_mode")).cast<std::string>());
+    const Call call(*this);
+    read_selection_params(agent);
     py::object q_pi_attr = agent.attr(AIRET_NAME("q_pi"));
     if (q_pi_attr.is_none())
       throw py::value_error("sample_action: call infer_policies() first (q_pi is None)");
@@ -212,6 +277,7 @@ class AgentCore {
   }
 
   void reset(const py::handle& agent, const py::handle& init_qs) {
+    const Call call(*this);
     if (init_qs.is_none()) {
       qs_.clear();
       for (int n : model_.num_states) qs_.push_back(inf::Vector::Constant(n, 1.0 / n));
@@ -224,6 +290,7 @@ class AgentCore {
   }
 
   py::object update_A(const py::handle& agent, const py::handle& observation) {
+    const Call call(*this);
     sync(agent);
     if (!model_.pA) throw py::value_error("update_A: the agent has no pA (Dirichlet prior over A)");
     const std::vector<int> obs = ints_from_python(observation, "obs");
@@ -249,6 +316,7 @@ class AgentCore {
   }
 
   py::object update_B(const py::handle& agent, const py::handle& qs_prev) {
+    const Call call(*this);
     sync(agent);
     if (!model_.pB) throw py::value_error("update_B: the agent has no pB (Dirichlet prior over B)");
     const auto action = current_action(agent);
@@ -273,6 +341,7 @@ class AgentCore {
   }
 
   py::object update_D(const py::handle& agent, const py::handle& qs_t0) {
+    const Call call(*this);
     sync(agent);
     if (!model_.pD) throw py::value_error("update_D: the agent has no pD (Dirichlet prior over D)");
     const auto learn = selection(agent.attr(AIRET_NAME("factors_to_learn")), model_.num_factors(),
@@ -308,21 +377,36 @@ class AgentCore {
 
   void read_params(const py::handle& agent) {
     params_.policy_len = agent.attr(AIRET_NAME("policy_len")).cast<int>();
-    params_.alpha = agent.attr(AIRET_NAME("alpha")).cast<double>();
-    params_.action_selection =
-        parse_selection(agent.attr(AIRET_NAME("action_selection")).cast<std::string>());
-    params_.sampling_mode =
-        parse_sampling(agent.attr(AIRET_NAME("sampling_mode")).cast<std::string>());
+    read_selection_params(agent);
     read_policy_params_into(agent, params_);
     read_inference_params(agent);
   }
 
-  static void read_policy_params_into(const py::handle& agent, Params& p) {
-    p.gamma = agent.attr(AIRET_NAME("gamma")).cast<double>();
-    p.use_utility = agent.attr(AIRET_NAME("use_utility")).cast<bool>();
-    p.use_states_info_gain = agent.attr(AIRET_NAME("use_states_info_gain")).cast<bool>();
-    p.use_param_info_gain = agent.attr(AIRET_NAME("use_param_info_gain")).cast<bool>();
-    p.info_gain = parse_info_gain(agent.attr(AIRET_NAME("info_gain")).cast<std::string>());
+  void read_selection_params(const py::handle& agent) {
+    params_.alpha = alpha_.get(agent, AIRET_NAME("alpha"), as<double>);
+    params_.action_selection = selection_.get(agent, AIRET_NAME("action_selection"), [](auto& o) {
+      return parse_selection(o.template cast<std::string>());
+    });
+    params_.sampling_mode = sampling_.get(agent, AIRET_NAME("sampling_mode"), [](auto& o) {
+      return parse_sampling(o.template cast<std::string>());
+    });
+  }
+
+  template <class T>
+  static T as(const py::object& o) {
+    return o.cast<T>();
+  }
+
+  void read_policy_params_into(const py::handle& agent, Params& p) {
+    p.gamma = gamma_.get(agent, AIRET_NAME("gamma"), as<double>);
+    p.use_utility = use_utility_.get(agent, AIRET_NAME("use_utility"), as<bool>);
+    p.use_states_info_gain =
+        use_states_info_gain_.get(agent, AIRET_NAME("use_states_info_gain"), as<bool>);
+    p.use_param_info_gain =
+        use_param_info_gain_.get(agent, AIRET_NAME("use_param_info_gain"), as<bool>);
+    p.info_gain = info_gain_.get(agent, AIRET_NAME("info_gain"), [](auto& o) {
+      return parse_info_gain(o.template cast<std::string>());
+    });
   }
 
   // The evaluator holds its parameters: a change of gamma or of an EFE switch rebuilds it.
@@ -523,6 +607,13 @@ class AgentCore {
   inf::Vector q_pi_;
   py::object q_pi_obj_;
   std::size_t rebuilds_ = 0;
+  ParsedAttr<double> alpha_, gamma_;
+  ParsedAttr<bool> use_utility_, use_states_info_gain_, use_param_info_gain_;
+  ParsedAttr<inf::ActionSelection> selection_;
+  ParsedAttr<inf::SamplingMode> sampling_;
+  ParsedAttr<inf::InfoGain> info_gain_;
+  std::mutex mutex_;
+  std::atomic<std::thread::id> owner_{};
 };
 
 double thread_cpu_us() {

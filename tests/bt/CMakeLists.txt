@@ -7,5 +7,5 @@ airet_add_tests(bt SOURCES test_script.cpp test_blackboard.cpp test_sequence.cpp
                 test_switch_types.cpp test_loop_string_queue.cpp test_try_catch_halt.cpp
                 test_max_ticks.cpp test_blackboard_dump.cpp test_groot2_blackboard.cpp
                 test_groot2_recording.cpp test_groot2_breakpoints.cpp test_groot2_bind.cpp
-                test_subtree_fullpath.cpp test_tree_nodes_model.cpp
+                test_subtree_fullpath.cpp test_tree_nodes_model.cpp test_threads.cpp
                 DEPS airet::bt nlohmann_json::nlohmann_json $<$<BOOL:${cppzmq_FOUND}>:cppzmq>)

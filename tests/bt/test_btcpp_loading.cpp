@@ -4,20 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "airet/bt/factory.hpp"
+#include "load_helpers.hpp"
 
 using namespace airet::bt;
-
-namespace {
-std::string loadError(const std::string& xml) {
-  BehaviorTreeFactory f;
-  try {
-    f.createTreeFromText(xml);
-  } catch (const RuntimeError& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
+using namespace airet::bt::testing;
 
 TEST(BtcppLoading, SingleTreeWithoutIdLoadsWithAWarning) {
   BehaviorTreeFactory f;

@@ -6,8 +6,10 @@
 #include <string>
 
 #include "airet/bt/factory.hpp"
+#include "load_helpers.hpp"
 
 using namespace airet::bt;
+using namespace airet::bt::testing;
 
 namespace {
 // T0 -> T1 -> ... -> T(n-1), one tree per line (line k + 2 holds Tk), the last one a leaf.
@@ -30,14 +32,6 @@ std::string fanOut(int levels) {
   }
   return xml + "<BehaviorTree ID=\"T" + std::to_string(levels) +
          "\"><AlwaysSuccess/></BehaviorTree>\n</root>";
-}
-std::string loadError(BehaviorTreeFactory& f, const std::string& xml) {
-  try {
-    f.createTreeFromText(xml);
-  } catch (const RuntimeError& e) {
-    return e.what();
-  }
-  return "";
 }
 }  // namespace
 

@@ -7,27 +7,14 @@
 #include <fstream>
 
 #include "airet/bt/factory.hpp"
+#include "load_helpers.hpp"
 
 using namespace airet::bt;
-
-namespace {
-std::string loadError(const std::string& xml) {
-  BehaviorTreeFactory f;
-  try {
-    f.createTreeFromText(xml);
-  } catch (const RuntimeError& e) {
-    return e.what();
-  }
-  return "";
-}
-std::string tree(const std::string& body) {
-  return "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n" + body +
-         "\n</BehaviorTree>\n</root>";
-}
-}  // namespace
+using namespace airet::bt::testing;
 
 TEST(LoadErrors, EmptyRequiredPortIsALoadError) {
-  const std::string err = loadError(tree("<Repeat num_cycles=\"\"><AlwaysSuccess/></Repeat>"));
+  const std::string err =
+      loadError(treeOnLine3("<Repeat num_cycles=\"\"><AlwaysSuccess/></Repeat>"));
   EXPECT_EQ(err.rfind("<text>:3:", 0), 0u) << err;
   EXPECT_NE(err.find("num_cycles"), std::string::npos) << err;
   EXPECT_NE(err.find("empty"), std::string::npos) << err;
@@ -37,7 +24,7 @@ TEST(LoadErrors, EmptyPortWithADefaultUsesTheDefault) {
   // failure_count defaults to 1: the first failing child fails the Parallel.
   BehaviorTreeFactory f;
   auto t = f.createTreeFromText(
-      tree("<Parallel failure_count=\"\"><AlwaysSuccess/><AlwaysFailure/></Parallel>"));
+      treeOnLine3("<Parallel failure_count=\"\"><AlwaysSuccess/><AlwaysFailure/></Parallel>"));
   EXPECT_EQ(t.tickOnce(), NodeStatus::FAILURE);
   // An empty literal of a string port stays an empty string.
   f.registerSimpleAction("Say",
@@ -47,7 +34,7 @@ TEST(LoadErrors, EmptyPortWithADefaultUsesTheDefault) {
                                       : NodeStatus::FAILURE;
                          },
                          {InputPort<std::string>("text")});
-  EXPECT_EQ(f.createTreeFromText(tree("<Say text=\"\"/>")).tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(f.createTreeFromText(treeOnLine3("<Say text=\"\"/>")).tickOnce(), NodeStatus::SUCCESS);
 }
 
 TEST(LoadErrors, MissingMainTreeNamesFileAndLine) {

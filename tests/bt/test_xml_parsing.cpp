@@ -6,23 +6,12 @@
 #include <fstream>
 
 #include "airet/bt/factory.hpp"
+#include "load_helpers.hpp"
 
 using namespace airet::bt;
+using namespace airet::bt::testing;
 
 namespace {
-std::string loadError(const std::string& xml) {
-  BehaviorTreeFactory f;
-  try {
-    f.createTreeFromText(xml);
-  } catch (const RuntimeError& e) {
-    return e.what();
-  }
-  return "";
-}
-std::string tree(const std::string& body) {
-  return "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n" + body +
-         "\n</BehaviorTree>\n</root>";
-}
 void write(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
@@ -30,10 +19,10 @@ void write(const std::filesystem::path& p, const std::string& text) {
 
 TEST(XmlParsing, CompactAndExplicitFormsAreEquivalent) {
   BehaviorTreeFactory f;
-  auto t =
-      f.createTreeFromText(tree("<Control ID=\"Sequence\"><Action ID=\"Script\" code=\"a := 1\"/>"
-                                "<Decorator ID=\"Inverter\"><Condition ID=\"ScriptCondition\" "
-                                "code=\"a == 2\"/></Decorator></Control>"));
+  auto t = f.createTreeFromText(
+      treeOnLine3("<Control ID=\"Sequence\"><Action ID=\"Script\" code=\"a := 1\"/>"
+                  "<Decorator ID=\"Inverter\"><Condition ID=\"ScriptCondition\" "
+                  "code=\"a == 2\"/></Decorator></Control>"));
   EXPECT_EQ(t.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_EQ(t.nodes().size(), 4u);
   EXPECT_EQ(t.rootNode()->registrationID(), "Sequence");
@@ -76,7 +65,7 @@ TEST(XmlParsing, ErrorsNameTheLineAndTheProblem) {
       {"<LoopInt queue=\"1;x\" value=\"{v}\"><AlwaysSuccess/></LoopInt>", "queue", 3},
   };
   for (const auto& c : cases) {
-    const std::string err = loadError(tree(c.body));
+    const std::string err = loadError(treeOnLine3(c.body));
     EXPECT_NE(err.find(c.expect), std::string::npos) << c.body << " -> " << err;
     EXPECT_EQ(err.rfind("<text>:" + std::to_string(c.line) + ":", 0), 0u) << err;
   }

@@ -99,11 +99,16 @@ std::pair<std::string, PortInfo> BidirectionalPort(std::string name, std::string
 class Blackboard : public std::enable_shared_from_this<Blackboard> {
  public:
   using Ptr = std::shared_ptr<Blackboard>;
+  // One value. Its own mutex guards value, info, sequence_id and stamp, as BT.CPP's
+  // entry_mutex: a SubTree writing through a remapped key and a reader of the parent blackboard
+  // (a logger, Groot2's 'B' request) reach the same entry through different blackboards, so a
+  // blackboard's mutex (which only guards its map of keys) cannot serialise them.
   struct Entry {
     Any value;
     PortInfo info;
     uint64_t sequence_id = 0;
     std::chrono::steady_clock::duration stamp{};
+    mutable std::mutex mutex;
     explicit Entry(PortInfo i) : info(std::move(i)) {}
   };
 
@@ -134,7 +139,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   Expected<T> get(const std::string& key) {
     auto entry = getEntry(key);
     if (!entry) return Expected<T>::failure("blackboard entry [" + key + "] not found");
-    std::scoped_lock lock(mutex_);
+    std::scoped_lock lock(entry->mutex);
     if (entry->value.empty())
       return Expected<T>::failure("blackboard entry [" + key + "] has no value");
     return entry->value.tryCast<T>();
@@ -155,7 +160,7 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
  private:
   Blackboard() = default;
   std::shared_ptr<Entry> createEntryImpl(const std::string& key, const PortInfo& info);
-  mutable std::recursive_mutex mutex_;
+  mutable std::recursive_mutex mutex_;  // storage_ and the remapping; values: Entry::mutex
   std::unordered_map<std::string, std::shared_ptr<Entry>> storage_;
   std::weak_ptr<Blackboard> parent_;
   std::unordered_map<std::string, std::string> internal_to_external_;

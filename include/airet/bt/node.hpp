@@ -2,10 +2,12 @@
 // Tree nodes: the base class with ports, pre/post conditions and halting, and the bases for
 // custom nodes (SyncActionNode, ConditionNode, StatefulActionNode, ControlNode, DecoratorNode).
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -30,12 +32,24 @@ struct TreeNodeManifest {
 
 class TreeNode;
 // Shared by every node of one tree: the wake-up flag and the status-change observers.
+// Observers are called with observers_mutex held, so that Tree::removeObserver returns only when
+// no call is in flight: a logger or a Groot2 monitor may be destroyed while another thread ticks.
+// An observer must therefore not add or remove observers.
 struct TreeContext {
   using StatusCallback = std::function<void(std::chrono::system_clock::time_point, const TreeNode&,
                                             NodeStatus, NodeStatus)>;
-  bool wake_up = false;
+  std::atomic<bool> wake_up{false};  // set by any thread (emitWakeUpSignal)
+  std::mutex observers_mutex;
   std::vector<std::pair<int, StatusCallback>> observers;
+  std::atomic<bool> has_observers{false};  // lets a tree without observers skip the mutex
   int next_observer_id = 1;
+
+  void notify(std::chrono::system_clock::time_point t, const TreeNode& node, NodeStatus prev,
+              NodeStatus now) {
+    if (!has_observers.load(std::memory_order_acquire)) return;
+    std::scoped_lock lock(observers_mutex);
+    for (const auto& [id, cb] : observers) cb(t, node, prev, now);
+  }
 };
 
 struct NodeConfig {
@@ -66,7 +80,7 @@ class TreeNode {
   void haltNode();
   virtual NodeType type() const = 0;
 
-  NodeStatus status() const { return status_; }
+  NodeStatus status() const { return status_.load(std::memory_order_relaxed); }
   void resetStatus();
   void setStatus(NodeStatus new_status);
   const std::string& name() const { return name_; }
@@ -102,9 +116,11 @@ class TreeNode {
   void compileConditions();
 
   // Called before tick() (Groot2 breakpoints use it): a SUCCESS or FAILURE it returns replaces
-  // the tick, any other status lets the node tick. Set it while the tree is not being ticked.
+  // the tick, any other status lets the node tick. May be set while another thread ticks: it
+  // waits for a call in flight, so after it returns the old callback is not running (a callback
+  // must not set its own node's callback).
   using PreTickCallback = std::function<NodeStatus(TreeNode&)>;
-  void setPreTickFunction(PreTickCallback callback) { pre_tick_ = std::move(callback); }
+  void setPreTickFunction(PreTickCallback callback);
 
  protected:
   virtual NodeStatus tick() = 0;
@@ -120,8 +136,12 @@ class TreeNode {
   std::string name_;
   std::string registration_ID_;
   NodeConfig config_;
-  NodeStatus status_ = NodeStatus::IDLE;
+  // Atomic so that a monitor started or read from another thread sees a whole value; the
+  // ticking thread is its only writer.
+  std::atomic<NodeStatus> status_{NodeStatus::IDLE};
   std::shared_ptr<TreeContext> context_;
+  std::mutex pre_tick_mutex_;
+  std::atomic<bool> has_pre_tick_{false};  // lets an unmonitored tick skip the mutex
   PreTickCallback pre_tick_;
   std::array<ScriptFunction, static_cast<size_t>(PreCond::COUNT_)> pre_;
   std::array<ScriptFunction, static_cast<size_t>(PostCond::COUNT_)> post_;
@@ -159,6 +179,8 @@ Expected<T> TreeNode::getInput(const std::string& key) const {
     }
     if (!config_.blackboard) return Expected<T>::failure("getInput(): no blackboard");
     auto entry = config_.blackboard->getEntry(std::string(bb_key));
+    std::unique_lock<std::mutex> entry_lock;
+    if (entry) entry_lock = std::unique_lock(entry->mutex);
     if (entry && !entry->value.empty()) {
       if constexpr (std::is_same_v<T, Any>) {
         return entry->value;

@@ -14,19 +14,32 @@ NodeStatus SetBlackboardNode::tick() {
   if (isBlackboardPointer(value_text, &stripped)) {
     auto src = bb.getEntry(std::string(stripped));
     if (!src) throw RuntimeError("Can't find the port referred by [value]");
-    if (!dst) dst = bb.createEntry(key, src->info);
+    if (!dst) {
+      PortInfo info;
+      {
+        std::scoped_lock lock(src->mutex);
+        info = src->info;
+      }
+      dst = bb.createEntry(key, info);
+    }
+    std::scoped_lock lock(src->mutex);
     out = src->value;
   } else {
     out = Any(value_text);
   }
   if (out.empty()) return NodeStatus::FAILURE;
-  if (dst && dst->info.type() != typeid(std::string) && dst->info.isStronglyTyped() &&
+  const PortInfo dst_info = [&] {
+    if (!dst) return PortInfo();
+    std::scoped_lock lock(dst->mutex);
+    return dst->info;
+  }();
+  if (dst && dst_info.type() != typeid(std::string) && dst_info.isStronglyTyped() &&
       out.isString()) {
     try {
-      out = dst->info.parseString(out.cast<std::string>());
+      out = dst_info.parseString(out.cast<std::string>());
     } catch (const std::exception& e) {
       throw LogicError("Can't convert string [" + out.cast<std::string>() + "] to type [" +
-                       dst->info.typeName() + "]: " + e.what());
+                       dst_info.typeName() + "]: " + e.what());
     }
   }
   bb.set(key, out);

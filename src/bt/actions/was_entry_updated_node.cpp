@@ -5,7 +5,10 @@ namespace airet::bt {
 NodeStatus WasEntryUpdatedNode::tick() {
   auto entry = config().blackboard->getEntry(entry_key_);
   if (!entry) return NodeStatus::FAILURE;
-  const auto seq = static_cast<int64_t>(entry->sequence_id);
+  const auto seq = [&] {
+    std::scoped_lock lock(entry->mutex);
+    return static_cast<int64_t>(entry->sequence_id);
+  }();
   if (seq == sequence_id_) return NodeStatus::FAILURE;
   sequence_id_ = seq;
   return NodeStatus::SUCCESS;

@@ -10,7 +10,10 @@ NodeStatus EntryUpdatedDecorator::tick() {
   }
   auto entry = config().blackboard->getEntry(entry_key_);
   if (!entry) return if_not_updated_;
-  const auto seq = static_cast<int64_t>(entry->sequence_id);
+  const auto seq = [&] {
+    std::scoped_lock lock(entry->mutex);
+    return static_cast<int64_t>(entry->sequence_id);
+  }();
   if (seq == sequence_id_) return if_not_updated_;
   sequence_id_ = seq;
   const NodeStatus s = child_->executeTick();

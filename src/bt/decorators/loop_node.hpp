@@ -33,6 +33,8 @@ class LoopNode : public DecoratorNode {
         isBlackboardPointer(raw, &key);
         if (key == "=") key = "queue";
         auto entry = config().blackboard->getEntry(std::string(key));
+        std::unique_lock<std::mutex> entry_lock;
+        if (entry) entry_lock = std::unique_lock(entry->mutex);
         if (entry && !entry->value.empty()) {
           if (auto* q = entry->value.template castPtr<SharedQueue<T>>()) {
             current_ = *q;
