@@ -1,6 +1,7 @@
 #include "arrays.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace py = pybind11;
 
@@ -95,13 +96,48 @@ std::vector<int> ints_from_python(const py::handle& obj, const char* name) {
     one(obj, 0);
     return out;
   }
+  // The usual case, a list or tuple of Python ints, without the general conversions.
+  if (PyList_CheckExact(obj.ptr()) || PyTuple_CheckExact(obj.ptr())) {
+    PyObject* const* items = PySequence_Fast_ITEMS(obj.ptr());
+    const auto n = static_cast<std::size_t>(PySequence_Fast_GET_SIZE(obj.ptr()));
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (PyLong_CheckExact(items[i])) {
+        int overflow = 0;
+        const long v = PyLong_AsLongAndOverflow(items[i], &overflow);
+        if (!overflow && v >= std::numeric_limits<int>::min() &&
+            v <= std::numeric_limits<int>::max()) {
+          out.push_back(static_cast<int>(v));
+          continue;
+        }
+      }
+      one(items[i], i);
+    }
+    return out;
+  }
   std::size_t i = 0;
   for (py::handle x : obj) one(x, i++);
   return out;
 }
 
+namespace {
+// A new 1-D numpy array of `n` entries of numpy type `type_num` (NumPy's own constructor, without
+// the shape and stride vectors py::array builds: results are made on every call of airet.Agent).
+PyObject* new_vector(py::ssize_t n, int type_num) {
+  auto& api = py::detail::npy_api::get();
+  const Py_intptr_t dims[1] = {n};
+  PyObject* descr = api.PyArray_DescrFromType_(type_num);  // a new reference, stolen below
+  if (!descr) throw py::error_already_set();
+  PyObject* out =
+      api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, 1, dims, nullptr, nullptr, 0, nullptr);
+  if (!out) throw py::error_already_set();
+  return out;
+}
+}  // namespace
+
 py::array_t<double> to_numpy(const Vector& v) {
-  py::array_t<double> out(v.size());
+  auto out = py::reinterpret_steal<py::array_t<double>>(
+      new_vector(v.size(), py::detail::npy_api::NPY_DOUBLE_));
   std::copy(v.data(), v.data() + v.size(), out.mutable_data());
   return out;
 }
@@ -126,8 +162,8 @@ py::array_t<double> B_to_numpy(const std::vector<Matrix>& B) {
 }
 
 py::array object_array(const std::vector<py::object>& items) {
-  static const py::dtype* object_dtype = new py::dtype("O");  // leaked: lives with the module
-  py::array out(*object_dtype, std::vector<py::ssize_t>{static_cast<py::ssize_t>(items.size())});
+  auto out = py::reinterpret_steal<py::array>(
+      new_vector(static_cast<py::ssize_t>(items.size()), py::detail::npy_api::NPY_OBJECT_));
   for (std::size_t i = 0; i < items.size(); ++i) {
     // A new object array's slots are NULL (or None): release what is there, store a new reference.
     PyObject** slot = static_cast<PyObject**>(out.mutable_data()) + i;
