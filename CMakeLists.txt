@@ -29,11 +29,15 @@ option(AIRET_BUILD_EXAMPLES "Build the tutorial programs in examples/ (run by ma
 option(BUILD_SHARED_LIBS "Build the rooms as shared libraries (versioned, with a SONAME)" OFF)
 # Rooms in dependency order. A developer may build a subset (-DAIRET_ROOMS="bt") while other
 # rooms are being written; the default is all of them.
-set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harness)
+set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harness ros)
 set(AIRET_ROOMS "${AIRET_ALL_ROOMS}" CACHE STRING "Rooms to build (subset of ${AIRET_ALL_ROOMS})")
 # The harness room was split out of agent: a build configured before the split still gets it.
 if("agent" IN_LIST AIRET_ROOMS AND "sim" IN_LIST AIRET_ROOMS AND NOT "harness" IN_LIST AIRET_ROOMS)
   list(APPEND AIRET_ROOMS harness)
+endif()
+# A build configured with every room before ros existed gets it too (built when ROS is found).
+if(AIRET_ROOMS STREQUAL "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness")
+  list(APPEND AIRET_ROOMS ros)
 endif()
 
 include(cmake/AiretHelpers.cmake)
@@ -47,7 +51,11 @@ endif()
 foreach(room IN LISTS AIRET_ALL_ROOMS)
   if(room IN_LIST AIRET_ROOMS AND EXISTS ${CMAKE_SOURCE_DIR}/src/${room}/CMakeLists.txt)
     add_subdirectory(src/${room})
-    list(APPEND AIRET_BUILT_ROOMS ${room})
+    # ros is an adapter with its own node and tests (src/ros): the command line, the package
+    # and the benchmarks stay free of ROS.
+    if(NOT room STREQUAL "ros")
+      list(APPEND AIRET_BUILT_ROOMS ${room})
+    endif()
   endif()
 endforeach()
 add_subdirectory(src/app)

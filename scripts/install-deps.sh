@@ -13,6 +13,11 @@ packages=(
   clang clang-format libclang-rt-14-dev
   raptor2-utils serdi
   pybind11-dev python3-dev python3-numpy python3-pytest
+  # ROS 1 for the ros room (docs/ros.md): roscpp, actionlib, messages, the generators, the tools.
+  ros-core-dev libactionlib-dev libmove-base-msgs-dev libstd-msgs-dev ros-message-generation
+  python3-genmsg python3-gencpp python3-genpy python3-actionlib-msgs
+  python3-rosmaster python3-roslaunch python3-rosservice python3-rostopic python3-rostest
+  librostest-dev
 )
 
 missing=()

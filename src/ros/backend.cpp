@@ -1,0 +1,272 @@
+// The ROS robot backend: skills as action goals, perception and faults from topics, wall clock.
+#include "airet/ros/backend.hpp"
+
+#include "airet/error.hpp"
+
+#include <actionlib/client/simple_action_client.h>
+#include <airet_msgs/Observation.h>
+#include <airet_msgs/SkillAction.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+namespace airet::ros {
+
+namespace {
+
+using SkillClient = actionlib::SimpleActionClient<airet_msgs::SkillAction>;
+using MoveClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+using GoalState = actionlib::SimpleClientGoalState;
+constexpr const char* kMoveBase = "move_base_msgs/MoveBaseAction";
+constexpr const char* kSkill = "airet_msgs/SkillAction";
+
+// The causes as static strings (SkillStatus::cause is a view of static storage).
+std::string_view known_cause(const std::string& text, std::set<std::string>& others) {
+  namespace c = skills::cause;
+  for (std::string_view k :
+       {c::cancelled, c::invalid_request, c::busy, c::arm_does_not_move, c::base_does_not_move,
+        c::gripper_failed, c::gripper_overheated, c::not_reachable, c::hand_not_free,
+        c::not_holding, c::object_not_graspable, c::object_tipped, c::grip_failed,
+        c::object_dropped, c::object_broken, c::target_occupied, c::does_not_fit,
+        c::nothing_to_push, c::no_room_to_push})
+    if (k == text) return k;
+  return *others.insert(text).first;  // a backend-specific code, kept for the backend's life
+}
+
+}  // namespace
+
+BackendOptions read_backend_parameters(::ros::NodeHandle& nh, BackendOptions o) {
+  (void)nh.getParam("skill_namespace", o.skill_namespace);
+  (void)nh.getParam("fault_topic", o.fault_topic);
+  (void)nh.getParam("perception_topic", o.perception_topic);
+  (void)nh.getParam("frame_id", o.frame_id);
+  (void)nh.getParam("server_wait_s", o.server_wait_s);
+  XmlRpc::XmlRpcValue skills;
+  if (nh.getParam("skills", skills) && skills.getType() == XmlRpc::XmlRpcValue::TypeStruct)
+    for (auto& [name, v] : skills) {
+      SkillBinding b = o.skills.count(name) ? o.skills[name] : SkillBinding{};
+      if (v.hasMember("action")) b.action = static_cast<std::string>(v["action"]);
+      if (v.hasMember("type")) b.type = static_cast<std::string>(v["type"]);
+      if (b.type != kMoveBase && b.type != kSkill)
+        throw airet::Error(nh.resolveName("skills/" + name + "/type") + ": '" + b.type +
+                               "' is not " + kMoveBase + " or " + kSkill,
+                           "parameter");
+      o.skills[name] = b;
+    }
+  XmlRpc::XmlRpcValue locations;
+  if (nh.getParam("locations", locations) && locations.getType() == XmlRpc::XmlRpcValue::TypeStruct)
+    for (auto& [name, v] : locations) {
+      if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3)
+        throw airet::Error(nh.resolveName("locations/" + name) + ": expected [x, y, yaw]",
+                           "parameter");
+      std::array<double, 3> pose{};
+      for (int i = 0; i < 3; ++i)
+        pose[static_cast<std::size_t>(i)] = v[i].getType() == XmlRpc::XmlRpcValue::TypeInt
+                                                ? static_cast<int>(v[i])
+                                                : static_cast<double>(v[i]);
+      o.locations[name] = pose;
+    }
+  return o;
+}
+
+struct RosBackend::Impl {
+  struct Running {
+    std::string client;  // key into the client maps
+    bool move = false;
+    skills::SkillStatus status;
+  };
+
+  explicit Impl(BackendOptions o)
+      : options(std::move(o)), started(std::chrono::steady_clock::now()) {
+    nh.setCallbackQueue(&queue);
+    faults = nh.subscribe<std_msgs::String>(
+        options.fault_topic, 100, [this](const std_msgs::String::ConstPtr& m) {
+          std::lock_guard lock(mutex);
+          fault_signals.push_back({m->data, "failed", 1.0, now()});
+        });
+    perception = nh.subscribe<airet_msgs::Observation>(
+        options.perception_topic, 100, [this](const airet_msgs::Observation::ConstPtr& m) {
+          std::lock_guard lock(mutex);
+          observations[m->predicate + '\n' + m->subject + '\n' + m->argument] = {m->value != 0,
+                                                                                 m->confidence};
+        });
+    spinner = std::make_unique<::ros::AsyncSpinner>(1, &queue);
+    spinner->start();
+  }
+
+  double now() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+
+  SkillBinding binding(const std::string& skill) const {
+    if (const auto it = options.skills.find(skill); it != options.skills.end()) return it->second;
+    if (skill == "move") return {"/move_base", kMoveBase};
+    return {options.skill_namespace + "/" + skill, kSkill};
+  }
+
+  // Waits for the server; false when it does not appear in time.
+  template <typename Client>
+  Client* client(std::map<std::string, std::unique_ptr<Client>>& clients, const std::string& name) {
+    auto& c = clients[name];
+    if (!c) c = std::make_unique<Client>(name, true);
+    return c->waitForServer(::ros::Duration(options.server_wait_s)) ? c.get() : nullptr;
+  }
+
+  move_base_msgs::MoveBaseGoal move_goal(const skills::SkillRequest& request) const {
+    move_base_msgs::MoveBaseGoal goal;
+    std::string where;
+    for (const char* key : {"location", "place", "target", "to"})
+      if (const auto v = request.parameter(key)) {
+        where = std::string(*v);
+        break;
+      }
+    goal.target_pose.header.stamp = ::ros::Time::now();
+    if (const auto it = options.locations.find(where); it != options.locations.end()) {
+      goal.target_pose.header.frame_id = options.frame_id;
+      goal.target_pose.pose.position.x = it->second[0];
+      goal.target_pose.pose.position.y = it->second[1];
+      goal.target_pose.pose.orientation.z = std::sin(it->second[2] / 2);
+      goal.target_pose.pose.orientation.w = std::cos(it->second[2] / 2);
+    } else {
+      goal.target_pose.header.frame_id = where;
+      goal.target_pose.pose.orientation.w = 1.0;
+    }
+    return goal;
+  }
+
+  BackendOptions options;
+  std::chrono::steady_clock::time_point started;
+  ::ros::NodeHandle nh;
+  ::ros::CallbackQueue queue;
+  std::unique_ptr<::ros::AsyncSpinner> spinner;
+  ::ros::Subscriber faults, perception;
+  std::map<std::string, std::unique_ptr<SkillClient>> skill_clients;
+  std::map<std::string, std::unique_ptr<MoveClient>> move_clients;
+  std::map<std::string, skills::SkillId> busy;  // client → the skill it runs
+  mutable std::map<skills::SkillId, Running> running;
+  mutable std::set<std::string> other_causes;
+  skills::SkillId next_id = 1;
+  std::mutex mutex;  // guards what the subscription callbacks write
+  std::vector<skills::FaultSignal> fault_signals;
+  std::map<std::string, skills::Observation> observations;
+};
+
+RosBackend::RosBackend(BackendOptions options)
+    : impl_(std::make_unique<Impl>(std::move(options))) {}
+RosBackend::~RosBackend() {
+  impl_->spinner->stop();
+}
+
+skills::SkillId RosBackend::start(const skills::SkillRequest& request) {
+  auto& im = *impl_;
+  const auto id = im.next_id++;
+  Impl::Running r;
+  r.status.started_at = im.now();
+  const auto fail = [&](std::string_view cause) {
+    r.status.state = skills::SkillState::failed;
+    r.status.cause = cause;
+    r.status.finishes_at = r.status.started_at;
+    im.running[id] = r;
+    return id;
+  };
+  const auto b = im.binding(request.skill);
+  r.client = b.action;
+  r.move = b.type == kMoveBase;
+  if (const auto it = im.busy.find(b.action);
+      it != im.busy.end() && !skills::is_terminal(status(it->second).state))
+    return fail(skills::cause::busy);
+  if (r.move) {
+    auto* c = im.client(im.move_clients, b.action);
+    if (!c) return fail(skills::cause::invalid_request);
+    c->sendGoal(im.move_goal(request));
+  } else {
+    auto* c = im.client(im.skill_clients, b.action);
+    if (!c) return fail(skills::cause::invalid_request);
+    airet_msgs::SkillGoal goal;
+    goal.skill = request.skill;
+    for (const auto& [k, v] : request.parameters) {
+      goal.keys.push_back(k);
+      goal.values.push_back(v);
+    }
+    c->sendGoal(goal);
+  }
+  im.running[id] = r;
+  im.busy[b.action] = id;
+  return id;
+}
+
+skills::SkillStatus RosBackend::status(skills::SkillId id) const {
+  auto& im = *impl_;
+  auto& r = im.running.at(id);
+  if (skills::is_terminal(r.status.state)) return r.status;
+  if (im.busy.at(r.client) != id) return r.status;  // superseded: cannot happen (busy check)
+  const GoalState state =
+      r.move ? im.move_clients.at(r.client)->getState() : im.skill_clients.at(r.client)->getState();
+  switch (state.state_) {
+    case GoalState::PENDING:
+    case GoalState::ACTIVE:
+      return r.status;
+    case GoalState::SUCCEEDED:
+      r.status.state = skills::SkillState::succeeded;
+      break;
+    case GoalState::PREEMPTED:
+    case GoalState::RECALLED:
+      r.status.state = skills::SkillState::cancelled;
+      r.status.cause = skills::cause::cancelled;
+      break;
+    default: {  // ABORTED, REJECTED, LOST
+      r.status.state = skills::SkillState::failed;
+      std::string cause = r.move ? "base_does_not_move" : "";
+      if (!r.move)
+        if (const auto result = im.skill_clients.at(r.client)->getResult()) cause = result->cause;
+      r.status.cause = known_cause(cause.empty() ? "invalid_request" : cause, im.other_causes);
+    }
+  }
+  r.status.finishes_at = im.now();
+  return r.status;
+}
+
+bool RosBackend::cancel(skills::SkillId id) {
+  auto& im = *impl_;
+  if (skills::is_terminal(status(id).state)) return false;
+  auto& r = im.running.at(id);
+  if (r.move)
+    im.move_clients.at(r.client)->cancelGoal();
+  else
+    im.skill_clients.at(r.client)->cancelGoal();
+  r.status.state = skills::SkillState::cancelled;
+  r.status.cause = skills::cause::cancelled;
+  r.status.finishes_at = im.now();
+  return true;
+}
+
+skills::Observation RosBackend::observe(const skills::PerceptionQuery& q) {
+  std::lock_guard lock(impl_->mutex);
+  const auto key = std::string(skills::to_string(q.predicate)) + '\n' + std::string(q.subject) +
+                   '\n' + std::string(q.argument);
+  const auto it = impl_->observations.find(key);
+  return it == impl_->observations.end() ? skills::Observation{false, 0.5} : it->second;
+}
+
+std::vector<skills::FaultSignal> RosBackend::poll_fault_signals() {
+  std::lock_guard lock(impl_->mutex);
+  return std::exchange(impl_->fault_signals, {});
+}
+
+double RosBackend::now() const {
+  return impl_->now();
+}
+
+void RosBackend::wait(double seconds) {
+  if (seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
+
+}  // namespace airet::ros

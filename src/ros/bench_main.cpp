@@ -1,0 +1,142 @@
+// airet_ros_bench: the Reason round trip over ROS and the node's start-up to ready, measured
+// from a client (docs/ros.md, "Measurements"). Needs a running master (ROS_MASTER_URI).
+//   airet_ros_bench --kb ontology --kb worlds/airlab [--calls 2000] [--starts 10]
+// Prints one JSON document on stdout.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <airet_msgs/Reason.h>
+#include <ros/ros.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+nlohmann::json percentiles(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return v[static_cast<std::size_t>(q * (v.size() - 1))]; };
+  return {{"samples", v.size()}, {"p50", at(0.5)}, {"p99", at(0.99)}, {"max", v.back()}};
+}
+
+// Starts airet_ros as `name` and returns its pid once /name/reason is advertised (-1: it died).
+pid_t start_node(const std::string& exe, const std::vector<std::string>& kb,
+                 const std::string& name, double& ready_ms) {
+  std::vector<std::string> argv{exe};
+  for (const auto& k : kb) {
+    argv.push_back("--kb");
+    argv.push_back(k);
+  }
+  argv.push_back("__name:=" + name);
+  argv.push_back("_journal:=none");
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  const auto t0 = Clock::now();
+  pid_t pid = 0;
+  if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, args.data(), environ) != 0) return -1;
+  while (!ros::service::exists("/" + name + "/reason", false)) {
+    if (::waitpid(pid, nullptr, WNOHANG) == pid) return -1;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  ready_ms = ms_since(t0);
+  return pid;
+}
+
+void stop_node(pid_t pid) {
+  ::kill(pid, SIGINT);
+  ::waitpid(pid, nullptr, 0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "airet_ros_bench", ros::init_options::AnonymousName);
+  CLI::App app("airet_ros_bench: Reason round trip and node start-up over ROS");
+  std::vector<std::string> kb;
+  std::size_t calls = 2000, starts = 10;
+  std::string node_exe = "airet_ros";
+  app.add_option("--kb", kb, "Knowledge for the node")->required();
+  app.add_option("--calls", calls, "Reason calls to time")->check(CLI::PositiveNumber);
+  app.add_option("--starts", starts, "Node starts to time")->check(CLI::PositiveNumber);
+  app.add_option("--node", node_exe, "The airet_ros executable (default: beside this one)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (node_exe == "airet_ros") {
+    char self[4096] = {};
+    const auto n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n > 0) node_exe = std::string(self, static_cast<std::size_t>(n));
+    node_exe = node_exe.substr(0, node_exe.rfind('/') + 1) + "airet_ros";
+  }
+  if (!ros::master::check()) {
+    std::cerr << "airet_ros_bench: no ROS master at " << ros::master::getURI() << '\n';
+    return 1;
+  }
+
+  std::vector<double> startup;
+  for (std::size_t i = 0; i < starts; ++i) {
+    double ms = 0;
+    const pid_t pid = start_node(node_exe, kb, "airet_bench_start", ms);
+    if (pid < 0) {
+      std::cerr << "airet_ros_bench: " << node_exe << " did not start\n";
+      return 1;
+    }
+    startup.push_back(ms);
+    stop_node(pid);
+    while (ros::service::exists("/airet_bench_start/reason", false))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+
+  double ms = 0;
+  const pid_t pid = start_node(node_exe, kb, "airet_bench", ms);
+  if (pid < 0) return 1;
+  airet_msgs::Reason srv;
+  srv.request.robot = "Tiago2";
+  srv.request.task = "pick";
+  srv.request.object = "CerealBox1";
+  std::vector<double> persistent, fresh, inside;
+  auto client = ros::NodeHandle().serviceClient<airet_msgs::Reason>("/airet_bench/reason", true);
+  for (std::size_t i = 0; i < calls; ++i) {
+    const auto t0 = Clock::now();
+    if (!client.call(srv) || !srv.response.ok) {
+      std::cerr << "airet_ros_bench: Reason failed: " << srv.response.error << '\n';
+      stop_node(pid);
+      return 1;
+    }
+    persistent.push_back(ms_since(t0));
+    inside.push_back(srv.response.elapsed_us / 1000.0);
+  }
+  // A new connection per call, as `ros::service::call` and rosservice do.
+  for (std::size_t i = 0; i < std::min<std::size_t>(calls, 200); ++i) {
+    const auto t0 = Clock::now();
+    (void)ros::service::call("/airet_bench/reason", srv);
+    fresh.push_back(ms_since(t0));
+  }
+  stop_node(pid);
+  const nlohmann::json doc{{"reason_round_trip_ms_persistent", percentiles(persistent)},
+                           {"reason_round_trip_ms_new_connection", percentiles(fresh)},
+                           {"reason_in_node_ms", percentiles(inside)},
+                           {"startup_to_ready_ms", percentiles(startup)},
+                           {"query", "Tiago2 pick CerealBox1"}};
+  std::cout << doc.dump(2) << '\n';
+  return 0;
+}
