@@ -114,11 +114,15 @@ int main(int argc, char** argv) {
   srv.request.task = "pick";
   srv.request.object = "CerealBox1";
   std::vector<double> persistent, fresh, inside;
-  auto client = ros::NodeHandle().serviceClient<airet_msgs::Reason>("/airet_bench/reason", true);
+  ros::NodeHandle nh;  // kept: the last NodeHandle to go shuts the ROS node down
+  auto client = nh.serviceClient<airet_msgs::Reason>("/airet_bench/reason", true);
+  (void)client.waitForExistence(ros::Duration(10));
   for (std::size_t i = 0; i < calls; ++i) {
     const auto t0 = Clock::now();
-    if (!client.call(srv) || !srv.response.ok) {
-      std::cerr << "airet_ros_bench: Reason failed: " << srv.response.error << '\n';
+    const bool called = client.call(srv);
+    if (!called || !srv.response.ok) {
+      std::cerr << "airet_ros_bench: Reason call " << i << (called ? " refused: " : " failed")
+                << srv.response.error << '\n';
       stop_node(pid);
       return 1;
     }
