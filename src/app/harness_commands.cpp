@@ -21,6 +21,7 @@
 #include "bench_timing.hpp"
 #include "command.hpp"
 #include "data_dir.hpp"
+#include "kb_loading.hpp"
 #include "node_palette.hpp"
 
 namespace airet::app {
@@ -75,6 +76,9 @@ void run_mission_command(const RunArgs& args) {
   const auto mode = harness::parse_mode(args.mode);
   if (!mode) throw CLI::ValidationError("--mode", "must be airet or baseline");
   config.mode = *mode;
+  // Without --journal: the knowledge `kb show` and `reason` see (kb_loading.hpp).
+  if (config.mode == harness::Mode::Airet && args.journal.empty())
+    config.replay = journals_to_replay(config.knowledge, {}, true);
   config.time_budget_s = args.time_budget;
   if (!args.baseline_order.empty()) config.baseline_order = args.baseline_order;
   if (!args.object.empty()) config.blackboard["object"] = args.object;
@@ -130,6 +134,9 @@ void run_cases(const CasesArgs& args) {
       return std::find(args.only.begin(), args.only.end(), s.id) == args.only.end();
     });
   }
+  for (auto& s : scenarios)  // the knowledge `kb show` and `reason` see (kb_loading.hpp)
+    if (s.mission.mode == harness::Mode::Airet)
+      s.mission.replay = journals_to_replay(s.mission.knowledge, {}, true);
   std::vector<harness::ScenarioOutcome> outcomes;
   for (const auto& s : scenarios) outcomes.push_back(harness::run_scenario(s, args.trials));
   if (args.json)

@@ -59,11 +59,6 @@ void add_kb_options(CLI::App* cmd, KbArgs& args, bool has_positionals = false) {
   cmd->add_flag("--json", args.json, "Print one JSON document on stdout");
 }
 
-bool same_file(const fs::path& a, const fs::path& b) {
-  std::error_code ec;
-  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
-}
-
 kn::KnowledgeBase load(const KbArgs& args, bool collect_errors,
                        const std::optional<fs::path>& skip = std::nullopt, bool announce = true) {
   return load_with_journals(std::vector<fs::path>(args.paths.begin(), args.paths.end()),
@@ -71,35 +66,17 @@ kn::KnowledgeBase load(const KbArgs& args, bool collect_errors,
                             args.journal, collect_errors, skip, announce);
 }
 
-// Where `kb set` journals an update of `subject`: --journal, else the journal of the --kb path
-// that holds most of the subject's asserted triples (ties: the first path in name order), so the
-// result does not depend on the order of --kb and a store's update never lands in the
-// vocabulary folder.
+// Where `kb set` journals an update of `subject`: --journal, else update_journal_for()
+// (kb_loading.hpp): the store that describes it, whatever the order of --kb.
 fs::path update_journal(const KbArgs& args, const kn::KnowledgeBase& kb, kn::TermId subject) {
   if (!args.journal.empty()) return args.journal;
-  std::map<std::string, std::size_t> triples_in;  // --kb path -> asserted triples about subject
-  for (const auto& fact : kb.facts_about(subject)) {
-    if (fact.origin != kn::Origin::Asserted) continue;
-    const auto where = kb.location(fact.triple);
-    if (!where) continue;
-    const fs::path file = where->file;
-    for (const auto& p : args.paths) {
-      std::error_code ec;
-      const bool inside =
-          fs::is_directory(p, ec) ? same_file(file.parent_path(), p) : same_file(file, p);
-      if (inside) ++triples_in[p];
-    }
-  }
-  if (triples_in.empty()) {
-    if (args.paths.size() == 1) return journal_beside(args.paths.front());
-    throw kn::KnowledgeError(kb.display(subject) +
-                             " is not described in any --kb path, so the store it belongs to "
-                             "is unknown: give --journal FILE");
-  }
-  const auto best =
-      std::max_element(triples_in.begin(), triples_in.end(),
-                       [](const auto& a, const auto& b) { return a.second < b.second; });
-  return journal_beside(best->first);
+  if (auto j = update_journal_for(std::vector<fs::path>(args.paths.begin(), args.paths.end()), kb,
+                                  subject))
+    return *j;
+  throw kn::KnowledgeError(kb.display(subject) +
+                           " is not described in any --kb store path (the shipped vocabulary "
+                           "never holds a journal), so the store it belongs to is unknown: give "
+                           "--journal FILE");
 }
 
 std::string severity_name(kn::Severity s) {
@@ -689,40 +666,6 @@ void add_knowledge_commands(CLI::App& app, CLI::App& bench) {
   add_set(*kb);
   add_stats(*kb);
   add_bench(bench);
-}
-
-fs::path journal_beside(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return path / "airet-updates.journal";
-  return fs::path(path.string() + ".journal");
-}
-
-kn::KnowledgeBase load_with_journals(const std::vector<fs::path>& paths,
-                                     const std::vector<fs::path>& catalogs, const fs::path& journal,
-                                     bool collect_errors, const std::optional<fs::path>& skip,
-                                     bool announce) {
-  kn::LoadOptions options;
-  for (const auto& c : catalogs) options.catalogs.emplace_back(c);
-  options.throw_on_error = !collect_errors;
-  auto kb = kn::KnowledgeBase::load(paths, options);
-  std::vector<fs::path> journals;
-  if (!journal.empty())
-    journals.push_back(journal);
-  else
-    for (const auto& p : paths) journals.push_back(journal_beside(p));
-  std::vector<fs::path> replayed;
-  for (const auto& j : journals) {
-    if ((skip && same_file(j, *skip)) ||
-        std::any_of(replayed.begin(), replayed.end(),
-                    [&](const fs::path& r) { return same_file(r, j); }))
-      continue;
-    const std::size_t records = kb.replay_journal(j);
-    replayed.push_back(j);
-    if (records > 0 && announce)
-      std::cerr << "airet: replayed " << records << " update(s) from " << j.string()
-                << " (delete it to return to the files as written)\n";
-  }
-  return kb;
 }
 
 }  // namespace airet::app

@@ -99,6 +99,7 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
       throw airet::Error("Airet mode needs knowledge (--kb): the ontology and the store",
                          "mission");
     auto kb = knowledge::KnowledgeBase::load(config_.knowledge);
+    for (const auto& j : config_.replay) (void)kb.replay_journal(j);
     (void)kb.require(config_.robot);  // throws naming the closest robots
     if (!config_.journal) knowledge_ = std::make_shared<knowledge::Snapshot>(kb.snapshot());
   }

@@ -49,6 +49,23 @@ class FlatMap {
   using iterator = Iter<Slot>;
   using const_iterator = Iter<const Slot>;
 
+  FlatMap() = default;
+  FlatMap(const FlatMap&) = default;
+  FlatMap& operator=(const FlatMap&) = default;
+  FlatMap(FlatMap&& other) noexcept
+      : slots_(std::move(other.slots_)), size_(other.size_), mask_(other.mask_) {
+    other.clear();
+  }
+  FlatMap& operator=(FlatMap&& other) noexcept {
+    if (this != &other) {
+      slots_ = std::move(other.slots_);
+      size_ = other.size_;
+      mask_ = other.mask_;
+      other.clear();
+    }
+    return *this;
+  }
+
   [[nodiscard]] std::size_t size() const { return size_; }
   [[nodiscard]] bool empty() const { return size_ == 0; }
   iterator begin() { return {slots_.data(), slots_.data() + slots_.size()}; }
@@ -61,6 +78,7 @@ class FlatMap {
   void clear() {
     slots_.clear();
     size_ = 0;
+    mask_ = 0;
   }
   void reserve(std::size_t n) {
     if (n * 5 > slots_.size() * 4) rehash(std::bit_ceil(std::max<std::size_t>(16, n * 5 / 4 + 1)));
@@ -73,11 +91,16 @@ class FlatMap {
     if (want < slots_.size()) rehash(want);
   }
 
+  // The hot path of every query: the mask is a member (no division by the slot size) and the
+  // probe reads the slot array through one pointer.
   V* find_value(const K& key) {
-    if (slots_.empty()) return nullptr;
-    for (std::size_t i = home(key);; i = (i + 1) & mask()) {
-      Slot& s = slots_[i];
-      if (s.first == key) return &s.second;
+    if (size_ == 0) [[unlikely]]
+      return nullptr;
+    Slot* const slots = slots_.data();
+    for (std::size_t i = Hash{}(key)&mask_;; i = (i + 1) & mask_) {
+      Slot& s = slots[i];
+      if (s.first == key) [[likely]]
+        return &s.second;
       if (s.first == K{}) return nullptr;
     }
   }
@@ -119,8 +142,8 @@ class FlatMap {
   void erase(iterator it) { erase_slot(static_cast<std::size_t>(&*it - slots_.data())); }
 
  private:
-  std::size_t mask() const { return slots_.size() - 1; }
-  std::size_t home(const K& key) const { return Hash{}(key)&mask(); }
+  std::size_t mask() const { return mask_; }
+  std::size_t home(const K& key) const { return Hash{}(key)&mask_; }
   Slot* slot_of(V* v) {
     return reinterpret_cast<Slot*>(reinterpret_cast<char*>(v) - offsetof(Slot, second));
   }
@@ -142,6 +165,7 @@ class FlatMap {
   void rehash(std::size_t capacity) {
     std::vector<Slot> old(capacity);
     old.swap(slots_);
+    mask_ = capacity - 1;
     for (const Slot& s : old) {
       if (s.first == K{}) continue;
       std::size_t i = home(s.first);
@@ -152,6 +176,7 @@ class FlatMap {
 
   std::vector<Slot> slots_;
   std::size_t size_ = 0;
+  std::size_t mask_ = 0;  // slots_.size() - 1 (0 when empty)
 };
 
 // A list of ids living in an IdPool: what objects(s, p) and subjects(p, o) return. It iterates
@@ -253,6 +278,10 @@ class IdPool {
 };
 
 // key -> IdList, the lists in one IdPool. An empty list counts as absent.
+// Keys are two 32-bit ids (high: subject or predicate, low: predicate or object). A 64-bit filter
+// per high id records which low ids (mod 64) it has ever had a list for, so that a lookup of an
+// absent key (most of the reasoner's: "has this part a health?") usually ends after one load
+// instead of a probe run of the table.
 template <class Hash>
 class IdListMap {
  public:
@@ -270,6 +299,8 @@ class IdListMap {
 
   // nullptr when the key has no (or an empty) list.
   [[nodiscard]] const IdList* find_list(std::uint64_t key) const {
+    const std::uint64_t high = key >> 32;
+    if (high >= filter_.size() || !(filter_[high] & filter_bit(key))) return nullptr;
     const IdList* l = map_.find_value(key);
     return l && l->count ? l : nullptr;
   }
@@ -283,6 +314,9 @@ class IdListMap {
 
   // Appends id to the list of key; returns true if the list was empty before.
   bool append(std::uint64_t key, std::uint32_t id) {
+    const std::uint64_t high = key >> 32;
+    if (high >= filter_.size()) filter_.resize(std::max<std::size_t>(high + 1, filter_.size() * 2));
+    filter_[high] |= filter_bit(key);
     IdList& l = map_[key];
     const bool first = l.count == 0;
     pool_.push_back(l, id);
@@ -299,6 +333,7 @@ class IdListMap {
   void clear() {
     map_.clear();
     pool_.clear();
+    filter_.clear();
   }
   [[nodiscard]] std::size_t size() const { return map_.size(); }
   // Lays every list out contiguously again (after a bulk load, whose growth left holes).
@@ -309,8 +344,11 @@ class IdListMap {
   }
 
  private:
+  static std::uint64_t filter_bit(std::uint64_t key) { return std::uint64_t{1} << (key & 63); }
+
   void assign_compact(const IdListMap& other) {
     map_ = other.map_;
+    filter_ = other.filter_;
     pool_.clear();
     std::size_t total = 0;
     for (const auto& [key, list] : map_) total += list.count;
@@ -325,6 +363,7 @@ class IdListMap {
 
   Map map_;
   IdPool pool_;
+  std::vector<std::uint64_t> filter_;  // by high id: bits of the low ids (mod 64) it had lists for
 };
 
 // Copy-on-write holder of a table: copies of a knowledge base (snapshots, trials) share the

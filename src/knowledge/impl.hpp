@@ -253,6 +253,23 @@ struct Impl {
   int journal_fd = -1;
   std::optional<std::filesystem::path> journal;
 
+  // ---- restore(): which subjects may differ from a snapshot, so that restoring notifies
+  // exactly those (caches such as the Reasoner's stay right) and versions never go back.
+  std::uint64_t snapshot_id = 0;  // this state's id when it is a snapshot's
+  // The snapshot this state was equal to (taken from, restored to, created from), 0 = none or
+  // unknown; touched = subjects changed by updates since. Not copied by copy_state_from().
+  mutable std::uint64_t origin = 0;
+  mutable std::vector<TermId> touched;
+  void touch(TermId subject) {
+    if (origin == 0) return;
+    touched.push_back(subject);
+    if (touched.size() > 4096) forget_origin();  // many changes: restore() compares everything
+  }
+  void forget_origin() const {
+    origin = 0;
+    touched.clear();
+  }
+
   Impl();
   explicit Impl(Unfilled) : terms(Unfilled{}) {}
   ~Impl();

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cctype>
 #include <charconv>
@@ -781,9 +782,19 @@ std::optional<SourceLocation> KnowledgeBase::location(const Triple& triple) cons
 
 // ---- snapshots -------------------------------------------------------------------------------
 
+namespace {
+std::uint64_t next_snapshot_id() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
+}  // namespace
+
 Snapshot KnowledgeBase::snapshot() const {
   auto state = std::make_shared<Impl>(detail::Unfilled{});
   state->copy_state_from(*impl_);
+  state->snapshot_id = next_snapshot_id();
+  impl_->origin = state->snapshot_id;  // this knowledge base equals the snapshot now
+  impl_->touched.clear();
   Snapshot snap;
   snap.state_ = std::move(state);
   return snap;
@@ -794,13 +805,41 @@ void KnowledgeBase::restore(const Snapshot& snapshot) {
   if (impl_->journal_fd >= 0)
     throw KnowledgeError("restore: a journal is open (" + impl_->journal->string() +
                          "); it could not record going back to a snapshot");
-  impl_->copy_state_from(*snapshot.state_);
+  Impl& impl = *impl_;
+  const Impl& to = *snapshot.state_;
+  // The subjects whose facts may differ: those updated since this state was equal to the
+  // snapshot, else every subject of either state.
+  std::vector<TermId> differ;
+  const bool known = impl.origin != 0 && impl.origin == to.snapshot_id;
+  if (known) {
+    differ = std::move(impl.touched);
+  } else {
+    for (const auto& [s, list] : impl.subject_predicates) differ.push_back(static_cast<TermId>(s));
+    for (const auto& [s, list] : to.subject_predicates) differ.push_back(static_cast<TermId>(s));
+  }
+  std::sort(differ.begin(), differ.end());
+  differ.erase(std::unique(differ.begin(), differ.end()), differ.end());
+  const std::uint64_t version = std::max(impl.version, to.version) + (differ.empty() ? 0 : 1);
+  impl.copy_state_from(to);
+  impl.origin = to.snapshot_id;
+  impl.touched.clear();
+  if (differ.empty()) return;
+  // Versions never go back: a cache keyed on them sees the restore as one more change.
+  impl.version = version;
+  for (TermId s : differ) impl.subject_versions[s] = version;
+  const auto subscribers = impl.subscribers;
+  for (TermId s : differ) {
+    const Change change{s, version, {}};
+    for (const auto& sub : subscribers)
+      if (sub.subject == kNoTerm || sub.subject == s) sub.callback(change);
+  }
 }
 
 KnowledgeBase KnowledgeBase::from_snapshot(const Snapshot& snapshot) {
   if (!snapshot.state_) throw KnowledgeError("from_snapshot: the snapshot is empty");
   KnowledgeBase kb(std::make_unique<Impl>(detail::Unfilled{}));
   kb.impl_->copy_state_from(*snapshot.state_);
+  kb.impl_->origin = snapshot.state_->snapshot_id;
   return kb;
 }
 

@@ -45,8 +45,27 @@ struct FileParse {
   std::string_view text;
   std::string blank_prefix;
   std::size_t pos = 0;
-  unsigned line = 1;
-  unsigned statement_line = 1;  // line of the last non-blank byte the parser read
+  // Line of the last non-blank byte the parser has read (where the statement it reports ends):
+  // newlines are counted once, lazily, from where the previous call stopped.
+  std::size_t counted = 0;    // text[0, counted) is counted ...
+  unsigned counted_line = 1;  // ... and holds counted_line - 1 newlines
+  unsigned statement_line() {
+    std::size_t end = pos;
+    while (end > counted && (text[end - 1] == ' ' || text[end - 1] == '\t' ||
+                             text[end - 1] == '\r' || text[end - 1] == '\n'))
+      --end;
+    if (end > counted) {
+      const std::size_t last = end - 1;  // the last non-blank byte read
+      const char* const stop = text.data() + last;
+      for (const char* at = text.data() + counted;
+           (at = static_cast<const char*>(
+                std::memchr(at, '\n', static_cast<std::size_t>(stop - at)))) != nullptr;
+           ++at)
+        ++counted_line;
+      counted = last;
+    }
+    return counted_line;
+  }
   std::vector<Diagnostic> errors;
   std::vector<ImportRequest> imports;
   std::vector<std::string> ontology_iris;
@@ -75,7 +94,10 @@ struct FileParse {
     if (p == impl.wk.rdf_type && o == impl.wk.owl_ontology && impl.term(s).kind == TermKind::Iri)
       ontology_iris.push_back(impl.term(s).text);
     const Term& obj = impl.term(o);
-    if (obj.kind == TermKind::Literal && obj.datatype != kNoTerm) {
+    // A number was checked when its term was interned (has_number: valid for its datatype);
+    // plain strings have nothing to check.
+    if (obj.kind == TermKind::Literal && obj.datatype != kNoTerm && !obj.has_number &&
+        obj.datatype != impl.wk.xsd_string && obj.datatype != impl.wk.rdf_lang_string) {
       double unused = 0;
       bool numeric = false;
       std::string bad =
@@ -109,21 +131,14 @@ bool valid_language(FileParse& fp, std::string_view tag, unsigned at_line) {
 
 // ---- serd -----------------------------------------------------------------------------------
 
-size_t serd_read(void* buf, size_t size, size_t nmemb, void* stream) {
+// serd pulls one byte per call (page size 1), so that when it reports a statement, everything it
+// has read ends with that statement's last term; the statement's line is computed from there.
+// Kept as small as possible: this runs once per byte of every Turtle file.
+size_t serd_read(void* buf, size_t, size_t, void* stream) {
   auto* fp = static_cast<FileParse*>(stream);
-  const std::size_t want = size * nmemb;
-  const std::size_t n = std::min(want, fp->text.size() - fp->pos);
-  auto* out = static_cast<char*>(buf);
-  for (std::size_t i = 0; i < n; ++i) {
-    const char c = fp->text[fp->pos + i];
-    out[i] = c;
-    if (c == '\n')
-      ++fp->line;
-    else if (c != ' ' && c != '\t' && c != '\r')
-      fp->statement_line = fp->line;
-  }
-  fp->pos += n;
-  return n;
+  if (fp->pos == fp->text.size()) return 0;
+  *static_cast<char*>(buf) = fp->text[fp->pos++];
+  return 1;
 }
 
 int serd_stream_error(void*) {
@@ -139,7 +154,7 @@ SerdStatus serd_on_error(void* handle, const SerdError* error) {
   va_end(args);
   std::string message(buf);
   while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  fp->error(error->line > 0 ? error->line : fp->statement_line, message);
+  fp->error(error->line > 0 ? error->line : fp->statement_line(), message);
   return SERD_SUCCESS;
 }
 
@@ -163,11 +178,11 @@ SerdStatus serd_on_prefix(void* handle, const SerdNode* name, const SerdNode* ur
 }
 
 // Expands a URI or CURIE node; kNoTerm (and an error) when the prefix is undefined.
-TermId serd_resource(FileParse& fp, const SerdNode* node) {
+TermId serd_resource(FileParse& fp, const SerdNode* node, unsigned at) {
   if (node->type == SERD_BLANK)
     return !valid_text(fp,
                        std::string_view(reinterpret_cast<const char*>(node->buf), node->n_bytes),
-                       "a blank node label", fp.statement_line)
+                       "a blank node label", at)
                ? kNoTerm
                : fp.impl.intern_blank(
                      fp.blank_prefix +
@@ -177,28 +192,24 @@ TermId serd_resource(FileParse& fp, const SerdNode* node) {
   const std::string_view written(reinterpret_cast<const char*>(node->buf), node->n_bytes);
   if (node->type == SERD_URI &&
       serd_uri_string_has_scheme(node->buf))  // absolute: nothing to resolve
-    return valid_text(fp, written, "an IRI", fp.statement_line) ? fp.impl.intern_iri(written)
-                                                                : kNoTerm;
+    return valid_text(fp, written, "an IRI", at) ? fp.impl.intern_iri(written) : kNoTerm;
   SerdChunk head{nullptr, 0}, tail{nullptr, 0};
   if (node->type == SERD_CURIE && serd_env_expand(fp.env, node, &head, &tail) == SERD_SUCCESS) {
     scratch.assign(reinterpret_cast<const char*>(head.buf), head.len)
         .append(reinterpret_cast<const char*>(tail.buf), tail.len);
-    return valid_text(fp, scratch, "an IRI", fp.statement_line) ? fp.impl.intern_iri(scratch)
-                                                                : kNoTerm;
+    return valid_text(fp, scratch, "an IRI", at) ? fp.impl.intern_iri(scratch) : kNoTerm;
   }
   SerdNode expanded = serd_env_expand_node(fp.env, node);
   if (!expanded.buf) {
     const std::string text(reinterpret_cast<const char*>(node->buf), node->n_bytes);
     if (node->type == SERD_CURIE)
-      fp.error(fp.statement_line,
-               "undefined prefix '" + text.substr(0, text.find(':')) + ":' in " + text);
+      fp.error(at, "undefined prefix '" + text.substr(0, text.find(':')) + ":' in " + text);
     else
-      fp.error(fp.statement_line, "cannot resolve IRI <" + text + ">");
+      fp.error(at, "cannot resolve IRI <" + text + ">");
     return kNoTerm;
   }
   const std::string_view iri(reinterpret_cast<const char*>(expanded.buf), expanded.n_bytes);
-  const TermId id =
-      valid_text(fp, iri, "an IRI", fp.statement_line) ? fp.impl.intern_iri(iri) : kNoTerm;
+  const TermId id = valid_text(fp, iri, "an IRI", at) ? fp.impl.intern_iri(iri) : kNoTerm;
   serd_node_free(&expanded);
   return id;
 }
@@ -208,13 +219,14 @@ SerdStatus serd_on_statement(void* handle, SerdStatementFlags, const SerdNode*,
                              const SerdNode* object, const SerdNode* datatype,
                              const SerdNode* language) {
   auto* fp = static_cast<FileParse*>(handle);
-  const TermId s = serd_resource(*fp, subject);
-  const TermId p = serd_resource(*fp, predicate);
+  const unsigned at = fp->statement_line();
+  const TermId s = serd_resource(*fp, subject, at);
+  const TermId p = serd_resource(*fp, predicate, at);
   TermId o = kNoTerm;
   if (object->type == SERD_LITERAL) {
     TermId dt = kNoTerm;
     if (datatype && datatype->buf) {
-      dt = serd_resource(*fp, datatype);
+      dt = serd_resource(*fp, datatype, at);
       if (dt == kNoTerm) return SERD_ERR_BAD_CURIE;
     }
     const std::string_view lang =
@@ -222,15 +234,14 @@ SerdStatus serd_on_statement(void* handle, SerdStatementFlags, const SerdNode*,
             ? std::string_view(reinterpret_cast<const char*>(language->buf), language->n_bytes)
             : std::string_view();
     const std::string_view lexical(reinterpret_cast<const char*>(object->buf), object->n_bytes);
-    if (!valid_text(*fp, lexical, "a literal", fp->statement_line) ||
-        !valid_language(*fp, lang, fp->statement_line))
+    if (!valid_text(*fp, lexical, "a literal", at) || !valid_language(*fp, lang, at))
       return SERD_ERR_BAD_SYNTAX;
     o = fp->impl.intern_literal(lexical, dt, lang);
   } else {
-    o = serd_resource(*fp, object);
+    o = serd_resource(*fp, object, at);
   }
   if (s == kNoTerm || p == kNoTerm || o == kNoTerm) return SERD_ERR_BAD_CURIE;
-  fp->add(s, p, o, fp->statement_line);
+  fp->add(s, p, o, at);
   return SERD_SUCCESS;
 }
 
@@ -244,13 +255,15 @@ void parse_serd(FileParse& fp, Syntax syntax, const std::string& base_uri) {
   serd_reader_set_strict(reader, true);
   serd_reader_set_error_sink(reader, serd_on_error, &fp);
   // Page size 1: serd pulls one byte at a time, so the statement callback knows its line.
+  // (serd 0.30 has no way to ask a paging reader where it is; a page of several bytes would
+  // leave every triple's line unknown.)
   const SerdStatus st =
       serd_reader_read_source(reader, serd_read, serd_stream_error, &fp,
                               reinterpret_cast<const uint8_t*>(fp.name.c_str()), 1);
   if (st != SERD_SUCCESS && st != SERD_FAILURE &&
       std::none_of(fp.errors.begin(), fp.errors.end(),
                    [](const Diagnostic& d) { return d.severity == Severity::Error; }))
-    fp.error(fp.statement_line, reinterpret_cast<const char*>(serd_strerror(st)));
+    fp.error(fp.statement_line(), reinterpret_cast<const char*>(serd_strerror(st)));
   serd_reader_free(reader);
   serd_env_free(fp.env);
   fp.env = nullptr;
@@ -560,7 +573,7 @@ static std::vector<ImportRequest> parse_text(
                text,
                "f" + std::to_string(impl.files.size()) + "_",
                0,
-               1,
+               0,
                1,
                {},
                {},
@@ -613,7 +626,10 @@ static std::vector<ImportRequest> parse_text(
       parse_serd(fp, syntax, base_uri);
     }
   }
-  // The same ontology (by its owl:Ontology IRI) already loaded from another file: load it once.
+  // The same ontology (by its owl:Ontology IRI) already loaded from another file. When this file
+  // adds nothing (every triple without a blank node is already loaded: a .ttl beside its Protégé
+  // .owl save), it is skipped with a warning. When it adds facts, the two files disagree and
+  // neither can be dropped silently: an error naming both.
   if (loaded_from)
     for (const auto& o : fp.ontology_iris) {
       auto it = loaded_from->find(trim_iri(o));
@@ -625,11 +641,28 @@ static std::vector<ImportRequest> parse_text(
           at = at_line;
           break;
         }
-      impl.diagnostics.push_back(
-          {Severity::Warning, name, at, "import",
-           "ontology <" + o + "> is already loaded from " + it->second +
-               "; this file is skipped (the same ontology in two files, e.g. a .ttl beside its "
-               "Protégé .owl)"});
+      auto blank = [&](TermId id) { return impl.term(id).kind == TermKind::Blank; };
+      std::size_t extra = 0;
+      unsigned first_extra = 0;
+      for (const auto& [t, at_line] : fp.parsed)
+        if (!blank(t.subject) && !blank(t.object) && !(impl.flags(t) & detail::kAsserted)) {
+          if (extra++ == 0) first_extra = at_line;
+        }
+      if (extra == 0) {
+        impl.diagnostics.push_back(
+            {Severity::Warning, name, at, "import",
+             "ontology <" + o + "> is already loaded from " + it->second +
+                 " and this file adds nothing to it; skipped (the same ontology in two files, "
+                 "e.g. a .ttl beside its Protégé .owl)"});
+      } else {
+        impl.diagnostics.push_back(
+            {Severity::Error, name, at, "import",
+             "ontology <" + o + "> is already loaded from " + it->second +
+                 ", but this file holds " + std::to_string(extra) +
+                 " triple(s) that one does not (the first at line " + std::to_string(first_extra) +
+                 "): two different versions of one ontology; keep one file, or give the other "
+                 "its own ontology IRI"});
+      }
       return {};
     }
   for (const auto& [t, at_line] : fp.parsed)
@@ -656,6 +689,7 @@ void KnowledgeBase::load_text(std::string_view text, Syntax syntax, const std::s
                               const LoadOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t first_diag = impl_->diagnostics.size();
+  impl_->forget_origin();
   (void)parse_text(*impl_, text, syntax, name, "file:///" + name, options, nullptr, nullptr);
   (void)impl_->materialise_all(false);
   impl_->load_ms =
@@ -666,6 +700,7 @@ void KnowledgeBase::load_text(std::string_view text, Syntax syntax, const std::s
 void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Impl& impl = *impl_;
+  impl.forget_origin();
   const std::size_t first_diag = impl.diagnostics.size();
   Catalog catalog;
   for (const auto& c : options.catalogs) {
@@ -727,8 +762,9 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
       continue;
     }
     std::ifstream in(file, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) {
+    std::string text(size, '\0');  // one read, not a byte at a time
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != size) {
       impl.diagnostics.push_back({Severity::Error, file.string(), 0, "syntax", "cannot read file"});
       continue;
     }

@@ -217,7 +217,10 @@ static std::size_t update(Impl& impl, char op, const Triple& t) {
   }
   for (const auto& c : done) changed.insert(c.second.subject);
   ++impl.version;
-  for (TermId s : changed) impl.subject_versions[s] = impl.version;
+  for (TermId s : changed) {
+    impl.subject_versions[s] = impl.version;
+    impl.touch(s);
+  }
   // Notify: subscribers may read the knowledge base, so iterate over a copy.
   const auto subscribers = impl.subscribers;
   for (TermId s : changed) {
@@ -287,21 +290,92 @@ Subscription KnowledgeBase::subscribe_all(ChangeCallback callback) {
 
 // ---- journal ----------------------------------------------------------------------------------
 
+namespace {
+
+struct JournalRead {
+  bool exists = false;       // the file held at least the header
+  std::size_t records = 0;   // records applied
+  std::size_t good_end = 0;  // bytes up to the end of the last good record
+  bool torn = false;         // a torn last record follows good_end
+};
+
+// Reads the journal at `path` and applies its records; never writes to the file (readers only
+// read: a torn tail is reported by the caller, and cut only by a writer).
+JournalRead read_journal(Impl& impl, const fs::path& path) {
+  JournalRead out;
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  if (text.empty()) return out;
+  out.exists = true;
+  if (text.rfind(kJournalHeader, 0) != 0)
+    throw KnowledgeError(path.string() + ":1: not an airet journal (expected \"" +
+                         std::string(kJournalHeader.substr(0, kJournalHeader.size() - 1)) + "\")");
+  out.good_end = kJournalHeader.size();
+  unsigned line_no = 1;
+  std::vector<std::pair<char, Triple>> ops;
+  while (out.good_end < text.size()) {
+    ++line_no;
+    const auto nl = text.find('\n', out.good_end);
+    const bool last = nl == std::string::npos || nl + 1 >= text.size();
+    if (nl == std::string::npos) {
+      out.torn = true;  // the crash came before the newline: never acknowledged
+      break;
+    }
+    std::string_view line(text.data() + out.good_end, nl - out.good_end);
+    bool ok = line.size() > 11 && line[8] == ' ';
+    char op = 0;
+    Triple t;
+    if (ok) {
+      const std::string_view payload = line.substr(9);
+      ok = hex32(detail::crc32(payload)) == line.substr(0, 8);
+      if (ok) {
+        op = payload[0];
+        std::string_view rest = payload.substr(1);
+        t.subject = parse_term(impl, rest);
+        t.predicate = parse_term(impl, rest);
+        if (op != 'C') t.object = parse_term(impl, rest);
+        ok = (op == 'A' || op == 'D' || op == 'S' || op == 'C') && t.subject != kNoTerm &&
+             t.predicate != kNoTerm && (op == 'C' || t.object != kNoTerm);
+      }
+    }
+    if (!ok) {
+      if (last) {
+        out.torn = true;
+        break;
+      }
+      throw KnowledgeError(path.string() + ":" + std::to_string(line_no) +
+                           ": corrupt journal record (bad checksum or syntax) before the last "
+                           "record; the journal cannot be trusted");
+    }
+    ops.emplace_back(op, t);
+    out.good_end = nl + 1;
+  }
+  for (const auto& [op, t] : ops) {
+    for (const auto& c : apply_asserted(impl, op, t))
+      impl.subject_versions[c.second.subject] = impl.version + 1;
+    ++impl.version;
+    ++out.records;
+  }
+  if (!ops.empty()) {
+    (void)impl.materialise_all();
+    impl.forget_origin();
+  }
+  return out;
+}
+
+}  // namespace
+
 void KnowledgeBase::open_journal(const fs::path& path) {
   Impl& impl = *impl_;
   if (impl.journal_fd >= 0) {
     ::close(impl.journal_fd);
     impl.journal_fd = -1;
   }
-  std::string text;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  std::size_t good_end = 0;
-  std::size_t records = 0;
-  bool torn = false;
-  if (text.empty()) {
+  const JournalRead read = read_journal(impl, path);
+  if (!read.exists) {
     // New journal: write the header durably.
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) io_error(path, "cannot create journal");
@@ -309,68 +383,12 @@ void KnowledgeBase::open_journal(const fs::path& path) {
     if (::fsync(fd) != 0) io_error(path, "cannot fsync");
     ::close(fd);
     fsync_directory(path);
-  } else {
-    if (text.rfind(kJournalHeader, 0) != 0)
-      throw KnowledgeError(path.string() + ":1: not an airet journal (expected \"" +
-                           std::string(kJournalHeader.substr(0, kJournalHeader.size() - 1)) +
-                           "\")");
-    good_end = kJournalHeader.size();
-    unsigned line_no = 1;
-    std::vector<std::pair<char, Triple>> ops;
-    while (good_end < text.size()) {
-      ++line_no;
-      const auto nl = text.find('\n', good_end);
-      const bool last = nl == std::string::npos || nl + 1 >= text.size();
-      if (nl == std::string::npos) {
-        torn = true;  // the crash came before the newline: never acknowledged
-        break;
-      }
-      std::string_view line(text.data() + good_end, nl - good_end);
-      bool ok = line.size() > 11 && line[8] == ' ';
-      char op = 0;
-      Triple t;
-      if (ok) {
-        const std::string_view payload = line.substr(9);
-        ok = hex32(detail::crc32(payload)) == line.substr(0, 8);
-        if (ok) {
-          op = payload[0];
-          std::string_view rest = payload.substr(1);
-          t.subject = parse_term(impl, rest);
-          t.predicate = parse_term(impl, rest);
-          if (op != 'C') t.object = parse_term(impl, rest);
-          ok = (op == 'A' || op == 'D' || op == 'S' || op == 'C') && t.subject != kNoTerm &&
-               t.predicate != kNoTerm && (op == 'C' || t.object != kNoTerm);
-        }
-      }
-      if (!ok) {
-        if (last) {
-          torn = true;
-          break;
-        }
-        throw KnowledgeError(path.string() + ":" + std::to_string(line_no) +
-                             ": corrupt journal record (bad checksum or syntax) before the last "
-                             "record; the journal cannot be trusted");
-      }
-      ops.emplace_back(op, t);
-      good_end = nl + 1;
-    }
-    bool schema = false;
-    for (const auto& [op, t] : ops) {
-      for (const auto& c : apply_asserted(impl, op, t)) {
-        schema = schema || impl.affects_schema(c.second);
-        impl.subject_versions[c.second.subject] = impl.version + 1;
-      }
-      ++impl.version;
-      ++records;
-    }
-    (void)schema;
-    if (!ops.empty()) (void)impl.materialise_all();
   }
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) io_error(path, "cannot open journal");
-  if (torn) {
-    // Cut the torn record so that the next append starts on a clean line.
-    if (::ftruncate(fd, static_cast<off_t>(good_end)) != 0 || ::fsync(fd) != 0)
+  if (read.torn) {
+    // The writer cuts the torn record so that the next append starts on a clean line.
+    if (::ftruncate(fd, static_cast<off_t>(read.good_end)) != 0 || ::fsync(fd) != 0)
       io_error(path, "cannot truncate the torn last record");
     impl.diagnostics.push_back({Severity::Warning, path.string(), 0, "journal",
                                 "ignored a torn last record (an update interrupted by a crash, "
@@ -378,29 +396,19 @@ void KnowledgeBase::open_journal(const fs::path& path) {
   }
   impl.journal_fd = fd;
   impl.journal = path;
-  (void)records;
 }
 
 std::size_t KnowledgeBase::replay_journal(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) == 0) return 0;
   Impl& impl = *impl_;
-  // open_journal() replays and then keeps the file for appending; keep the current one instead.
-  const int kept_fd = impl.journal_fd;
-  const auto kept_path = impl.journal;
-  impl.journal_fd = -1;
-  const std::uint64_t before = impl.version;
-  try {
-    open_journal(path);
-  } catch (...) {
-    impl.journal_fd = kept_fd;
-    impl.journal = kept_path;
-    throw;
-  }
-  if (impl.journal_fd >= 0) ::close(impl.journal_fd);
-  impl.journal_fd = kept_fd;
-  impl.journal = kept_path;
-  return static_cast<std::size_t>(impl.version - before);
+  const JournalRead read = read_journal(impl, path);
+  if (read.torn)
+    impl.diagnostics.push_back(
+        {Severity::Warning, path.string(), 0, "journal",
+         "ignored a torn last record (an update interrupted by a crash, never acknowledged); "
+         "the file is left as it is (the next update through it cuts the record)"});
+  return read.records;
 }
 
 std::optional<fs::path> KnowledgeBase::journal_path() const {

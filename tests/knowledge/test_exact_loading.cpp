@@ -1,6 +1,7 @@
 // Exactness: valid input gives exactly its graph (issue #10, "Exactness").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "airet/knowledge/dl_check.hpp"
@@ -127,6 +128,33 @@ TEST(KnowledgeExact, TheSameOntologyTwiceInAFolderLoadsOnce) {
   EXPECT_NE(warnings[0].find("onto.owl:4: warning: ontology <http://x/onto> is already loaded"),
             std::string::npos)
       << warnings[0];
+}
+
+// Two files with one ontology IRI that do not hold the same facts: dropping either would lose
+// knowledge silently, so the load is refused naming both files.
+TEST(KnowledgeExact, TheSameOntologyIriWithDifferentFactsIsRefusedNamingBothFiles) {
+  TempDir dir;
+  const std::string head = std::string(kPrefixes) + "<http://x/onto> a owl:Ontology .\n";
+  dir.write("a.ttl", head + "lab:A a owl:Class .\n");
+  dir.write("b.ttl", head + "lab:A a owl:Class .\n\nlab:Extra a lab:A .\n");
+  try {
+    (void)KnowledgeBase::load({dir.path()});
+    FAIL() << "two versions of one ontology accepted";
+  } catch (const KnowledgeError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("b.ttl:"), std::string::npos) << what;
+    EXPECT_NE(what.find("a.ttl"), std::string::npos) << what;
+    EXPECT_NE(what.find("1 triple(s)"), std::string::npos) << what;
+    const auto extra_line = std::count(head.begin(), head.end(), '\n') + 3;  // after a blank line
+    EXPECT_NE(what.find("line " + std::to_string(extra_line)), std::string::npos) << what;
+  }
+  // collecting errors: the first file is loaded, the second refused with an error
+  LoadOptions collect;
+  collect.throw_on_error = false;
+  const auto kb = KnowledgeBase::load({dir.path()}, collect);
+  EXPECT_EQ(kb.stats().asserted_triples,
+            KnowledgeBase::load({dir.path() / "a.ttl"}).stats().asserted_triples);
+  EXPECT_EQ(messages(kb.diagnostics(), Severity::Error).size(), 1U);
 }
 
 TEST(KnowledgeExact, CatalogXmlBaseOnGroupIsHonoured) {

@@ -83,6 +83,38 @@ TEST(KnowledgeJournal, TornLastRecordIsIgnoredAndCutOff) {
   EXPECT_TRUE(kb.diagnostics().empty());
 }
 
+// A reader (kb show, reason, run) replays a journal but never writes it: the torn record is
+// reported and left for the writer, and nothing else about the file changes.
+TEST(KnowledgeJournal, ReplayOnlyReadsATornJournal) {
+  TempDir dir;
+  const auto journal = dir.path() / "kb.journal";
+  {
+    auto kb = load_mini();
+    kb.open_journal(journal);
+    kb.set(kb.require("CerealBox1"), kb.require("airet:width"), Value::number(0.21));
+    kb.set(kb.require("CerealBox1"), kb.require("airet:width"), Value::number(0.22));
+  }
+  std::filesystem::resize_file(journal, slurp(journal).size() - 10);
+  const std::string torn = slurp(journal);
+  {
+    auto kb = load_mini();
+    EXPECT_EQ(kb.replay_journal(journal), 1U);
+    EXPECT_DOUBLE_EQ(*kb.number(kb.require("CerealBox1"), kb.require("width")), 0.21);
+    ASSERT_FALSE(kb.diagnostics().empty());
+    EXPECT_NE(kb.diagnostics().back().message.find("torn"), std::string::npos);
+    EXPECT_NE(kb.diagnostics().back().message.find("left as it is"), std::string::npos);
+    EXPECT_FALSE(kb.journal_path().has_value());
+  }
+  EXPECT_EQ(slurp(journal), torn);  // not cut, not appended to
+  // A journal that does not exist is not created by a reader.
+  auto kb = load_mini();
+  EXPECT_EQ(kb.replay_journal(dir.path() / "absent.journal"), 0U);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "absent.journal"));
+  // The writer cuts it.
+  kb.open_journal(journal);
+  EXPECT_LT(slurp(journal).size(), torn.size());
+}
+
 TEST(KnowledgeJournal, BadChecksumOnLastRecordIsTornButEarlierIsCorruption) {
   TempDir dir;
   const auto journal = dir.path() / "kb.journal";

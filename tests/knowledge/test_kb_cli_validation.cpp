@@ -2,6 +2,8 @@
 // changed; `kb check` never claims consistency without a verdict (issue #10).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include "kb_test_support.hpp"
@@ -87,6 +89,37 @@ TEST(KbCliValidation, JournalLandsBesideTheStoreWhateverTheOrder) {
         std::string::npos)
         << show.err;
   }
+}
+
+// The shipped vocabulary (the data directory's ontology/) never holds a journal: one left there
+// by an older version is named and not read, and readers see the same state whatever the order
+// of --kb (issue #17, "one knowledge state").
+TEST(KbCliValidation, TheShippedVocabularyNeverHoldsAJournal) {
+  TwoFolders kb;  // dir/ontology plays the shipped vocabulary: AIRET_DATA_DIR=dir
+  std::filesystem::create_directories(kb.dir.path() / "worlds");
+  ::setenv("AIRET_DATA_DIR", kb.dir.path().c_str(), 1);
+  const std::string o = kb.ontology.string(), s = kb.store.string();
+  ASSERT_EQ(run_cli({"kb", "set", "--kb", o, "--kb", s, "CerealBox1", "width", "0.3"}).status, 0);
+  EXPECT_EQ(kb.journal_size(kb.ontology), 0U);
+  std::filesystem::rename(kb.store / "airet-updates.journal",
+                          kb.ontology / "airet-updates.journal");
+  for (const auto& args : {std::vector<std::string>{"--kb", o, "--kb", s},
+                           std::vector<std::string>{"--kb", s, "--kb", o}}) {
+    auto command = std::vector<std::string>{"kb", "show"};
+    command.insert(command.end(), args.begin(), args.end());
+    command.push_back("CerealBox1");
+    const auto show = run_cli(command);
+    EXPECT_EQ(show.status, 0) << show.err;
+    EXPECT_EQ(show.out.find("\"0.3\""), std::string::npos) << show.out;  // not replayed
+    EXPECT_NE(show.err.find("ignored " + (kb.ontology / "airet-updates.journal").string()),
+              std::string::npos)
+        << show.err;
+  }
+  // kb set still writes beside the store, whatever the order of --kb.
+  const auto set = run_cli({"kb", "set", "--kb", s, "--kb", o, "CerealBox1", "width", "0.31"});
+  EXPECT_EQ(set.status, 0) << set.err;
+  EXPECT_GT(kb.journal_size(kb.store), 16U);
+  ::unsetenv("AIRET_DATA_DIR");
 }
 
 TEST(KbCliValidation, CheckWithoutAVerdictNeverSaysConsistent) {

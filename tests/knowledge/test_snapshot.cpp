@@ -120,12 +120,18 @@ TEST(Snapshot, RestoreGivesBackTheExactStateAfterUpdates) {
   ASSERT_GT(kb.version(), v0);
   ASSERT_NE(kb.find_iri(lab_iri("SpareWheelTiago2")), kNoTerm);
 
+  const std::uint64_t v_churned = kb.version();
+  const TermId box = lab(kb, "CerealBox1");
+  const std::uint64_t vbox = kb.version_of(box);
   kb.restore(snap);
   EXPECT_EQ(facts_of(kb), before);
   EXPECT_EQ(ids_of(kb), before_ids);
-  EXPECT_EQ(kb.version(), v0);
-  EXPECT_EQ(kb.version_of(servo), vs0);
-  EXPECT_EQ(kb.version_of(tiago1), vt0);
+  // Versions never go back: the restore is one more change of every subject it gave back.
+  EXPECT_EQ(kb.version(), v_churned + 1);
+  EXPECT_GT(kb.version_of(servo), vs0);
+  EXPECT_GT(kb.version_of(tiago1), vt0);
+  EXPECT_GT(kb.version_of(box), vbox);
+  EXPECT_EQ(kb.version_of(servo), kb.version());
   EXPECT_EQ(kb.stats().asserted_triples, before_stats.asserted_triples);
   EXPECT_EQ(kb.stats().inferred_triples, before_stats.inferred_triples);
   EXPECT_EQ(kb.stats().terms, before_stats.terms);
@@ -167,7 +173,7 @@ TEST(Snapshot, UpdatesAfterRestoreOrOnACopyDoNotLeakIntoTheSnapshot) {
   EXPECT_EQ(facts_of(KnowledgeBase::from_snapshot(again)), before);
 }
 
-TEST(Snapshot, SubscribersStayAcrossRestoreAndJournalledBasesRefuse) {
+TEST(Snapshot, RestoreNotifiesWhatItGaveBackAndJournalledBasesRefuse) {
   KnowledgeBase kb = load_airlab();
   const Snapshot snap = kb.snapshot();
   int calls = 0;
@@ -175,11 +181,36 @@ TEST(Snapshot, SubscribersStayAcrossRestoreAndJournalledBasesRefuse) {
   churn(kb);
   const int during = calls;
   EXPECT_GT(during, 0);
+  std::set<TermId> notified;
+  bool restoring = true;
+  auto who = kb.subscribe_all([&](const Change& c) {
+    if (!restoring) return;
+    notified.insert(c.subject);
+    EXPECT_TRUE(c.asserted.empty());
+    EXPECT_EQ(c.version, kb.version());
+  });
   kb.restore(snap);
-  EXPECT_EQ(calls, during);  // restoring notifies no one
+  restoring = false;
+  // Restoring notifies the subjects it gave back, like an update, so that caches follow.
+  EXPECT_GT(calls, during);
+  EXPECT_TRUE(notified.count(lab(kb, "ServomotorLeftTiago1")));
+  EXPECT_TRUE(notified.count(lab(kb, "Tiago1")));
+  EXPECT_TRUE(notified.count(lab(kb, "CerealBox1")));
+  EXPECT_LT(notified.size(), 40U);  // only those: not every subject of the store
+  // A state equal to the snapshot: nothing to tell.
+  const int after_restore = calls;
+  kb.restore(snap);
+  EXPECT_EQ(calls, after_restore);
   kb.set(lab(kb, "ServomotorLeftTiago1"), kb.require("airet:hasHealth"),
          Value::resource(kb.require("airet:Failed")));
-  EXPECT_GT(calls, during);  // but later updates still do
+  EXPECT_GT(calls, after_restore);  // later updates still do
+  // A knowledge base that was never equal to the snapshot: every subject may differ.
+  KnowledgeBase other = load_airlab();
+  notified.clear();
+  restoring = true;
+  auto who2 = other.subscribe_all([&](const Change& c) { notified.insert(c.subject); });
+  other.restore(snap);
+  EXPECT_GT(notified.size(), 40U);
 
   TempDir dir;
   KnowledgeBase journalled = load_airlab();

@@ -34,6 +34,7 @@ struct MissionConfig {
   std::filesystem::path world;                   // simulator truth (YAML)
   std::vector<std::filesystem::path> knowledge;  // ontology + store (Airet mode)
   std::optional<std::filesystem::path> journal;  // persist knowledge updates here (Airet mode)
+  std::vector<std::filesystem::path> replay;     // journals replayed (read only) after loading
   std::string robot = "Tiago1";
   Mode mode = Mode::Airet;
   double time_budget_s = 300;  // simulated seconds

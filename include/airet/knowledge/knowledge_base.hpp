@@ -268,8 +268,10 @@ class KnowledgeBase {
   // ignored and cut off; corruption before the last record is an error. Format: docs/knowledge.md.
   void open_journal(const std::filesystem::path& path);
   [[nodiscard]] std::optional<std::filesystem::path> journal_path() const;
-  // Replays the journal at `path` if it exists, without appending to it (later updates go to the
-  // journal opened with open_journal(), if any). Returns the number of records replayed.
+  // Replays the journal at `path` if it exists, reading only (later updates go to the journal
+  // opened with open_journal(), if any): a torn last record is ignored with a warning in
+  // diagnostics() and left in the file (the writer that opens it cuts it). Returns the number of
+  // records replayed.
   std::size_t replay_journal(const std::filesystem::path& path);
   // Writes the asserted graph as N-Triples-compatible Turtle, atomically (temp + fsync + rename).
   void save_turtle(const std::filesystem::path& path) const;
@@ -286,10 +288,12 @@ class KnowledgeBase {
   // The state as it is now. Taking it copies the flat tables once; the terms are shared with
   // every knowledge base later restored from it.
   [[nodiscard]] Snapshot snapshot() const;
-  // Back to exactly the snapshot's state (triples, entailments, versions, term ids). Subscribers
-  // stay and are not notified; spans and Term references from before are invalid afterwards.
-  // Versions go back too, so a cache keyed on them (a Reasoner) must be invalidated by its owner
-  // after a restore; a trial that needs none of that starts from from_snapshot() instead.
+  // Back to exactly the snapshot's facts (triples, entailments, provenance, term ids). Spans and
+  // Term references from before are invalid afterwards. Versions never go back: every subject
+  // whose facts may differ (those updated since this knowledge base was equal to the snapshot;
+  // every subject when that is unknown) gets a new version, and subscribers are notified for it
+  // like for an update (an empty `asserted` list), so caches kept by subscribers (a Reasoner)
+  // stay right. Restoring a state equal to the snapshot changes and notifies nothing.
   // Throws KnowledgeError when a journal is open (it could not describe the jump back).
   void restore(const Snapshot& snapshot);
   // A new knowledge base in the snapshot's state, with no subscribers and no journal.
