@@ -244,3 +244,25 @@ TEST_F(RosNode, RosserviceCallAnswers) {
 }
 
 }  // namespace
+
+namespace {
+
+// The launch file: roslaunch finds the package through setup.bash and reads its parameters.
+TEST(RosLaunch, LaunchFileDeclaresTheNodeAndItsDefaults) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("airet-roslaunch-" + std::to_string(::getpid()) + ".out");
+  const std::string command =
+      "bash -c 'source " + std::string(AIRET_ROS_SETUP) +
+      " && roslaunch --dump-params airet_ros airet.launch journal:=none' >" + out.string() +
+      " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(out);
+  ASSERT_EQ(status, 0) << text;
+  EXPECT_NE(text.find("/airet/journal: none"), std::string::npos) << text;
+  EXPECT_NE(text.find("/airet/default_failed_prior: 0.03"), std::string::npos) << text;
+  EXPECT_NE(text.find("/airet/fault_topic: faults"), std::string::npos) << text;
+}
+
+}  // namespace
