@@ -30,10 +30,11 @@ target_include_directories(airet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # data_directory() (data_dir.cpp): no source path is compiled in.
 target_link_libraries(airet PRIVATE ${_rooms} CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                                     airet_build_flags)
-# json_error.cpp names the errors of the rooms that are built.
+# json_error.cpp names the errors of the rooms that are built; the other files call rooms beyond
+# their own when those are built.
 foreach(room IN LISTS AIRET_BUILT_ROOMS)
   string(TOUPPER ${room} _room)
-  set_property(SOURCE json_error.cpp APPEND PROPERTY COMPILE_DEFINITIONS AIRET_HAS_${_room}=1)
+  set_property(SOURCE json_error.cpp knowledge_commands.cpp bt_commands.cpp sim_commands.cpp APPEND PROPERTY COMPILE_DEFINITIONS AIRET_HAS_${_room}=1)
   target_link_libraries(airet PRIVATE airet::${room})
 endforeach()
 install(TARGETS airet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

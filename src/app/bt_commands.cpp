@@ -1,8 +1,11 @@
 // `airet bt check|run|nodes` and `airet bench bt`: thin wrappers over the bt room.
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -13,6 +16,10 @@
 #include "airet/bt/groot2.hpp"
 #endif
 #include <thread>
+#ifdef AIRET_HAS_AGENT
+#include "airet/agent/port_check.hpp"
+#include "airet/knowledge/knowledge_base.hpp"
+#endif
 #include "bench_timing.hpp"
 #include "command.hpp"
 #include "node_palette.hpp"
@@ -34,7 +41,25 @@ struct RunOptions {
   int period_ms = 0;
 };
 
-void checkFile(const std::string& file) {
+// The Airet nodes' port values (task, predicate, side, names against --kb when given), each
+// problem at its file and line; exit 1 when there is any.
+void checkPorts(const std::string& file, const std::vector<std::string>& kb_paths) {
+#ifdef AIRET_HAS_AGENT
+  std::optional<knowledge::KnowledgeBase> kb;
+  if (!kb_paths.empty())
+    kb = knowledge::KnowledgeBase::load(
+        std::vector<std::filesystem::path>(kb_paths.begin(), kb_paths.end()));
+  const auto problems = agent::check_ports(file, kb ? &*kb : nullptr);
+  for (const auto& p : problems) std::cerr << p.to_string() << '\n';
+  if (!problems.empty()) throw ExitStatus{1};
+#else
+  if (!kb_paths.empty()) throw RuntimeError("this airet was built without the agent room: no --kb");
+  (void)file;
+#endif
+}
+
+void checkFile(const std::string& file, const std::vector<std::string>& kb_paths) {
+  checkPorts(file, kb_paths);
   BehaviorTreeFactory factory;
   register_palette(factory);
   factory.registerBehaviorTreeFromFile(file);
@@ -55,7 +80,22 @@ void runFile(const RunOptions& opt) {
   BehaviorTreeFactory factory;
   Tree tree;
   try {
-    tree = factory.createTreeFromFile(opt.file);
+    try {
+      tree = factory.createTreeFromFile(opt.file);
+    } catch (const std::exception& e) {
+      // An Airet node (Reason, DesiredState, ...) needs a robot and knowledge: `airet run`.
+      BehaviorTreeFactory palette;
+      register_palette(palette);
+      for (const auto& [id, manifest] : palette.manifests())
+        if (!factory.manifests().count(id) &&
+            std::string_view(e.what()).find("unknown node ID \"" + id + "\"") !=
+                std::string_view::npos)
+          throw RuntimeError(std::string(e.what()) + "\n" + id +
+                             " is an Airet node: `airet bt run` runs built-in nodes only; run "
+                             "this tree with `airet run --tree " +
+                             opt.file + " --world WORLD --kb KB ...`");
+      throw;
+    }
   } catch (const std::exception& e) {
     if (opt.json) {
       std::cout << nlohmann::json{{"error", e.what()}}.dump() << '\n';
@@ -181,12 +221,21 @@ void add_bt_commands(CLI::App& app, CLI::App& bench) {
   auto* bt = app.add_subcommand("bt", "Behaviour trees in BehaviorTree.CPP v4 XML");
   bt->require_subcommand(1);
 
-  auto* check = bt->add_subcommand("check", "Validate a tree file (errors name file and line)");
+  auto* check = bt->add_subcommand(
+      "check", "Validate a tree file and its Airet nodes' port values (errors name file and line)");
   auto file = std::make_shared<std::string>();
+  auto kb_paths = std::make_shared<std::vector<std::string>>();
   check->add_option("FILE", *file, "BehaviorTree.CPP v4 XML file")
       ->required()
       ->check(CLI::ExistingFile);
-  check->callback([file] { checkFile(*file); });
+  check
+      ->add_option("--kb", *kb_paths,
+                   "ontology and store files or folders: robot, object and place names in the "
+                   "Airet nodes must name something there (repeat for several)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  check->callback([file, kb_paths] { checkFile(*file, *kb_paths); });
 
   auto opt = std::make_shared<RunOptions>();
   auto* run =

@@ -134,8 +134,12 @@ void run_cases(const CasesArgs& args) {
   for (const auto& s : scenarios) outcomes.push_back(harness::run_scenario(s, args.trials));
   if (args.json)
     std::cout << harness::cases_json(outcomes).dump(2) << '\n';
-  else
-    std::cout << harness::cases_table(outcomes);
+  else {  // the thesis's scenarios are judged against Table 6-1, a user's against their `expect`
+    std::error_code ec;
+    const bool thesis =
+        args.folder.empty() || fs::equivalent(args.folder, data_directory() / "scenarios", ec);
+    std::cout << harness::cases_table(outcomes, thesis);
+  }
 }
 
 struct SweepArgs {

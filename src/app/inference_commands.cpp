@@ -12,6 +12,17 @@
 namespace airet::app {
 namespace {
 
+// A policy as its actions: one [u_f0,u_f1,...] per step, e.g. "[1]" or "[0,1] [1,1]".
+std::string policy_name(const inference::Policy& policy) {
+  std::string name;
+  for (const auto& step : policy) {
+    std::string actions;
+    for (int u : step) actions += (actions.empty() ? "" : ",") + std::to_string(u);
+    name += (name.empty() ? "[" : " [") + actions + "]";
+  }
+  return name;
+}
+
 void print_text(const inference::RunResult& result) {
   auto row = [](const inference::Vector& v) {
     std::string s;
@@ -27,6 +38,15 @@ void print_text(const inference::RunResult& result) {
     if (s.posterior.q_pi.size() <= 16) {
       std::cout << fmt::format("  neg_efe    {}\n", row(s.posterior.neg_efe));
       std::cout << fmt::format("  q_pi       {}\n", row(s.posterior.q_pi));
+      // Each policy by its actions beside its probability: the rows above are in this order.
+      Eigen::Index best = 0;
+      s.posterior.q_pi.maxCoeff(&best);
+      for (std::size_t k = 0; k < result.policies.size(); ++k) {
+        const auto i = static_cast<Eigen::Index>(k);
+        std::cout << fmt::format("  policy {:<3} {:<16} q_pi {:.4f}  neg_efe {:.4f}{}\n", k,
+                                 policy_name(result.policies[k]), s.posterior.q_pi(i),
+                                 s.posterior.neg_efe(i), i == best ? "  <- most probable" : "");
+      }
     } else {
       std::cout << fmt::format("  best policy {} (q_pi {:.4f})\n", s.choice.policy_index,
                                s.posterior.q_pi(static_cast<Eigen::Index>(s.choice.policy_index)));

@@ -19,12 +19,16 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
 #include "airet/knowledge/knowledge.hpp"
+#ifdef AIRET_HAS_REASONER
+#include "airet/reasoner/model_check.hpp"
+#endif
 #include "bench_timing.hpp"
 #include "command.hpp"
 #include "kb_loading.hpp"
@@ -102,6 +106,21 @@ fs::path update_journal(const KbArgs& args, const kn::KnowledgeBase& kb, kn::Ter
   return journal_beside(best->first);
 }
 
+// What `kb check` reports without a DL reasoner: the knowledge room's RDF/OWL checks plus, when
+// the reasoner is built, Airet's rules about grippers, products and prior nodes.
+std::vector<kn::Diagnostic> store_checks(const kn::KnowledgeBase& kb) {
+  auto diagnostics = kb.validate();
+#ifdef AIRET_HAS_REASONER
+  auto model = reasoner::check_model(kb);
+  diagnostics.insert(diagnostics.end(), model.begin(), model.end());
+  std::stable_sort(diagnostics.begin(), diagnostics.end(),
+                   [](const kn::Diagnostic& a, const kn::Diagnostic& b) {
+                     return std::tie(a.file, a.line) < std::tie(b.file, b.line);
+                   });
+#endif
+  return diagnostics;
+}
+
 std::string severity_name(kn::Severity s) {
   return kn::to_string(s);
 }
@@ -130,21 +149,36 @@ void add_check(CLI::App& kb_cmd) {
   auto timeout_s = std::make_shared<double>(30.0);
   CLI::App* cmd = kb_cmd.add_subcommand(
       "check",
-      "Validate: syntax, undeclared terms, datatypes, priors, dimensions, prior cycles, "
-      "class/property clashes, and OWL DL consistency through Konclude");
+      "Validate: syntax, undeclared terms, datatypes, class/property clashes; Airet's rules "
+      "(dimensions, priors, prior cycles, action types that do not fit their gripper); and OWL DL "
+      "consistency through Konclude");
   add_kb_options(cmd, *args);
   cmd->add_flag("--no-dl", *no_dl, "Skip the Konclude DL check");
   cmd->add_option("--konclude", *konclude, "Path of the Konclude binary");
   cmd->add_option("--timeout", *timeout_s, "Konclude timeout in seconds");
   cmd->callback([=] {
     const auto kb = load(*args, true);
-    auto diagnostics = kb.validate();
+    auto diagnostics = store_checks(kb);
     kn::DlCheckResult dl;
     if (!*no_dl) {
       kn::DlCheckOptions options;
       options.konclude = *konclude;
       options.timeout = std::chrono::milliseconds(static_cast<long>(*timeout_s * 1000));
       dl = kn::dl_check(kb, options);
+      // Konclude names nothing when it finds the store inconsistent; a value outside its
+      // property's datatype (a bare 0.15 for an xsd:double) is the usual cause, and our own
+      // check has already named it at its line: point there.
+      const auto datatype_error =
+          std::find_if(diagnostics.begin(), diagnostics.end(), [](const kn::Diagnostic& d) {
+            return d.severity == kn::Severity::Error && d.check == "datatype";
+          });
+      if (dl.ran && !dl.consistent && datatype_error != diagnostics.end())
+        for (auto& d : dl.diagnostics)
+          if (d.severity == kn::Severity::Error &&
+              d.message.find("inconsistent") != std::string::npos)
+            d.message +=
+                fmt::format("; likely caused by the datatype error at {}:{} ({})",
+                            datatype_error->file, datatype_error->line, datatype_error->message);
       diagnostics.insert(diagnostics.end(), dl.diagnostics.begin(), dl.diagnostics.end());
     }
     const bool failed = kn::has_errors(diagnostics);
@@ -375,14 +409,14 @@ void add_set(CLI::App& kb_cmd) {
       const kn::TermId prop = trial.require(*property);
       const kn::Value v = parse_value(trial, prop, *value);
       journal = update_journal(*args, trial, subject);
-      const auto before = trial.validate();
+      const auto before = store_checks(trial);
       if (*remove)
         (void)trial.remove(subject, prop, v);
       else if (*add_only)
         trial.add(subject, prop, v);
       else
         trial.set(subject, prop, v);
-      const auto refused = new_errors(before, trial.validate());
+      const auto refused = new_errors(before, store_checks(trial));
       if (!refused.empty()) {
         for (const auto& d : refused) std::cerr << d.to_string() << '\n';
         std::cerr << "airet: refused: " << *name << ' ' << *property << ' ' << *value

@@ -16,8 +16,10 @@ bool wants_json(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Named, so that usage lines say `airet`, not the path the binary was started from.
   CLI::App app{
-      "Airet: knowledge-based action selection with active inference for mobile manipulation"};
+      "Airet: knowledge-based action selection with active inference for mobile manipulation",
+      "airet"};
   app.require_subcommand(1);
   CLI::App* bench = app.add_subcommand("bench", "Measure the cost of a room's hot paths");
   bench->require_subcommand(1);

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "airet/knowledge/knowledge.hpp"
+#include "airet/reasoner/model_check.hpp"
 #include "airet/reasoner/reasoner.hpp"
 #include "airet/reasoner/synthetic_store.hpp"
 #include "bench_timing.hpp"
@@ -43,6 +44,11 @@ void run_reason(const ReasonArgs& args) {
   if (constraint_class == knowledge::kNoTerm || kb.instances_of(constraint_class).empty())
     std::cerr << "airet: warning: no hard constraints loaded (add ontology/airet-constraints.ttl "
                  "to --kb); every action passes unchecked\n";
+  // Airet's rules about the store, which `kb check` refuses: the answer may be wrong without them.
+  for (auto d : reasoner::check_model(kb)) {
+    d.severity = knowledge::Severity::Warning;
+    std::cerr << d.to_string() << " (`airet kb check` refuses this store)\n";
+  }
   reasoner::Reasoner reasoner(kb);
   reasoner::Query query;
   query.robot = args.robot;

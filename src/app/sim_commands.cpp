@@ -7,8 +7,14 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "airet/sim/simulator.hpp"
+#ifdef AIRET_HAS_HARNESS
+#include "airet/harness/world_check.hpp"
+#include "airet/knowledge/knowledge_base.hpp"
+#endif
 #include "bench_timing.hpp"
 #include "command.hpp"
 
@@ -105,15 +111,47 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
   CLI::App* simcmd = app.add_subcommand("sim", "Retail-store simulator: check worlds, run skills");
   simcmd->require_subcommand(1);
 
-  auto* check = simcmd->add_subcommand("check", "Validate a world YAML file (docs/world.md)");
+  auto* check = simcmd->add_subcommand(
+      "check",
+      "Validate a world YAML file (docs/world.md); with --kb, cross-check the robot's knowledge");
   static std::string check_file;
   static bool check_json = false;
+  static std::vector<std::string> check_kb;
   check->add_option("world", check_file, "World file")->required();
+  check
+      ->add_option("--kb", check_kb,
+                   "ontology and store files or folders: list where the robot's knowledge and "
+                   "the world disagree (dimensions, masses, grippers, slots, names)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   check->add_flag("--json", check_json, "Print one JSON document");
   check->callback([] {
     try {
       const sim::World w = sim::load_world(check_file);
-      const auto summary = world_summary(w);
+      auto summary = world_summary(w);
+      bool disagree = false;
+      if (!check_kb.empty()) {
+#ifdef AIRET_HAS_HARNESS
+        const auto kb = knowledge::KnowledgeBase::load(
+            std::vector<std::filesystem::path>(check_kb.begin(), check_kb.end()));
+        const auto found = harness::compare_with_knowledge(w, kb);
+        disagree = !found.empty();
+        summary["knowledge_agrees"] = !disagree;
+        summary["disagreements"] = nlohmann::json::array();
+        for (const auto& d : found) {
+          summary["disagreements"].push_back({{"subject", d.subject},
+                                              {"property", d.property},
+                                              {"world", d.world},
+                                              {"knowledge", d.knowledge},
+                                              {"file", d.file},
+                                              {"line", d.line}});
+          if (!check_json) std::cerr << d.to_string() << '\n';
+        }
+#else
+        throw CLI::ValidationError("--kb", "this airet was built without the harness room");
+#endif
+      }
       if (check_json) {
         std::cout << summary.dump(2) << '\n';
       } else {
@@ -121,7 +159,13 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
             "{}: valid world '{}': {} places, {} slots, {} products, {} robots, {} faults\n",
             w.source, w.name, w.places.size(), w.slots.size(), w.products.size(), w.robots.size(),
             w.faults.size());
+        if (!check_kb.empty())
+          std::cout << (disagree ? fmt::format("the knowledge disagrees with the world in {} "
+                                               "place(s) (listed above)\n",
+                                               summary["disagreements"].size())
+                                 : std::string("the knowledge agrees with the world\n"));
       }
+      if (disagree) throw ExitStatus{1};
     } catch (const sim::WorldError& e) {
       if (check_json)
         std::cout << nlohmann::json{{"file", e.file()},

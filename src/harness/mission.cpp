@@ -7,6 +7,7 @@
 
 #include "airet/agent/agent.hpp"
 #include "airet/agent/nodes.hpp"
+#include "airet/agent/port_check.hpp"
 #include "airet/bt/factory.hpp"
 #include "airet/error.hpp"
 #include "airet/sim/simulator.hpp"
@@ -94,12 +95,16 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
   bt::BehaviorTreeFactory factory;
   agent::register_agent_nodes(factory, probe);
   factory.registerBehaviorTreeFromFile(config_.tree);
+  if (config_.mode != Mode::Airet) agent::require_valid_ports(config_.tree, nullptr);
   if (config_.mode == Mode::Airet) {
     if (config_.knowledge.empty())
       throw airet::Error("Airet mode needs knowledge (--kb): the ontology and the store",
                          "mission");
     auto kb = knowledge::KnowledgeBase::load(config_.knowledge);
     (void)kb.require(config_.robot);  // throws naming the closest robots
+    auto values = config_.blackboard;
+    values.emplace("robot", config_.robot);
+    agent::require_valid_ports(config_.tree, &kb, values);  // names the file and line
     if (!config_.journal) knowledge_ = std::make_shared<knowledge::Snapshot>(kb.snapshot());
   }
 }

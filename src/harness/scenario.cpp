@@ -255,10 +255,10 @@ nlohmann::ordered_json cases_json(const std::vector<ScenarioOutcome>& outcomes) 
   return {{"scenarios", scenarios}};
 }
 
-std::string cases_table(const std::vector<ScenarioOutcome>& outcomes) {
+std::string cases_table(const std::vector<ScenarioOutcome>& outcomes, bool thesis_scenarios) {
   std::string out = fmt::format("{:<5} {:<9} {:<7} {:<22} {:<44} {:<8} {:<14} {:>7} {}\n", "case",
                                 "framework", "robot", "task", "actions (first trial)", "result",
-                                "consequence", "success", "thesis");
+                                "consequence", "success", thesis_scenarios ? "thesis" : "expected");
   for (const auto& o : outcomes) {
     const auto& s = *o.scenario;
     std::string actions;
@@ -278,7 +278,8 @@ std::string cases_table(const std::vector<ScenarioOutcome>& outcomes) {
     out += fmt::format("{:<5} {:<9} {:<7} {:<22} {:<44} {:<8} {:<14} {:>6.1f}% {}\n", s.id,
                        to_string(s.mission.mode), s.mission.robot, s.task, actions,
                        o.first.success ? "success" : "fail", consequence, 100.0 * o.success_rate,
-                       o.mismatches.empty() ? "as Table 6-1" : "DIFFERS: " + o.mismatches.front());
+                       o.mismatches.empty() ? (thesis_scenarios ? "as Table 6-1" : "as expected")
+                                            : "DIFFERS: " + o.mismatches.front());
   }
   return out;
 }

@@ -1,11 +1,9 @@
 // Our own checks, independent of any DL reasoner: they catch the defects that broke the thesis's
-// PMK ontology and the numeric mistakes a DL reasoner does not (or, with Konclude's datatype
-// incompleteness, cannot reliably) see.
+// PMK ontology and the datatype mistakes a DL reasoner does not (or, with Konclude's datatype
+// incompleteness, cannot reliably) see. They know RDF and OWL only: Airet's own rules (grippers,
+// products, prior nodes) are the reasoner room's (airet/reasoner/model_check.hpp).
 #include <algorithm>
-#include <cmath>
-#include <functional>
 #include <map>
-#include <set>
 #include <unordered_set>
 
 #include "airet/knowledge/vocabulary.hpp"
@@ -30,10 +28,6 @@ struct Checker {
   const Impl& impl;
   std::vector<Diagnostic> out;
 
-  TermId airet(std::string_view local) const {
-    return impl.find_iri(std::string(vocab::airet) + std::string(local));
-  }
-
   // Earliest asserted location for each term, by role.
   void report(const Triple& t, std::string check, std::string message,
               Severity severity = Severity::Error) {
@@ -43,27 +37,6 @@ struct Checker {
       d.line = loc->line;
     }
     out.push_back(std::move(d));
-  }
-
-  // Location where a subject is first described (for "missing" diagnostics).
-  std::optional<Triple> first_triple_about(TermId s) const {
-    std::optional<Triple> best;
-    std::optional<SourceLocation> best_loc;
-    auto it = impl.subject_predicates.find(s);
-    if (it == impl.subject_predicates.end()) return best;
-    for (TermId p : it->second)
-      if (const auto* objs = impl.objects(s, p))
-        for (TermId o : *objs) {
-          const Triple t{s, p, o};
-          auto loc = impl.location_of(t);
-          if (!loc) continue;
-          if (!best_loc ||
-              std::pair(loc->file, loc->line) < std::pair(best_loc->file, best_loc->line)) {
-            best = t;
-            best_loc = loc;
-          }
-        }
-    return best;
   }
 
   std::vector<Triple> asserted() const {
@@ -110,20 +83,9 @@ struct Checker {
 
   // ---- datatype mismatches ----
   void datatypes(const std::vector<Triple>& triples) {
-    static const char* quantity_names[] = {
-        "width",        "height",      "depth",      "mass",           "gripMaxWidth",
-        "gripMinWidth", "gripPayload", "armPayload", "valuePriorPlan", "failedPriorPlan"};
-    std::unordered_set<TermId> numeric_properties;
-    for (const char* n : quantity_names)
-      if (TermId p = airet(n)) numeric_properties.insert(p);
     for (const auto& t : triples) {
       const Term& o = impl.term(t.object);
       if (t.predicate == impl.wk.rdfs_range || t.predicate == impl.wk.rdf_type) continue;
-      if (numeric_properties.count(t.predicate) &&
-          (o.kind != TermKind::Literal || !detail::is_numeric_datatype(impl.term(o.datatype).text)))
-        report(t, "datatype",
-               impl.display(t.predicate) + " of " + impl.display(t.subject) +
-                   " must be a number (xsd:double), not " + impl.display(t.object));
       auto range_it = impl.ranges.find(t.predicate);
       // Ranges that are datatypes are kept out of impl.ranges only if literal; look them up here.
       (void)range_it;
@@ -161,7 +123,18 @@ struct Checker {
                 (range.text == std::string(vocab::xsd) + "decimal" &&
                  detail::lexical_kind(got) == detail::LexicalKind::Integer) ||
                 (integer_range && detail::lexical_kind(got) == detail::LexicalKind::Integer);
-            if (want_number && is_number && !compatible_number) {
+            const bool floating_range =
+                r == impl.wk.xsd_double || range.text == std::string(vocab::xsd) + "float";
+            const bool bare_decimal = floating_range && o.datatype == impl.wk.xsd_decimal &&
+                                      o.text.find_first_of("eE") == std::string::npos;
+            if (want_number && bare_decimal && !compatible_number) {
+              // The newcomer's mistake: `airet:width 0.07` in Turtle is an xsd:decimal.
+              report(t, "datatype",
+                     impl.display(t.predicate) + " of " + impl.display(t.subject) +
+                         " is the xsd:decimal " + o.text + " (a bare " + o.text +
+                         " in Turtle is one) where its range " + impl.display(r) +
+                         " is expected; write \"" + o.text + "\"^^" + impl.display(r));
+            } else if (want_number && is_number && !compatible_number) {
               report(t, "datatype",
                      impl.display(t.predicate) + " of " + impl.display(t.subject) + " has range " +
                          impl.display(r) + " but " + impl.display(t.object) + " is " +
@@ -188,121 +161,6 @@ struct Checker {
         }
       }
     }
-  }
-
-  // ---- priors outside [0, 1] ----
-  void priors(const std::vector<Triple>& triples) {
-    const TermId value = airet("valuePriorPlan"), failed = airet("failedPriorPlan");
-    for (const auto& t : triples) {
-      if (t.predicate == kNoTerm || (t.predicate != value && t.predicate != failed)) continue;
-      const Term& o = impl.term(t.object);
-      if (!o.has_number) continue;  // reported by datatypes()
-      if (!std::isfinite(o.number))
-        report(t, "prior-range",
-               impl.display(t.predicate) + " of " + impl.display(t.subject) + " is " + o.text +
-                   ": a prior must be a finite number in [0, 1]");
-      else if (!(o.number >= 0.0 && o.number <= 1.0))
-        report(t, "prior-range",
-               impl.display(t.predicate) + " of " + impl.display(t.subject) + " is " + o.text +
-                   ", outside [0, 1]");
-    }
-  }
-
-  // ---- negative or missing dimensions ----
-  void dimensions(const std::vector<Triple>& triples) {
-    static const char* names[] = {"width",        "height",       "depth",       "mass",
-                                  "gripMaxWidth", "gripMinWidth", "gripPayload", "armPayload"};
-    std::unordered_set<TermId> quantities;
-    for (const char* n : names)
-      if (TermId p = airet(n)) quantities.insert(p);
-    for (const auto& t : triples) {
-      if (!quantities.count(t.predicate)) continue;
-      const Term& o = impl.term(t.object);
-      if (o.has_number && !std::isfinite(o.number))
-        report(t, "dimension",
-               impl.display(t.predicate) + " of " + impl.display(t.subject) + " is " + o.text +
-                   ": a quantity must be a finite number");
-      else if (o.has_number && o.number < 0)
-        report(t, "dimension",
-               impl.display(t.predicate) + " of " + impl.display(t.subject) + " is negative (" +
-                   o.text + ")");
-    }
-    auto require = [&](TermId cls, std::vector<std::string_view> any_of, const char* what) {
-      if (cls == kNoTerm) return;
-      const auto* members = impl.subjects(impl.wk.rdf_type, cls);
-      if (!members) return;
-      std::vector<TermId> sorted(members->begin(), members->end());
-      std::sort(sorted.begin(), sorted.end());
-      for (TermId ind : sorted) {
-        if (impl.term(ind).kind != TermKind::Iri) continue;
-        // Only individuals (not classes typed by punning): something declared it.
-        bool present = false;
-        std::string wanted;
-        for (auto name : any_of) {
-          wanted += (wanted.empty() ? "" : " or ") + std::string("airet:") + std::string(name);
-          const TermId p = airet(name);
-          if (p && impl.objects(ind, p) && !impl.objects(ind, p)->empty()) present = true;
-        }
-        if (present) continue;
-        auto where = first_triple_about(ind);
-        Diagnostic d{Severity::Error,
-                     {},
-                     0,
-                     "dimension",
-                     impl.display(ind) + " (" + what + ") has no " + wanted};
-        if (where)
-          if (auto loc = impl.location_of(*where)) {
-            d.file = loc->file;
-            d.line = loc->line;
-          }
-        out.push_back(std::move(d));
-      }
-    };
-    const TermId product = airet("Product");
-    require(product, {"width"}, "a product");
-    require(product, {"height"}, "a product");
-    require(product, {"depth"}, "a product");
-    require(airet("ServoElectricGripper"), {"gripMaxWidth"}, "a servo-electric gripper");
-    require(airet("VacuumGripper"), {"gripMinWidth"}, "a vacuum gripper");
-    require(airet("Gripper"), {"gripMaxWidth", "gripMinWidth"}, "a gripper");
-    (void)triples;
-  }
-
-  // ---- cycles in hasPriorOverPlans ----
-  void prior_cycles(const std::vector<Triple>& triples) {
-    const TermId has_prior = airet("hasPriorOverPlans");
-    if (has_prior == kNoTerm) return;
-    std::map<TermId, std::vector<TermId>> edges;
-    for (const auto& t : triples)
-      if (t.predicate == has_prior) edges[t.subject].push_back(t.object);
-    for (auto& [s, v] : edges) std::sort(v.begin(), v.end());
-    std::map<TermId, int> state;  // 0 new, 1 on stack, 2 done
-    std::vector<TermId> path;
-    std::set<std::vector<TermId>> reported;
-    std::function<void(TermId)> visit = [&](TermId at) {
-      state[at] = 1;
-      path.push_back(at);
-      for (TermId next : edges[at]) {
-        if (state[next] == 1) {
-          auto from = std::find(path.begin(), path.end(), next);
-          std::vector<TermId> cycle(from, path.end());
-          auto canon = cycle;
-          std::rotate(canon.begin(), std::min_element(canon.begin(), canon.end()), canon.end());
-          if (!reported.insert(canon).second) continue;
-          std::string text;
-          for (TermId c : cycle) text += impl.display(c) + " -> ";
-          text += impl.display(next);
-          report({at, has_prior, next}, "prior-cycle",
-                 "cycle in airet:hasPriorOverPlans: " + text + " (the priors must form a DAG)");
-        } else if (state[next] == 0) {
-          visit(next);
-        }
-      }
-      path.pop_back();
-      state[at] = 2;
-    };
-    for (const auto& [s, v] : edges)
-      if (state[s] == 0) visit(s);
   }
 
   // ---- an IRI used both as a class and as a property ----
@@ -359,9 +217,6 @@ std::vector<Diagnostic> KnowledgeBase::validate() const {
   const auto triples = c.asserted();
   c.undeclared(triples);
   c.datatypes(triples);
-  c.priors(triples);
-  c.dimensions(triples);
-  c.prior_cycles(triples);
   c.class_and_property(triples);
   std::stable_sort(c.out.begin(), c.out.end(), [](const Diagnostic& a, const Diagnostic& b) {
     return std::tie(a.file, a.line) < std::tie(b.file, b.line);

@@ -60,13 +60,16 @@ TEST(DesiredState, HaltingCancelsTheRunningSkill) {
   EXPECT_EQ(r.actions[0].cause, "cancelled");
 }
 
+// Refused when the mission loads the tree, at the node's line (issue 17), not at tick time.
 TEST(DesiredState, AnUnknownPredicateIsAnError) {
-  const Mission mission(config("tests/harness/data/bad-predicate.xml"));
   try {
-    (void)mission.run(1);
+    const Mission mission(config("tests/harness/data/bad-predicate.xml"));
     FAIL() << "expected an error";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("isFlying"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad-predicate.xml:4: error: DesiredState: "
+                                         "predicate=\"isFlying\" is not one of"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,4 +1,5 @@
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -57,4 +58,19 @@ TEST(CliAif, SyntaxErrorNamesTheLine) {
 
 TEST(CliAif, MissingModelOptionIsUsageError) {
   EXPECT_EQ(run_cli({"aif"}).status, 2);
+}
+
+TEST(CliAif, TextOutputNamesEachPolicyBesideItsProbability) {
+  const auto r = run_cli({"aif", "--model", example("pick_or_idle.json")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The model's two one-step policies, pick ([1]) then idle ([0]), each with its q_pi; pick wins.
+  const std::string pick_row = "  policy 0   [1]              q_pi ";
+  const auto pick = r.out.find(pick_row);
+  ASSERT_NE(pick, std::string::npos) << r.out;
+  EXPECT_GT(std::stod(r.out.substr(pick + pick_row.size(), 6)), 0.99) << r.out;
+  EXPECT_EQ(r.out.find("<- most probable"), r.out.find('\n', pick) - 16) << r.out;
+  const std::string idle_row = "  policy 1   [0]              q_pi ";
+  const auto idle = r.out.find(idle_row);
+  ASSERT_NE(idle, std::string::npos) << r.out;
+  EXPECT_LT(std::stod(r.out.substr(idle + idle_row.size(), 6)), 0.01) << r.out;
 }

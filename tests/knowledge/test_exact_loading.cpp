@@ -168,17 +168,3 @@ TEST(KnowledgeExact, DlCheckOfACrashingReasonerNamesTheSignal) {
   EXPECT_EQ(result.no_verdict_reason, "Konclude crashed with signal 11 (SIGSEGV)");
   EXPECT_TRUE(has_errors(result.diagnostics));
 }
-
-TEST(KnowledgeExact, NonFiniteQuantitiesAreReported) {
-  TempDir dir;
-  const auto file = dir.write("nan.ttl", std::string(kPrefixes) +
-                                             "lab:Box a owl:NamedIndividual ;\n"
-                                             "  airet:width \"NaN\"^^xsd:double ;\n"
-                                             "  airet:height \"INF\"^^xsd:double .\n");
-  const auto kb = KnowledgeBase::load({file});
-  std::set<unsigned> lines;
-  for (const auto& d : kb.validate())
-    if (d.check == "dimension" && d.message.find("finite") != std::string::npos)
-      lines.insert(d.line);
-  EXPECT_EQ(lines, (std::set<unsigned>{8U, 9U}));
-}

@@ -93,67 +93,7 @@ TEST(KnowledgeValidate, DecimalForADoubleRangeIsAMismatch) {
   EXPECT_NE(ds[0].message.find("write \"0.2\"^^xsd:double"), std::string::npos) << ds[0].message;
 }
 
-TEST(KnowledgeValidate, PriorOutsideUnitInterval) {
-  const auto c = check(
-      "lab:E_A a airet:PriorOverPlans ; airet:valuePriorPlan 1.2e0 .\n"
-      "lab:E_B a airet:PriorOverPlans ; airet:valuePriorPlan -0.1e0 .\n"
-      "lab:E_C a airet:PriorOverPlans ; airet:valuePriorPlan 1.0e0 .\n");
-  const auto ds = c.of("prior-range");
-  ASSERT_EQ(ds.size(), 2U) << describe(c.all);
-  EXPECT_EQ(ds[0].line, 7U);
-  EXPECT_NE(ds[0].message.find("lab:E_A"), std::string::npos);
-  EXPECT_NE(ds[0].message.find("outside [0, 1]"), std::string::npos);
-  EXPECT_EQ(ds[1].line, 8U);
-}
-
-TEST(KnowledgeValidate, NegativeOrMissingDimension) {
-  const auto c = check(
-      "lab:Box1 a airet:BoxProduct ; airet:width -0.1e0 ; airet:height 0.1e0 ; airet:depth 0.1e0 "
-      ".\n"
-      "lab:Box2 a airet:BoxProduct ; airet:height 0.1e0 ; airet:depth 0.1e0 .\n"
-      "lab:Grip a airet:ServoElectricGripper .\n"
-      "lab:Vac a airet:VacuumGripper ; airet:gripMinWidth -0.04e0 .\n");
-  const auto ds = c.of("dimension");
-  const std::string text = describe(ds);
-  EXPECT_NE(text.find(":7: error: airet:width of lab:Box1 is negative"), std::string::npos) << text;
-  EXPECT_NE(text.find(":8: error: lab:Box2 (a product) has no airet:width"), std::string::npos)
-      << text;
-  EXPECT_NE(text.find(":9: error: lab:Grip (a servo-electric gripper) has no airet:gripMaxWidth"),
-            std::string::npos)
-      << text;
-  EXPECT_NE(text.find(":10: error: airet:gripMinWidth of lab:Vac is negative"), std::string::npos)
-      << text;
-}
-
-TEST(KnowledgeValidate, CycleInPriorsIsNamed) {
-  const auto c = check(
-      "lab:E_A a airet:PriorOverPlans ; airet:valuePriorPlan 0.9e0 ; airet:hasPriorOverPlans "
-      "lab:E_B .\n"
-      "lab:E_B a airet:PriorOverPlans ; airet:valuePriorPlan 0.9e0 ; airet:hasPriorOverPlans "
-      "lab:E_C .\n"
-      "lab:E_C a airet:PriorOverPlans ; airet:valuePriorPlan 0.9e0 ; airet:hasPriorOverPlans "
-      "lab:E_A .\n"
-      "lab:E_D a airet:PriorOverPlans ; airet:valuePriorPlan 0.9e0 ; airet:hasPriorOverPlans "
-      "lab:E_B .\n");
-  const auto ds = c.of("prior-cycle");
-  ASSERT_EQ(ds.size(), 1U) << describe(c.all);
-  EXPECT_NE(ds[0].message.find("lab:E_A -> lab:E_B -> lab:E_C -> lab:E_A"), std::string::npos)
-      << ds[0].message;
-  EXPECT_EQ(ds[0].line, 9U);  // the edge that closes the cycle
-}
-
-TEST(KnowledgeValidate, SharedPriorNodeIsNotACycle) {
-  const auto c = check(
-      "lab:E_A a airet:PriorOverPlans ; airet:valuePriorPlan 0.9e0 ;\n"
-      "  airet:hasPriorOverPlans lab:E_B , lab:E_C .\n"
-      "lab:E_B a airet:PriorOverPlans ; airet:valuePriorPlan 0.9e0 ; airet:hasPriorOverPlans "
-      "lab:E_Bat .\n"
-      "lab:E_C a airet:PriorOverPlans ; airet:valuePriorPlan 0.9e0 ; airet:hasPriorOverPlans "
-      "lab:E_Bat .\n"
-      "lab:E_Bat a airet:PriorOverPlans ; airet:valuePriorPlan 0.99e0 .\n");
-  EXPECT_TRUE(c.of("prior-cycle").empty()) << describe(c.all);
-  EXPECT_FALSE(has_errors(c.all)) << describe(c.all);
-}
+// Quantities, priors and prior cycles are Airet rules: tests/reasoner/test_model_check.cpp.
 
 TEST(KnowledgeValidate, IriUsedAsClassAndProperty) {
   // The PMK defect: the same IRI as a class and a property.

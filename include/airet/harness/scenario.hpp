@@ -56,7 +56,8 @@ ScenarioOutcome run_scenario(const Scenario& scenario, std::size_t trials);
 
 // The `airet cases --json` document (ARCHITECTURE/issue contract).
 nlohmann::ordered_json cases_json(const std::vector<ScenarioOutcome>& outcomes);
-// A readable version of Table 6-1.
-std::string cases_table(const std::vector<ScenarioOutcome>& outcomes);
+// A readable version of Table 6-1; a first trial that meets its `expect` reads "as Table 6-1" for
+// the thesis's scenarios, "as expected" for anyone else's.
+std::string cases_table(const std::vector<ScenarioOutcome>& outcomes, bool thesis_scenarios = true);
 
 }  // namespace airet::harness
