@@ -666,6 +666,9 @@ bool KnowledgeBase::is_subproperty_of(TermId sub, TermId super) const {
 }
 
 static bool builtin_iri(const std::string& iri) {
+  // All four namespaces are under http://www.w3.org/: one comparison settles most IRIs.
+  constexpr std::string_view w3 = "http://www.w3.org/";
+  if (iri.compare(0, w3.size(), w3) != 0) return false;
   return iri.rfind(vocab::owl, 0) == 0 || iri.rfind(vocab::rdf, 0) == 0 ||
          iri.rfind(vocab::rdfs, 0) == 0 || iri.rfind(vocab::xsd, 0) == 0;
 }
@@ -676,12 +679,22 @@ std::vector<TermId> KnowledgeBase::most_specific_types(TermId individual) const 
     const Term& t = impl_->term(c);
     if (t.kind == TermKind::Iri && !builtin_iri(t.text)) named.push_back(c);
   }
+  // c is left out when another named type d is a strict subclass of it (c among d's closed
+  // superclasses, d not among c's). Each type's superclasses are looked up once (the reasoner
+  // asks this for every candidate: a pairwise is_subclass_of was most of its cost).
+  std::vector<std::span<const TermId>> supers;
+  supers.reserve(named.size());
+  for (TermId c : named) supers.push_back(superclasses(c));
+  auto among = [](std::span<const TermId> list, TermId id) {
+    return std::find(list.begin(), list.end(), id) != list.end();
+  };
   std::vector<TermId> out;
-  for (TermId c : named) {
+  for (std::size_t i = 0; i < named.size(); ++i) {
     bool has_strict_sub = false;
-    for (TermId d : named)
-      if (d != c && is_subclass_of(d, c) && !is_subclass_of(c, d)) has_strict_sub = true;
-    if (!has_strict_sub) out.push_back(c);
+    for (std::size_t j = 0; j < named.size() && !has_strict_sub; ++j)
+      has_strict_sub =
+          named[j] != named[i] && among(supers[j], named[i]) && !among(supers[i], named[j]);
+    if (!has_strict_sub) out.push_back(named[i]);
   }
   std::sort(out.begin(), out.end(), [&](TermId a, TermId b) {
     return std::pair(local_name(a), a) < std::pair(local_name(b), b);
