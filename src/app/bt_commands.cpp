@@ -58,7 +58,7 @@ void runFile(const RunOptions& opt) {
     tree = factory.createTreeFromFile(opt.file);
   } catch (const std::exception& e) {
     if (opt.json) {
-      std::cout << nlohmann::json{{"error", e.what()}}.dump() << '\n';
+      std::cout << error_document(e).dump() << '\n';
       throw ExitStatus{1};
     }
     throw;
@@ -99,8 +99,9 @@ void runFile(const RunOptions& opt) {
     } while (status == NodeStatus::RUNNING && root_ticks < opt.max_ticks);
   } catch (const std::exception& e) {
     if (opt.json) {
-      std::cout << nlohmann::json{{"error", std::string(e.what())}, {"ticks", ticks}}.dump()
-                << '\n';
+      auto doc = error_document(e);
+      doc["error"]["ticks"] = ticks;
+      std::cout << doc.dump() << '\n';
       throw ExitStatus{1};
     }
     throw RuntimeError(opt.file + ": error at tick " + std::to_string(ticks + 1) + ": " + e.what());

@@ -7,6 +7,8 @@
 // errors should carry "FILE:LINE: what is wrong" in what().
 #include <CLI/CLI.hpp>
 
+#include "json_error.hpp"  // every command that fails with --json prints error_document()
+
 namespace airet::app {
 
 struct ExitStatus {

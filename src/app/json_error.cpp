@@ -60,10 +60,15 @@ nlohmann::ordered_json error_document(std::string_view kind, std::string_view me
   std::string_view text = message;
   if (!place) place = location_in_message(message, &text);
   nlohmann::ordered_json e = {{"kind", kind}, {"message", text}};
-  e["file"] = place ? nlohmann::ordered_json(place->file) : nullptr;
+  e["file"] = place && !place->file.empty() ? nlohmann::ordered_json(place->file) : nullptr;
   e["line"] = place && place->line > 0 ? nlohmann::ordered_json(place->line) : nullptr;
   e["column"] = place && place->column > 0 ? nlohmann::ordered_json(place->column) : nullptr;
   return {{"error", e}};
+}
+
+nlohmann::json error_member(std::string_view kind, std::string_view message,
+                            const std::optional<SourceLocation>& where) {
+  return nlohmann::json::parse(error_document(kind, message, where)["error"].dump());
 }
 
 namespace {

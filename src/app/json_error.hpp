@@ -22,5 +22,9 @@ std::optional<SourceLocation> location_in_message(std::string_view message,
 nlohmann::ordered_json error_document(std::string_view kind, std::string_view message,
                                       const std::optional<SourceLocation>& where = std::nullopt);
 nlohmann::ordered_json error_document(const std::exception& error);
+// The inner {"kind", "message", "file", "line", "column"} object, for a command whose --json
+// report is a document of its own (`kb check`): it adds it as the report's "error" member.
+nlohmann::json error_member(std::string_view kind, std::string_view message,
+                            const std::optional<SourceLocation>& where = std::nullopt);
 
 }  // namespace airet::app

@@ -157,6 +157,12 @@ void add_check(CLI::App& kb_cmd) {
                          {"diagnostics", nlohmann::json::array()}};
       for (const auto& f : kb.loaded_files()) doc["files"].push_back(f.string());
       for (const auto& d : diagnostics) doc["diagnostics"].push_back(diagnostic_json(d));
+      const auto error = std::find_if(diagnostics.begin(), diagnostics.end(), [](const auto& d) {
+        return d.severity == kn::Severity::Error;
+      });
+      if (error != diagnostics.end())  // the one error shape of --json (json_error.hpp)
+        doc["error"] = error_member("knowledge", error->message,
+                                    SourceLocation{error->file, static_cast<int>(error->line), 0});
       doc["dl"] = {
           {"checked", !*no_dl},
           {"reasoner_available", dl.reasoner_available},

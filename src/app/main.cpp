@@ -1,5 +1,6 @@
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string_view>
 
 #include "command.hpp"
@@ -32,6 +33,13 @@ int main(int argc, char** argv) {
     return status == 0 ? 0 : 2;
   } catch (const airet::app::ExitStatus& e) {
     return e.code;  // the command has printed its own report
+  } catch (const std::bad_alloc&) {
+    // Inputs are bounded before work starts; this is the last resort, said plainly.
+    const char* message =
+        "out of memory: the input needs more memory than this machine can give (std::bad_alloc)";
+    std::cerr << "airet: " << message << '\n';
+    if (json) std::cout << airet::app::error_document("out_of_memory", message).dump(2) << '\n';
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "airet: " << e.what() << '\n';
     if (json) std::cout << airet::app::error_document(e).dump(2) << '\n';

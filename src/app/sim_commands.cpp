@@ -123,13 +123,7 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
             w.faults.size());
       }
     } catch (const sim::WorldError& e) {
-      if (check_json)
-        std::cout << nlohmann::json{{"file", e.file()},
-                                    {"valid", false},
-                                    {"line", e.line()},
-                                    {"error", e.what()}}
-                         .dump(2)
-                  << '\n';
+      if (check_json) std::cout << error_document(e).dump(2) << '\n';
       std::cerr << "airet: " << e.what() << '\n';
       throw ExitStatus{1};
     }

@@ -17,7 +17,7 @@ set(_bt_private nlohmann_json::nlohmann_json)
 # The Groot2 live monitor needs cppzmq; without it the rest of the room is unchanged.
 if(cppzmq_FOUND)
   list(APPEND _bt_sources groot2_publisher.cpp)
-  list(APPEND _bt_private cppzmq)
+  list(APPEND _bt_private airet_deferred_zmq)  # cppzmq; libzmq loaded on first use
 endif()
 airet_add_room(bt SOURCES ${_bt_sources} DEPS tinyxml2::tinyxml2 PRIVATE_DEPS ${_bt_private})
 if(cppzmq_FOUND)

@@ -8,12 +8,22 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "airet/bounded_input.hpp"
 #include "airet/error.hpp"
+#include "airet/sim/world.hpp"
 
 namespace airet::harness {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
+constexpr std::size_t kMaxPathLength = 4096;  // PATH_MAX
+constexpr std::size_t kMaxNameLength = 255;   // NAME_MAX, one part of a path
+
+std::string in_quotes(std::string_view value) {
+  return "'" + airet::shortened(value) + "'";
+}
 
 class ScenarioReader {
  public:
@@ -25,18 +35,33 @@ class ScenarioReader {
                        airet::SourceLocation{file_.string(), line, 0});
   }
 
+  // A mapping key as text; a list or mapping used as a key is refused.
+  std::string key_text(const YAML::Node& key, const std::string& where) const {
+    if (!key.IsScalar()) fail(key, "a key in " + where + " must be a single word");
+    return key.Scalar();
+  }
+
+  // Every key of `map` once, none outside `allowed` (an empty `allowed` accepts any key).
   void only_keys(const YAML::Node& map, const std::set<std::string>& allowed,
                  const std::string& where) const {
     if (!map.IsMap()) fail(map, where + " must be a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : map) {
-      const auto key = kv.first.as<std::string>();
-      if (!allowed.contains(key)) {
+      const auto key = key_text(kv.first, where);
+      if (!seen.insert(key).second)
+        fail(kv.first, fmt::format("duplicate key {} in {}", in_quotes(key), where));
+      if (!allowed.empty() && !allowed.contains(key)) {
         std::string list;
         for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
-        fail(kv.first,
-             fmt::format("unknown key '{}' in {} (expected one of: {})", key, where, list));
+        fail(kv.first, fmt::format("unknown key {} in {} (expected one of: {})", in_quotes(key),
+                                   where, list));
       }
     }
+  }
+
+  std::string single(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) fail(node, what + " must be a single value, not a list or mapping");
+    return node.Scalar();
   }
 
   std::string text(const YAML::Node& map, const std::string& key, bool required = true) const {
@@ -46,23 +71,38 @@ class ScenarioReader {
       return {};
     }
     if (!node.IsScalar()) fail(node, "'" + key + "' must be a text value");
-    return node.as<std::string>();
+    return node.Scalar();
   }
 
   template <class T>
   std::optional<T> scalar(const YAML::Node& map, const std::string& key) const {
     const auto node = map[key];
     if (!node) return std::nullopt;
+    if (!node.IsScalar()) fail(node, "'" + key + "' must be a single value");
     try {
       return node.as<T>();
     } catch (const YAML::Exception&) {
-      fail(node, fmt::format("'{}' has the wrong type: '{}'", key, node.Scalar()));
+      fail(node, fmt::format("'{}' has the wrong type: {}", key, in_quotes(node.Scalar())));
     }
   }
 
-  fs::path existing(const YAML::Node& node, const std::string& relative) const {
+  // A file or folder the scenario names, relative to the scenario's own folder.
+  fs::path existing(const YAML::Node& node, const std::string& relative, const std::string& what,
+                    bool folder_allowed = false) const {
+    if (relative.empty()) fail(node, what + " must name a file, not be empty");
+    if (relative.size() > kMaxPathLength)
+      fail(node, fmt::format("{} names a path of {} characters, more than {}: {}", what,
+                             relative.size(), kMaxPathLength, in_quotes(relative)));
+    for (const auto& part : fs::path(relative))
+      if (part.native().size() > kMaxNameLength)
+        fail(node, fmt::format("{} has a file name of {} characters, more than {}: {}", what,
+                               part.native().size(), kMaxNameLength, in_quotes(part.native())));
     const fs::path p = file_.parent_path() / relative;
-    if (!fs::exists(p)) fail(node, "file not found: " + p.string());
+    std::error_code ec;
+    const auto status = fs::status(p, ec);
+    if (!fs::exists(status)) fail(node, "file not found: " + p.string() + " (" + what + ")");
+    if (!fs::is_regular_file(status) && !(folder_allowed && fs::is_directory(status)))
+      fail(node, what + ": not a " + (folder_allowed ? "file or folder: " : "file: ") + p.string());
     return p.lexically_normal();
   }
 
@@ -103,18 +143,35 @@ std::vector<const ExecutedAction*> task_actions(const MissionResult& r) {
 
 }  // namespace
 
+namespace {
+
+Scenario read_scenario(const fs::path& file, const ScenarioReader& reader, const YAML::Node& root);
+
+}  // namespace
+
 Scenario load_scenario(const fs::path& file) {
   ScenarioReader reader(file);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::ParserException& e) {
-    throw airet::Error(fmt::format("{}:{}: {}", file.string(), e.mark.line + 1, e.msg), "scenario",
-                       airet::SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1});
-  } catch (const YAML::BadFile&) {
+  const airet::BoundedRead read = airet::read_bounded(file, kMaxScenarioBytes);
+  if (!read.opened)
     throw airet::Error(file.string() + ": cannot read the scenario file", "io",
                        airet::SourceLocation{file.string(), 0, 0});
+  if (read.too_big)
+    throw airet::Error(file.string() + ": the file is larger than a scenario file may be (" +
+                           airet::byte_count(kMaxScenarioBytes) + "); refused before reading it",
+                       "scenario", airet::SourceLocation{file.string(), 0, 0});
+  try {
+    return read_scenario(file, reader, YAML::Load(read.text));
+  } catch (const YAML::Exception& e) {  // syntax; the reader checks every value before converting
+    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
+    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
+    throw airet::Error(fmt::format("{}:{}: {}", file.string(), line, e.msg), "scenario",
+                       airet::SourceLocation{file.string(), line, column});
   }
+}
+
+namespace {
+
+Scenario read_scenario(const fs::path& file, const ScenarioReader& reader, const YAML::Node& root) {
   reader.only_keys(root,
                    {"id", "title", "framework", "robot", "task", "tree", "world", "knowledge",
                     "seed", "time_budget", "baseline_order", "blackboard", "expect"},
@@ -127,7 +184,7 @@ Scenario load_scenario(const fs::path& file) {
   const auto mode = parse_mode(framework);
   if (!mode)
     reader.fail(root["framework"],
-                "framework must be 'airet' or 'baseline', not '" + framework + "'");
+                "framework must be 'airet' or 'baseline', not " + in_quotes(framework));
   s.mission.mode = *mode;
   s.mission.robot = reader.text(root, "robot");
   s.task = reader.text(root, "task");
@@ -139,12 +196,24 @@ Scenario load_scenario(const fs::path& file) {
                 "task must be 'pick OBJECT', 'place OBJECT TARGET' or 'move LOCATION'");
   s.mission.blackboard["object"] = object;
   if (!target.empty()) s.mission.blackboard["target"] = target;
-  s.mission.tree = reader.existing(root["tree"], reader.text(root, "tree"));
-  s.mission.world = reader.existing(root["world"], reader.text(root, "world"));
+  s.mission.tree = reader.existing(root["tree"], reader.text(root, "tree"), "'tree'");
+  s.mission.world = reader.existing(root["world"], reader.text(root, "world"), "'world'");
+  {
+    // The robot is named here, so a robot the world lacks is this line's fault.
+    const sim::World world = sim::load_world(s.mission.world);
+    if (world.robot_index(s.mission.robot) == sim::no_index) {
+      std::string robots;
+      for (const auto& r : world.robots) robots += (robots.empty() ? "" : ", ") + r.name;
+      reader.fail(root["robot"],
+                  fmt::format("no robot {} in the world {} (it has: {})",
+                              in_quotes(s.mission.robot), s.mission.world.string(), robots));
+    }
+  }
   if (const auto kb = root["knowledge"]) {
     if (!kb.IsSequence()) reader.fail(kb, "'knowledge' must be a list of files or folders");
     for (const auto& entry : kb)
-      s.mission.knowledge.push_back(reader.existing(entry, entry.as<std::string>()));
+      s.mission.knowledge.push_back(reader.existing(
+          entry, reader.single(entry, "a 'knowledge' entry"), "a 'knowledge' entry", true));
   }
   if (s.mission.mode == Mode::Airet && s.mission.knowledge.empty())
     reader.fail(root, "an airet scenario needs 'knowledge' (the ontology and the store)");
@@ -157,16 +226,18 @@ Scenario load_scenario(const fs::path& file) {
     if (!order.IsSequence()) reader.fail(order, "'baseline_order' must be a list of sides");
     s.mission.baseline_order.clear();
     for (const auto& side : order) {
-      const auto v = side.as<std::string>();
+      const auto v = reader.single(side, "a side");
       if (v != "left" && v != "right")
-        reader.fail(side, "a side is 'left' or 'right', not '" + v + "'");
+        reader.fail(side, "a side is 'left' or 'right', not " + in_quotes(v));
       s.mission.baseline_order.push_back(v);
     }
   }
   if (const auto bb = root["blackboard"]) {
     if (!bb.IsMap()) reader.fail(bb, "'blackboard' must be a mapping of keys to values");
+    reader.only_keys(bb, {}, "'blackboard'");
     for (const auto& kv : bb)
-      s.mission.blackboard[kv.first.as<std::string>()] = kv.second.as<std::string>();
+      s.mission.blackboard[kv.first.Scalar()] =
+          reader.single(kv.second, "the blackboard value of " + in_quotes(kv.first.Scalar()));
   }
   if (const auto expect = root["expect"]) {
     reader.only_keys(expect, {"result", "irrecoverable", "first_action", "last_action"}, "expect");
@@ -182,6 +253,8 @@ Scenario load_scenario(const fs::path& file) {
   }
   return s;
 }
+
+}  // namespace
 
 std::vector<Scenario> load_scenarios(const fs::path& folder) {
   if (!fs::is_directory(folder))

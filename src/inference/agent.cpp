@@ -10,6 +10,7 @@ std::vector<Policy> prepare(GenerativeModel& model, Params& params,
                             std::optional<std::vector<Policy>>& policies,
                             const std::set<Learn>& learn) {
   std::vector<Policy> out;
+  check_model_size(model, params, !policies);
   if (policies) {
     validate_policies(model, *policies);
     params.policy_len = static_cast<int>(policies->front().size());

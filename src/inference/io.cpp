@@ -4,8 +4,10 @@
 #pragma GCC diagnostic ignored "-Wrestrict"
 #endif
 
-#include <fstream>
+#include <cstdio>
 #include <sstream>
+
+#include "airet/bounded_input.hpp"
 
 namespace airet::inference {
 namespace {
@@ -284,6 +286,7 @@ ModelFile parse_model(const json& doc) {
     for (std::size_t k = 0; k < m.pA->size() && k < m.num_obs.size(); ++k)
       if ((*m.pA)[k].rows() != m.num_obs[k]) fail("pA" + idx(k), "shape does not match A");
   file.params = parse_params(doc);
+  check_model_size(m, file.params, !present(doc, "policies"));
   if (present(doc, "policies")) {
     const json& p = doc["policies"];
     if (!p.is_array()) fail("policies", "expected [policy][step][factor] action indices");
@@ -355,22 +358,82 @@ ModelFile parse_model(const json& doc) {
   return file;
 }
 
-ModelFile load_model_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the model file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports "parse error at line L, column C: ..."
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    throw std::runtime_error(path + ": " + (pos == std::string::npos ? what : what.substr(pos)));
+namespace {
+
+constexpr std::size_t kMaxModelBytes = std::size_t{64} << 20;
+
+// nlohmann's DOM builder, but a syntax error or a number out of double range ("1e999") is
+// reported with its line and column: nlohmann's own out_of_range error carries no position.
+class LocatingParser : public nlohmann::json_sax<json> {
+ public:
+  LocatingParser(json& result, const std::string& text, std::string file)
+      : dom_(result, false), text_(text), file_(std::move(file)) {}
+
+  bool null() override { return dom_.null(); }
+  bool boolean(bool v) override { return dom_.boolean(v); }
+  bool number_integer(number_integer_t v) override { return dom_.number_integer(v); }
+  bool number_unsigned(number_unsigned_t v) override { return dom_.number_unsigned(v); }
+  bool number_float(number_float_t v, const string_t& s) override {
+    return dom_.number_float(v, s);
   }
+  bool string(string_t& v) override { return dom_.string(v); }
+  bool binary(binary_t& v) override { return dom_.binary(v); }
+  bool start_object(std::size_t n) override { return dom_.start_object(n); }
+  bool key(string_t& v) override { return dom_.key(v); }
+  bool end_object() override { return dom_.end_object(); }
+  bool start_array(std::size_t n) override { return dom_.start_array(n); }
+  bool end_array() override { return dom_.end_array(); }
+
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& e) override {
+    // what() is "[json.exception.parse_error.101] parse error at line L, column C: WHAT" or
+    // "[json.exception.out_of_range.406] number overflow parsing '1e999'" (no place).
+    std::string what = e.what();
+    if (const auto bracket = what.find("] "); bracket != std::string::npos)
+      what.erase(0, bracket + 2);
+    int line = 1, column = 1;
+    if (std::sscanf(what.c_str(), "parse error at line %d, column %d", &line, &column) == 2) {
+      if (const auto colon = what.find(": "); colon != std::string::npos) what.erase(0, colon + 2);
+    } else {
+      // `position` is the byte offset after the offending token (a number): its start.
+      const std::size_t start = position >= token.size() ? position - token.size() : 0;
+      for (std::size_t i = 0; i < start && i < text_.size(); ++i) {
+        if (text_[i] == '\n') {
+          ++line;
+          column = 1;
+        } else {
+          ++column;
+        }
+      }
+    }
+    throw ModelError(file_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
+                         airet::shortened(what, 200),
+                     airet::SourceLocation{file_, line, column});
+  }
+
+ private:
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
+  const std::string& text_;
+  std::string file_;
+};
+
+}  // namespace
+
+ModelFile load_model_file(const std::string& path) {
+  const airet::BoundedRead read = airet::read_bounded(path, kMaxModelBytes);
+  if (!read.opened)
+    throw ModelError(path + ": cannot open the model file", airet::SourceLocation{path, 0, 0});
+  if (read.too_big)
+    throw ModelError(path + ": the file is larger than a model file may be (" +
+                         airet::byte_count(kMaxModelBytes) + "); refused before reading it",
+                     airet::SourceLocation{path, 0, 0});
+  json doc;
+  LocatingParser parser(doc, read.text, path);
+  (void)json::sax_parse(read.text, &parser);
   try {
     return parse_model(doc);
   } catch (const ModelError& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw ModelError(path + ": " + e.what(), airet::SourceLocation{path, 0, 0});
   }
 }
 

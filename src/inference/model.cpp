@@ -4,8 +4,10 @@
 #pragma GCC diagnostic ignored "-Wrestrict"
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace airet::inference {
 namespace {
@@ -126,6 +128,51 @@ std::string index_path(std::size_t flat, const std::vector<int>& shape) {
   std::string out;
   for (std::size_t p : parts) out += idx(p);
   return out;
+}
+
+namespace {
+
+// The product of `factors`, or nullopt once it passes `limit` (so that it cannot overflow).
+std::optional<std::size_t> bounded_product(const std::vector<int>& factors, int repeat,
+                                           std::size_t limit) {
+  std::size_t n = 1;
+  for (int r = 0; r < repeat; ++r)
+    for (int f : factors) {
+      const auto k = static_cast<std::size_t>(std::max(f, 0));
+      if (k != 0 && n > limit / k) return std::nullopt;
+      n *= k;
+    }
+  return n;
+}
+
+std::string product_text(const std::vector<int>& factors, int repeat = 1) {
+  std::string s;
+  for (int r = 0; r < repeat; ++r)
+    for (int f : factors) s += (s.empty() ? "" : " x ") + std::to_string(f);
+  return s;
+}
+
+std::string too_large(const std::string& space, const std::string& product, std::size_t limit) {
+  return "the " + space + " space " + product + " is larger than " + std::to_string(limit) +
+         " entries; refused before allocating it";
+}
+
+}  // namespace
+
+void check_model_size(const GenerativeModel& model, const Params& params, bool enumerate_policies) {
+  if (!bounded_product(model.num_states, 1, kMaxJointStates))
+    fail("B", too_large("joint state", product_text(model.num_states), kMaxJointStates));
+  if (params.use_states_info_gain && params.info_gain == InfoGain::Joint &&
+      !bounded_product(model.num_obs, 1, kMaxJointOutcomes))
+    fail("A", too_large("joint outcome", product_text(model.num_obs), kMaxJointOutcomes) +
+                  " (params.info_gain \"per_modality\" does not need it)");
+  if (enumerate_policies && params.policy_len >= 1 &&
+      !bounded_product(model.num_controls, params.policy_len, kMaxPolicies))
+    fail("params.policy_len", too_large("policy",
+                                        "(" + product_text(model.num_controls) + ")^" +
+                                            std::to_string(params.policy_len),
+                                        kMaxPolicies) +
+                                  " (give a shorter policy_len or an explicit 'policies' list)");
 }
 
 void complete_and_validate(GenerativeModel& model, const Params& params, std::size_t num_policies) {

@@ -2,4 +2,4 @@ airet_add_room(knowledge
   SOURCES diagnostic.cpp literal.cpp knowledge_base.cpp entailment.cpp loader.cpp updates.cpp
           validate.cpp dl_check.cpp synthetic.cpp
           prescan.cpp
-  PRIVATE_DEPS PkgConfig::SERD PkgConfig::RAPTOR2 PkgConfig::LIBXML2 tinyxml2::tinyxml2)
+  PRIVATE_DEPS PkgConfig::SERD airet_deferred_rdfxml tinyxml2::tinyxml2)  # raptor2 on first use

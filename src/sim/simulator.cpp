@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace airet::sim {
 
@@ -29,7 +31,116 @@ std::optional<SkillKind> skill_kind_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-Simulator::Simulator(World world, std::string_view robot, std::optional<std::uint64_t> seed)
+struct Simulator::State {
+  State(World world, std::string_view robot, std::optional<std::uint64_t> seed);
+  void reset(std::optional<std::uint64_t> seed);
+  void advance(double seconds);
+  void advance_to(double time);
+  skills::SkillStatus run(skills::SkillId id);
+  skills::SkillId start(const skills::SkillRequest& request);
+  skills::SkillStatus status(skills::SkillId id) const;
+  bool cancel(skills::SkillId id);
+  std::string describe(skills::SkillId id) const;
+  PreparedSkill prepare(const skills::SkillRequest& request) const;
+  skills::SkillId start(const PreparedSkill& skill);
+  skills::Observation observe(const skills::PerceptionQuery& query);
+  skills::Observation observe(const PreparedQuery& query);
+  bool truth(const PreparedQuery& query) const;
+  PreparedQuery resolve(const skills::PerceptionQuery& query) const;
+  std::vector<skills::FaultSignal> poll_fault_signals();
+  Pose pose_of(std::string_view product) const;
+  Health health_of(std::string_view component) const;
+  std::string robot_location() const;
+  std::string held_by(std::string_view arm) const;
+  std::string slot_of(std::string_view product) const;
+  bool gripper_shut_down(std::string_view arm) const;
+  int uses_of(std::string_view component) const;
+  const Robot& robot() const { return world_.robots[robot_]; }
+  void fail_component(std::string_view component);
+
+  struct Record {
+    skills::SkillId id = 0;
+    SkillKind kind = SkillKind::idle;
+    skills::SkillState state = skills::SkillState::failed;
+    std::string_view cause;
+    Index arm = no_index, product = no_index, location = no_index, slot = no_index;
+    double start = 0, end = 0;
+    bool stalled = false;  // started with a failed part: it will not move
+  };
+  struct ArmState {
+    Index holding = no_index;
+    bool busy = false;
+    double heat = 0, heat_time = 0;
+    double shutdown_until = -1;
+  };
+  struct ComponentState {
+    int uses = 0;
+    double failed_at = never;
+    int failed_attempts = 0;
+    bool reported = false;
+    double report_at = never;
+    Index fault = no_index;  // index into world_.faults (indices survive copies)
+  };
+  struct Entity {
+    enum Type : std::uint8_t { location, place, slot, product, arm, gripper, component } type;
+    Index index;
+  };
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+
+  static constexpr std::size_t record_capacity = 1024;
+
+  World world_;
+  Index robot_;
+  double now_ = 0;
+  Index at_ = no_index;             // current location; no_index while travelling
+  Index last_location_ = no_index;  // where travel started, for travel times
+  bool base_busy_ = false;
+  std::vector<ArmState> arms_;
+  std::vector<ComponentState> comp_;
+  std::vector<Index> slot_occupant_;
+  std::vector<Record> records_;
+  std::vector<std::string> errors_;  // why a request was invalid, by record slot
+  std::vector<std::size_t> active_;  // record slots of running skills
+  skills::SkillId next_id_ = 1;
+  std::vector<skills::FaultSignal> signals_;
+  std::unordered_map<std::string, Entity, NameHash, std::equal_to<>> names_;
+  std::mt19937_64 outcome_rng_, perception_rng_, fault_rng_;
+  double component_event_ = never;  // earliest pending fault or detection report
+  std::vector<std::pair<Pose, Index>> initial_products_;  // the truth at time 0
+  std::vector<Health> initial_health_;
+
+  double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+  bool chance(double p) { return p >= 1 || (p > 0 && uniform(outcome_rng_) < p); }
+
+  const Entity* find(std::string_view name) const;
+  Index arm_of(std::string_view name) const;
+  Record& new_record();
+  const Record* record(skills::SkillId id) const;
+  skills::SkillId fail_now(Record& r, std::string_view cause);
+  void finish(Record& r);
+  void complete(Record& r);
+  void complete_pick(Record& r);
+  void complete_place(Record& r);
+  void complete_push(Record& r);
+  void release(const Record& r);
+  bool parts_work(const std::vector<Index>& components) const;
+  const Detection& detection_of(Index component) const;
+  void use_components(const std::vector<Index>& components);
+  void use(Index component);
+  void fail_component(Index component, double time);
+  void count_failed_attempt(const Record& r);
+  double next_event_time() const;
+  void refresh_component_event();
+  void process_events_at(double time);
+  bool within_reach(Index product, Index slot) const;
+  bool fits(Index product, Index slot) const;
+  void drop(Index product, Index slot, std::string_view& cause);
+};
+
+Simulator::State::State(World world, std::string_view robot, std::optional<std::uint64_t> seed)
     : world_(std::move(world)), robot_(world_.robot_index(robot)) {
   if (robot_ == no_index)
     throw std::invalid_argument("the world " + world_.source + " has no robot '" +
@@ -59,7 +170,7 @@ Simulator::Simulator(World world, std::string_view robot, std::optional<std::uin
   reset(seed);
 }
 
-void Simulator::reset(std::optional<std::uint64_t> seed) {
+void Simulator::State::reset(std::optional<std::uint64_t> seed) {
   const std::uint64_t s = seed.value_or(world_.seed);
   // Separate streams: asking perception more or less often does not change skill outcomes.
   // splitmix64 spreads one seed into three unrelated ones (cheaper than std::seed_seq).
@@ -115,7 +226,7 @@ void Simulator::reset(std::optional<std::uint64_t> seed) {
   process_events_at(0);
 }
 
-void Simulator::refresh_component_event() {
+void Simulator::State::refresh_component_event() {
   component_event_ = never;
   for (Index c = 0; c < comp_.size(); ++c) {
     const ComponentState& st = comp_[c];
@@ -133,17 +244,17 @@ Simulator Simulator::from_file(const std::filesystem::path& world_file, std::str
 // ---------------------------------------------------------------------------------------------
 // Names
 
-const Simulator::Entity* Simulator::find(std::string_view name) const {
+const Simulator::State::Entity* Simulator::State::find(std::string_view name) const {
   auto it = names_.find(name);
   return it == names_.end() ? nullptr : &it->second;
 }
 
-Index Simulator::arm_of(std::string_view name) const {
+Index Simulator::State::arm_of(std::string_view name) const {
   const Entity* e = find(name);
   return e && (e->type == Entity::arm || e->type == Entity::gripper) ? e->index : no_index;
 }
 
-PreparedSkill Simulator::prepare(const skills::SkillRequest& request) const {
+PreparedSkill Simulator::State::prepare(const skills::SkillRequest& request) const {
   PreparedSkill p;
   const auto kind = skill_kind_from_name(request.skill);
   if (!kind) {
@@ -229,7 +340,7 @@ PreparedSkill Simulator::prepare(const skills::SkillRequest& request) const {
 // ---------------------------------------------------------------------------------------------
 // Skill records
 
-Simulator::Record& Simulator::new_record() {
+Simulator::State::Record& Simulator::State::new_record() {
   const SkillId id = next_id_++;
   Record& r = records_[id % record_capacity];
   if (r.state == SkillState::running) {
@@ -242,34 +353,34 @@ Simulator::Record& Simulator::new_record() {
   return r;
 }
 
-const Simulator::Record* Simulator::record(SkillId id) const {
+const Simulator::State::Record* Simulator::State::record(SkillId id) const {
   const Record& r = records_[id % record_capacity];
   return r.id == id && id != 0 ? &r : nullptr;
 }
 
-SkillId Simulator::fail_now(Record& r, std::string_view why) {
+SkillId Simulator::State::fail_now(Record& r, std::string_view why) {
   r.state = SkillState::failed;
   r.cause = why;
   r.end = now_;
   return r.id;
 }
 
-SkillId Simulator::start(const skills::SkillRequest& request) {
+SkillId Simulator::State::start(const skills::SkillRequest& request) {
   return start(prepare(request));
 }
 
-const Detection& Simulator::detection_of(Index component) const {
+const Detection& Simulator::State::detection_of(Index component) const {
   const Index f = comp_[component].fault;
   return f == no_index ? world_.detection : world_.faults[f].detection;
 }
 
-bool Simulator::parts_work(const std::vector<Index>& components) const {
+bool Simulator::State::parts_work(const std::vector<Index>& components) const {
   for (Index c : components)
     if (world_.components[c].health == Health::failed) return false;
   return true;
 }
 
-void Simulator::use(Index component) {
+void Simulator::State::use(Index component) {
   ComponentState& c = comp_[component];
   ++c.uses;
   if (c.fault == no_index || world_.components[component].health == Health::failed) return;
@@ -279,11 +390,11 @@ void Simulator::use(Index component) {
     fail_component(component, now_);
 }
 
-void Simulator::use_components(const std::vector<Index>& components) {
+void Simulator::State::use_components(const std::vector<Index>& components) {
   for (Index c : components) use(c);
 }
 
-SkillId Simulator::start(const PreparedSkill& p) {
+SkillId Simulator::State::start(const PreparedSkill& p) {
   Record& r = new_record();
   r.kind = p.kind;
   r.arm = p.arm;
@@ -382,13 +493,13 @@ SkillId Simulator::start(const PreparedSkill& p) {
   return r.id;
 }
 
-SkillStatus Simulator::status(SkillId id) const {
+SkillStatus Simulator::State::status(SkillId id) const {
   const Record* r = record(id);
   if (!r) throw std::out_of_range("airet::sim: unknown skill id " + std::to_string(id));
   return SkillStatus{r->state, r->cause, r->start, r->end};
 }
 
-void Simulator::release(const Record& r) {
+void Simulator::State::release(const Record& r) {
   if (r.kind == SkillKind::move_base || r.kind == SkillKind::move_to_reach) base_busy_ = false;
   if (r.arm != no_index &&
       (r.kind == SkillKind::pick || r.kind == SkillKind::place || r.kind == SkillKind::push))
@@ -397,7 +508,7 @@ void Simulator::release(const Record& r) {
   active_.erase(std::find(active_.begin(), active_.end(), slot));
 }
 
-bool Simulator::cancel(SkillId id) {
+bool Simulator::State::cancel(SkillId id) {
   const Record* found = record(id);
   if (!found || found->state != SkillState::running) return false;
   Record& r = records_[id % record_capacity];
@@ -409,14 +520,14 @@ bool Simulator::cancel(SkillId id) {
   return true;
 }
 
-SkillStatus Simulator::run(SkillId id) {
+SkillStatus Simulator::State::run(SkillId id) {
   const Record* r = record(id);
   if (!r) throw std::out_of_range("airet::sim: unknown skill id " + std::to_string(id));
   if (r->state == SkillState::running) advance_to(r->end);
   return status(id);
 }
 
-std::string Simulator::describe(SkillId id) const {
+std::string Simulator::State::describe(SkillId id) const {
   const Record* r = record(id);
   if (!r) return "unknown skill";
   std::string s(to_string(r->kind));
@@ -433,7 +544,7 @@ std::string Simulator::describe(SkillId id) const {
 // ---------------------------------------------------------------------------------------------
 // Time and events
 
-double Simulator::next_event_time() const {
+double Simulator::State::next_event_time() const {
   double t = never;
   for (std::size_t slot : active_) t = std::min(t, records_[slot].end);
   t = std::min(t, component_event_);
@@ -442,7 +553,7 @@ double Simulator::next_event_time() const {
   return t;
 }
 
-void Simulator::process_events_at(double time) {
+void Simulator::State::process_events_at(double time) {
   // Faults first: a skill ending at the same instant sees the broken part.
   if (component_event_ <= time) {
     for (Index c = 0; c < comp_.size(); ++c)
@@ -480,7 +591,7 @@ void Simulator::process_events_at(double time) {
   }
 }
 
-void Simulator::advance_to(double time) {
+void Simulator::State::advance_to(double time) {
   if (!(time >= now_)) return;  // time never runs backwards
   for (;;) {
     const double t = next_event_time();
@@ -491,11 +602,11 @@ void Simulator::advance_to(double time) {
   now_ = time;
 }
 
-void Simulator::advance(double seconds) {
+void Simulator::State::advance(double seconds) {
   if (seconds > 0) advance_to(now_ + seconds);
 }
 
-void Simulator::fail_component(Index component, double time) {
+void Simulator::State::fail_component(Index component, double time) {
   Component& c = world_.components[component];
   ComponentState& s = comp_[component];
   c.health = Health::failed;
@@ -505,14 +616,14 @@ void Simulator::fail_component(Index component, double time) {
   refresh_component_event();
 }
 
-void Simulator::fail_component(std::string_view component) {
+void Simulator::State::fail_component(std::string_view component) {
   const Entity* e = find(component);
   if (!e || e->type != Entity::component)
     throw std::invalid_argument("unknown component '" + std::string(component) + "'");
   if (world_.components[e->index].health == Health::healthy) fail_component(e->index, now_);
 }
 
-void Simulator::count_failed_attempt(const Record& r) {
+void Simulator::State::count_failed_attempt(const Record& r) {
   const Robot& robot = world_.robots[robot_];
   auto count = [&](const std::vector<Index>& components) {
     for (Index c : components) {
@@ -534,13 +645,13 @@ void Simulator::count_failed_attempt(const Record& r) {
   }
 }
 
-void Simulator::finish(Record& r) {
+void Simulator::State::finish(Record& r) {
   r.end = now_;
   release(r);
   if (r.state == SkillState::failed) count_failed_attempt(r);
 }
 
-void Simulator::complete(Record& r) {
+void Simulator::State::complete(Record& r) {
   r.state = SkillState::succeeded;
   r.cause = cause::none;
   const Robot& robot = world_.robots[robot_];
@@ -569,7 +680,7 @@ void Simulator::complete(Record& r) {
   finish(r);
 }
 
-bool Simulator::within_reach(Index product, Index slot) const {
+bool Simulator::State::within_reach(Index product, Index slot) const {
   const Slot& s = world_.slots[slot];
   if (at_ != world_.places[s.place].location) return false;
   const Torso& torso = robot().torso;
@@ -577,13 +688,13 @@ bool Simulator::within_reach(Index product, Index slot) const {
   return centre >= torso.reach_min && centre <= torso.reach_max;
 }
 
-bool Simulator::fits(Index product, Index slot) const {
+bool Simulator::State::fits(Index product, Index slot) const {
   const Product& p = world_.products[product];
   const Slot& s = world_.slots[slot];
   return p.width <= s.width && p.height <= s.height && p.depth <= s.depth;
 }
 
-void Simulator::drop(Index product, Index slot, std::string_view& why) {
+void Simulator::State::drop(Index product, Index slot, std::string_view& why) {
   Product& p = world_.products[product];
   p.slot = slot;
   if (slot != no_index) slot_occupant_[slot] = product;
@@ -591,7 +702,7 @@ void Simulator::drop(Index product, Index slot, std::string_view& why) {
   why = p.fragile ? cause::object_broken : cause::object_dropped;
 }
 
-void Simulator::complete_pick(Record& r) {
+void Simulator::State::complete_pick(Record& r) {
   const Robot& robot = world_.robots[robot_];
   const Arm& arm = robot.arms[r.arm];
   const Gripper& g = arm.gripper;
@@ -654,7 +765,7 @@ void Simulator::complete_pick(Record& r) {
   state.holding = r.product;
 }
 
-void Simulator::complete_place(Record& r) {
+void Simulator::State::complete_place(Record& r) {
   const Arm& arm = world_.robots[robot_].arms[r.arm];
   ArmState& state = arms_[r.arm];
   auto fail = [&](std::string_view why) {
@@ -680,7 +791,7 @@ void Simulator::complete_place(Record& r) {
   slot_occupant_[r.slot] = held;
 }
 
-void Simulator::complete_push(Record& r) {
+void Simulator::State::complete_push(Record& r) {
   const Arm& arm = world_.robots[robot_].arms[r.arm];
   auto fail = [&](std::string_view why) {
     r.state = SkillState::failed;
@@ -706,7 +817,7 @@ void Simulator::complete_push(Record& r) {
 // ---------------------------------------------------------------------------------------------
 // Perception
 
-PreparedQuery Simulator::resolve(const skills::PerceptionQuery& q) const {
+PreparedQuery Simulator::State::resolve(const skills::PerceptionQuery& q) const {
   PreparedQuery p;
   p.predicate = q.predicate;
   auto lookup = [&](std::string_view name, std::initializer_list<Entity::Type> types,
@@ -753,7 +864,7 @@ PreparedQuery Simulator::resolve(const skills::PerceptionQuery& q) const {
   return p;
 }
 
-bool Simulator::truth(const PreparedQuery& q) const {
+bool Simulator::State::truth(const PreparedQuery& q) const {
   switch (q.predicate) {
     case Predicate::is_holding:
       for (Index a = 0; a < arms_.size(); ++a) {
@@ -789,18 +900,18 @@ bool Simulator::truth(const PreparedQuery& q) const {
   return false;
 }
 
-skills::Observation Simulator::observe(const PreparedQuery& q) {
+skills::Observation Simulator::State::observe(const PreparedQuery& q) {
   const double flip = world_.perception.flip[static_cast<std::size_t>(q.predicate)];
   bool value = truth(q);
   if (flip > 0 && uniform(perception_rng_) < flip) value = !value;
   return {value, 1.0 - flip};
 }
 
-skills::Observation Simulator::observe(const skills::PerceptionQuery& query) {
+skills::Observation Simulator::State::observe(const skills::PerceptionQuery& query) {
   return observe(resolve(query));
 }
 
-std::vector<skills::FaultSignal> Simulator::poll_fault_signals() {
+std::vector<skills::FaultSignal> Simulator::State::poll_fault_signals() {
   std::vector<skills::FaultSignal> out;
   out.swap(signals_);
   return out;
@@ -809,38 +920,38 @@ std::vector<skills::FaultSignal> Simulator::poll_fault_signals() {
 // ---------------------------------------------------------------------------------------------
 // Truth inspection
 
-Pose Simulator::pose_of(std::string_view product) const {
+Pose Simulator::State::pose_of(std::string_view product) const {
   const Entity* e = find(product);
   if (!e || e->type != Entity::product)
     throw std::invalid_argument("unknown product '" + std::string(product) + "'");
   return world_.products[e->index].pose;
 }
 
-Health Simulator::health_of(std::string_view component) const {
+Health Simulator::State::health_of(std::string_view component) const {
   const Entity* e = find(component);
   if (!e || e->type != Entity::component)
     throw std::invalid_argument("unknown component '" + std::string(component) + "'");
   return world_.components[e->index].health;
 }
 
-int Simulator::uses_of(std::string_view component) const {
+int Simulator::State::uses_of(std::string_view component) const {
   const Entity* e = find(component);
   if (!e || e->type != Entity::component)
     throw std::invalid_argument("unknown component '" + std::string(component) + "'");
   return comp_[e->index].uses;
 }
 
-std::string Simulator::robot_location() const {
+std::string Simulator::State::robot_location() const {
   return at_ == no_index ? std::string() : world_.locations[at_].name;
 }
 
-std::string Simulator::held_by(std::string_view arm) const {
+std::string Simulator::State::held_by(std::string_view arm) const {
   const Index a = arm_of(arm);
   if (a == no_index) throw std::invalid_argument("unknown arm '" + std::string(arm) + "'");
   return arms_[a].holding == no_index ? std::string() : world_.products[arms_[a].holding].name;
 }
 
-std::string Simulator::slot_of(std::string_view product) const {
+std::string Simulator::State::slot_of(std::string_view product) const {
   const Entity* e = find(product);
   if (!e || e->type != Entity::product)
     throw std::invalid_argument("unknown product '" + std::string(product) + "'");
@@ -848,10 +959,103 @@ std::string Simulator::slot_of(std::string_view product) const {
   return s == no_index ? std::string() : world_.slots[s].name;
 }
 
-bool Simulator::gripper_shut_down(std::string_view arm) const {
+bool Simulator::State::gripper_shut_down(std::string_view arm) const {
   const Index a = arm_of(arm);
   if (a == no_index) throw std::invalid_argument("unknown arm '" + std::string(arm) + "'");
   return arms_[a].shutdown_until >= 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Simulator: the public face, forwarding to its State
+
+Simulator::Simulator(World world, std::string_view robot, std::optional<std::uint64_t> seed)
+    : s_(std::make_unique<State>(std::move(world), robot, seed)) {}
+Simulator::Simulator(const Simulator& other) : s_(std::make_unique<State>(*other.s_)) {}
+Simulator& Simulator::operator=(const Simulator& other) {
+  if (this != &other) s_ = std::make_unique<State>(*other.s_);
+  return *this;
+}
+Simulator::Simulator(Simulator&& other) noexcept = default;
+Simulator& Simulator::operator=(Simulator&& other) noexcept = default;
+Simulator::~Simulator() = default;
+
+void Simulator::reset(std::optional<std::uint64_t> seed) {
+  s_->reset(seed);
+}
+double Simulator::now() const {
+  return s_->now_;
+}
+void Simulator::advance(double seconds) {
+  s_->advance(seconds);
+}
+void Simulator::advance_to(double time) {
+  s_->advance_to(time);
+}
+SkillStatus Simulator::run(SkillId id) {
+  return s_->run(id);
+}
+SkillId Simulator::start(const skills::SkillRequest& request) {
+  return s_->start(request);
+}
+SkillStatus Simulator::status(SkillId id) const {
+  return s_->status(id);
+}
+bool Simulator::cancel(SkillId id) {
+  return s_->cancel(id);
+}
+std::string Simulator::describe(SkillId id) const {
+  return s_->describe(id);
+}
+PreparedSkill Simulator::prepare(const skills::SkillRequest& request) const {
+  return s_->prepare(request);
+}
+SkillId Simulator::start(const PreparedSkill& skill) {
+  return s_->start(skill);
+}
+skills::Observation Simulator::observe(const skills::PerceptionQuery& query) {
+  return s_->observe(query);
+}
+skills::Observation Simulator::observe(const PreparedQuery& query) {
+  return s_->observe(query);
+}
+bool Simulator::truth(const PreparedQuery& query) const {
+  return s_->truth(query);
+}
+PreparedQuery Simulator::resolve(const skills::PerceptionQuery& query) const {
+  return s_->resolve(query);
+}
+std::vector<skills::FaultSignal> Simulator::poll_fault_signals() {
+  return s_->poll_fault_signals();
+}
+const World& Simulator::world() const {
+  return s_->world_;
+}
+const Robot& Simulator::robot() const {
+  return s_->world_.robots[s_->robot_];
+}
+Pose Simulator::pose_of(std::string_view product) const {
+  return s_->pose_of(product);
+}
+Health Simulator::health_of(std::string_view component) const {
+  return s_->health_of(component);
+}
+std::string Simulator::robot_location() const {
+  return s_->robot_location();
+}
+std::string Simulator::held_by(std::string_view arm) const {
+  return s_->held_by(arm);
+}
+std::string Simulator::slot_of(std::string_view product) const {
+  return s_->slot_of(product);
+}
+bool Simulator::gripper_shut_down(std::string_view arm) const {
+  return s_->gripper_shut_down(arm);
+}
+int Simulator::uses_of(std::string_view component) const {
+  return s_->uses_of(component);
+}
+void Simulator::fail_component(std::string_view component) {
+  s_->fail_component(component);
 }
 
 }  // namespace airet::sim

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "airet/bounded_input.hpp"
 #include "airet/sim/world.hpp"
 #include "airet/skills/perception.hpp"
 
@@ -60,6 +61,10 @@ std::string_view to_string(PlaceType type) {
 
 namespace {
 
+constexpr std::size_t kMaxWorldBytes = std::size_t{4} << 20;  // the AIR-lab world is 8 kB
+constexpr std::size_t kMaxNameLength = 256;
+constexpr int kMaxExtendsDepth = 8;
+
 template <class T>
 Index find_by_name(const std::vector<T>& items, std::string_view name) {
   for (std::size_t i = 0; i < items.size(); ++i)
@@ -81,6 +86,17 @@ struct Src {
   }
 };
 
+// A mapping key as text; a complex key (a list or a mapping used as a key) is refused.
+std::string key_text(const Src& key, const std::string& where) {
+  if (!key.node.IsScalar())
+    key.fail("a key in " + where + " must be a single word, not a list or mapping");
+  return key.node.Scalar();
+}
+
+std::string in_quotes(std::string_view value) {
+  return "'" + airet::shortened(value) + "'";
+}
+
 // Reads one mapping: takes the keys it knows, then `done()` rejects any other key.
 class MapReader {
  public:
@@ -88,9 +104,9 @@ class MapReader {
     if (!src_.node.IsMap()) src_.fail(what_ + " must be a mapping");
     std::set<std::string> keys;
     for (auto it = src_.node.begin(); it != src_.node.end(); ++it) {
-      const auto key = it->first.as<std::string>();
+      const auto key = key_text({it->first, src_.file}, what_);
       if (!keys.insert(key).second)
-        Src{it->first, src_.file}.fail("duplicate key '" + key + "' in " + what_);
+        Src{it->first, src_.file}.fail("duplicate key " + in_quotes(key) + " in " + what_);
     }
   }
 
@@ -145,11 +161,11 @@ class MapReader {
 
   void done() const {
     for (auto it = src_.node.begin(); it != src_.node.end(); ++it) {
-      const auto key = it->first.as<std::string>();
+      const auto key = key_text({it->first, src_.file}, what_);
       if (!known_.count(key)) {
         std::string allowed;
         for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
-        Src{it->first, src_.file}.fail("unknown key '" + key + "' in " + what_ +
+        Src{it->first, src_.file}.fail("unknown key " + in_quotes(key) + " in " + what_ +
                                        " (known: " + allowed + ")");
       }
     }
@@ -165,7 +181,7 @@ class MapReader {
     std::istringstream in(t);
     in >> v;
     if (!in || !(in >> std::ws).eof() || !std::isfinite(v))
-      s.fail(what_ + ": '" + key + "' must be a finite number, not '" + t + "'");
+      s.fail(what_ + ": '" + key + "' must be a finite number, not " + in_quotes(t));
     return v;
   }
 
@@ -193,7 +209,7 @@ E choose(MapReader& r, const std::string& key,
     if (name == t) return value;
     allowed += (allowed.empty() ? "" : ", ") + name;
   }
-  s.fail(r.what() + ": '" + key + "' is '" + t + "', expected one of " + allowed);
+  s.fail(r.what() + ": '" + key + "' is " + in_quotes(t) + ", expected one of " + allowed);
 }
 
 // Where each named thing was declared, for messages about cross-references.
@@ -201,31 +217,42 @@ struct Marks {
   std::map<std::string, Src> by_name;
 };
 
+// The sections of a world after `extends`: single sections replaced whole, the named lists
+// (locations, places, products, robots, faults) merged item by item.
+struct Sections {
+  std::map<std::string, Src> single;
+  std::map<std::string, std::vector<Src>> lists;
+};
+
 class Loader {
  public:
   World world;
 
-  void section_names(const std::map<std::string, Src>& sections) { sections_ = sections; }
+  explicit Loader(Sections sections) : sections_(std::move(sections)) {}
 
   void load() {
     auto get = [&](const std::string& key) -> const Src* {
-      auto it = sections_.find(key);
-      return it == sections_.end() ? nullptr : &it->second;
+      auto it = sections_.single.find(key);
+      return it == sections_.single.end() ? nullptr : &it->second;
+    };
+    auto list = [&](const std::string& key) -> const std::vector<Src>* {
+      auto it = sections_.lists.find(key);
+      return it == sections_.lists.end() ? nullptr : &it->second;
     };
     if (const Src* s = get("name")) world.name = s->node.Scalar();
-    if (const Src* s = get("locations")) read_locations(*s);
-    if (const Src* s = get("places"))
+    if (const auto* s = list("locations")) read_locations(*s);
+    if (const auto* s = list("places"))
       read_places(*s);
     else
       fail_top("missing required section 'places'");
     if (const Src* s = get("travel")) read_travel(*s);
-    if (const Src* s = get("products")) read_products(*s);
-    if (const Src* s = get("robots"))
+    if (const auto* s = list("products")) read_products(*s);
+    if (const auto* s = list("robots"))
       read_robots(*s);
     else
       fail_top("missing required section 'robots'");
     if (const Src* s = get("detection")) world.detection = read_detection(*s, "detection", {});
-    if (const Src* s = get("faults")) read_faults(*s);
+    if (const auto* s = list("faults")) read_faults(*s);
     if (const Src* s = get("rules")) read_rules(*s);
     if (const Src* s = get("durations")) read_durations(*s);
     if (const Src* s = get("perception")) read_perception(*s);
@@ -234,14 +261,18 @@ class Loader {
   std::string top_file;
 
  private:
-  std::map<std::string, Src> sections_;
+  Sections sections_;
   std::set<std::string> names_;  // every declared name: they must be unique across the world
 
   [[noreturn]] void fail_top(const std::string& what) { throw WorldError(top_file, 0, what); }
 
   void declare(MapReader& r, const std::string& name) {
     if (name.empty()) r.at("name").fail(r.what() + ": 'name' must not be empty");
-    if (!names_.insert(name).second) r.at("name").fail("the name '" + name + "' is declared twice");
+    if (name.size() > kMaxNameLength)
+      r.at("name").fail(r.what() + ": the name " + in_quotes(name) + " is longer than " +
+                        std::to_string(kMaxNameLength) + " characters");
+    if (!names_.insert(name).second)
+      r.at("name").fail("the name " + in_quotes(name) + " is declared twice");
   }
 
   static Src list_of(const Src& s, const std::string& what) {
@@ -258,8 +289,8 @@ class Loader {
             dummy.to_number({p.node[1], p.file}, "position")};
   }
 
-  void read_locations(const Src& s) {
-    for (const Src& item : items(list_of(s, "locations"))) {
+  void read_locations(const std::vector<Src>& list) {
+    for (const Src& item : list) {
       MapReader r(item, "location");
       Location loc;
       loc.name = r.text("name");
@@ -270,8 +301,8 @@ class Loader {
     }
   }
 
-  void read_places(const Src& s) {
-    for (const Src& item : items(list_of(s, "places"))) {
+  void read_places(const std::vector<Src>& list) {
+    for (const Src& item : list) {
       MapReader r(item, "place");
       Place place;
       place.name = r.text("name");
@@ -330,7 +361,7 @@ class Loader {
   Index location_ref(MapReader& r, const std::string& key) {
     const std::string name = r.text(key);
     const Index i = world.location_index(name);
-    if (i == no_index) r.at(key).fail(r.what() + ": unknown location or place '" + name + "'");
+    if (i == no_index) r.at(key).fail(r.what() + ": unknown location or place " + in_quotes(name));
     return i;
   }
 
@@ -347,9 +378,9 @@ class Loader {
     }
   }
 
-  void read_products(const Src& s) {
+  void read_products(const std::vector<Src>& list) {
     std::vector<bool> slot_taken(world.slots.size(), false);
-    for (const Src& item : items(list_of(s, "products"))) {
+    for (const Src& item : list) {
       MapReader r(item, "product");
       Product p;
       p.name = r.text("name");
@@ -372,7 +403,7 @@ class Loader {
       const std::string slot_name = r.text("slot");
       p.slot = world.slot_index(slot_name);
       if (p.slot == no_index)
-        r.at("slot").fail("product " + p.name + ": unknown slot '" + slot_name + "'");
+        r.at("slot").fail("product " + p.name + ": unknown slot " + in_quotes(slot_name));
       const Slot& slot = world.slots[p.slot];
       if (slot_taken[p.slot])
         r.at("slot").fail("product " + p.name + ": slot " + slot_name + " is already occupied");
@@ -417,8 +448,8 @@ class Loader {
     return out;
   }
 
-  void read_robots(const Src& s) {
-    for (const Src& item : items(list_of(s, "robots"))) {
+  void read_robots(const std::vector<Src>& list) {
+    for (const Src& item : list) {
       MapReader r(item, "robot");
       Robot robot;
       robot.name = r.text("name");
@@ -517,14 +548,14 @@ class Loader {
     return d;
   }
 
-  void read_faults(const Src& s) {
-    for (const Src& item : items(list_of(s, "faults"))) {
+  void read_faults(const std::vector<Src>& list) {
+    for (const Src& item : list) {
       MapReader r(item, "fault");
       Fault f;
       const std::string name = r.text("component");
       f.component = world.component_index(name);
       if (f.component == no_index)
-        r.at("component").fail("fault: unknown component '" + name + "'");
+        r.at("component").fail("fault: unknown component " + in_quotes(name));
       f.kind = r.text("kind", "failed");
       if (f.kind != "failed") r.at("kind").fail("fault: 'kind' must be failed");
       int triggers = 0;
@@ -610,10 +641,78 @@ const std::set<std::string> top_level_keys = {
     "airet_world", "name",   "seed",      "extends", "locations", "places",    "travel",
     "products",    "robots", "detection", "faults",  "rules",     "durations", "perception"};
 
-// Collects the top-level sections of a file and, through `extends`, of the files it builds on:
-// a section in the extending file replaces the same section of the base file.
-void collect(const std::string& text, const std::string& file, int depth,
-             std::map<std::string, Src>& sections) {
+// The sections whose items an extending file can add, replace or remove one by one, and the key
+// that names an item (a fault is named by its component).
+const std::map<std::string, std::string> named_lists = {{"locations", "name"},
+                                                        {"places", "name"},
+                                                        {"products", "name"},
+                                                        {"robots", "name"},
+                                                        {"faults", "component"}};
+
+std::string item_name(const Src& item, const std::string& name_key) {
+  if (!item.node.IsMap()) return {};
+  const YAML::Node& map = item.node;
+  const YAML::Node name = map[name_key];
+  return name && name.IsScalar() ? name.Scalar() : std::string();
+}
+
+// A named list given in a file: a list replaces the base's list whole; a mapping
+// {merge: [...], remove: [names]} adds or replaces single items by name and removes others.
+void merge_list(const std::string& section, const Src& given, std::vector<Src>& items_so_far) {
+  const std::string& name_key = named_lists.at(section);
+  if (given.node.IsSequence()) {
+    items_so_far = items(given);
+    return;
+  }
+  if (!given.node.IsMap())
+    given.fail("'" + section + "' must be a list, or a mapping with 'merge' and 'remove'");
+  MapReader r(given, "'" + section + "'");
+  auto find = [&](const std::string& name) {
+    return std::find_if(items_so_far.begin(), items_so_far.end(),
+                        [&](const Src& s) { return item_name(s, name_key) == name; });
+  };
+  if (r.has("remove"))
+    for (const Src& n : items(r.sequence("remove"))) {
+      if (!n.node.IsScalar()) n.fail("'" + section + "': 'remove' must list " + name_key + "s");
+      const auto at = find(n.node.Scalar());
+      if (at == items_so_far.end())
+        n.fail("'" + section + "': cannot remove " + in_quotes(n.node.Scalar()) +
+               ": the extended world has none by that " + name_key);
+      items_so_far.erase(at);
+    }
+  if (r.has("merge"))
+    for (const Src& item : items(r.sequence("merge"))) {
+      const std::string name = item_name(item, name_key);
+      const auto at = name.empty() ? items_so_far.end() : find(name);
+      if (at == items_so_far.end())
+        items_so_far.push_back(item);
+      else
+        *at = item;
+    }
+  r.done();
+}
+
+std::string read_world_text(const std::string& file, const Src* referrer) {
+  const airet::BoundedRead read = airet::read_bounded(file, kMaxWorldBytes);
+  if (!read.opened) {
+    if (referrer != nullptr) referrer->fail("cannot read the extended world file " + file);
+    throw WorldError(file, 0, "cannot read the world file");
+  }
+  if (read.too_big)
+    throw WorldError(file, 0,
+                     "the file is larger than a world file may be (" +
+                         airet::byte_count(kMaxWorldBytes) + "); refused before reading it");
+  return read.text;
+}
+
+// Collects the top-level sections of a file and, through `extends`, of the files it builds on.
+// `chain` holds the files being read, outermost first, to name an `extends` cycle.
+void collect(const std::string& text, const std::string& file, std::vector<std::string>& chain,
+             Sections& sections) {
+  if (text.size() > kMaxWorldBytes)
+    throw WorldError(
+        file, 0,
+        "the text is larger than a world file may be (" + airet::byte_count(kMaxWorldBytes) + ")");
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -625,27 +724,42 @@ void collect(const std::string& text, const std::string& file, int depth,
   const Src version = top.at("airet_world");
   if (!version.node.IsScalar() || version.node.Scalar() != "1")
     version.fail("unsupported 'airet_world' version (this reader knows 1)");
-  std::map<std::string, Src> mine;
+  std::vector<std::pair<std::string, Src>> mine;
   for (auto it = root.begin(); it != root.end(); ++it) {
-    const auto key = it->first.as<std::string>();
+    const auto key = key_text({it->first, file}, "the world file");
     if (!top_level_keys.count(key)) {
       std::string allowed;
       for (const auto& k : top_level_keys) allowed += (allowed.empty() ? "" : ", ") + k;
-      Src{it->first, file}.fail("unknown key '" + key + "' in world file (known: " + allowed + ")");
+      Src{it->first, file}.fail("unknown key " + in_quotes(key) +
+                                " in world file (known: " + allowed + ")");
     }
-    mine.emplace(key, Src{it->second, file});
+    mine.emplace_back(key, Src{it->second, file});
   }
-  if (auto e = mine.find("extends"); e != mine.end()) {
-    if (depth > 8) e->second.fail("'extends' nests too deeply");
-    if (!e->second.node.IsScalar()) e->second.fail("'extends' must be a file name");
-    const auto base = std::filesystem::path(file).parent_path() / e->second.node.Scalar();
-    std::ifstream in(base);
-    if (!in) e->second.fail("cannot read the extended world file " + base.string());
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    collect(buffer.str(), base.string(), depth + 1, sections);
+  for (const auto& [key, e] : mine) {
+    if (key != "extends") continue;
+    if (!e.node.IsScalar() || e.node.Scalar().empty()) e.fail("'extends' must be a file name");
+    if (e.node.Scalar().size() > 4096) e.fail("'extends' names an over-long path");
+    const auto base = (std::filesystem::path(file).parent_path() / e.node.Scalar()).string();
+    std::error_code ec;
+    const auto canonical = std::filesystem::weakly_canonical(base, ec).string();
+    chain.push_back(std::filesystem::weakly_canonical(file, ec).string());
+    if (const auto at = std::find(chain.begin(), chain.end(), canonical); at != chain.end()) {
+      std::string cycle;
+      for (auto f = at; f != chain.end(); ++f)
+        cycle += std::filesystem::path(*f).filename().string() + " → ";
+      e.fail("'extends' cycle: " + cycle + std::filesystem::path(canonical).filename().string());
+    }
+    if (static_cast<int>(chain.size()) > kMaxExtendsDepth)
+      e.fail("'extends' nests more than " + std::to_string(kMaxExtendsDepth) + " files deep");
+    collect(read_world_text(base, &e), base, chain, sections);
+    chain.pop_back();
   }
-  for (auto& [key, src] : mine) sections.insert_or_assign(key, src);
+  for (const auto& [key, src] : mine) {
+    if (named_lists.count(key))
+      merge_list(key, src, sections.lists[key]);
+    else
+      sections.single.insert_or_assign(key, src);
+  }
 }
 
 }  // namespace
@@ -679,32 +793,34 @@ double World::travel_time(Index from, Index to, double speed) const {
 }
 
 World parse_world(const std::string& text, const std::string& source_name) {
-  std::map<std::string, Src> sections;
-  collect(text, source_name, 0, sections);
-  Loader loader;
-  loader.top_file = source_name;
-  loader.section_names(sections);
-  loader.load();
-  if (auto s = sections.find("seed"); s != sections.end()) {
-    const YAML::Node& n = s->second.node;
-    unsigned long long seed = 0;
-    std::istringstream in(n.IsScalar() ? n.Scalar() : std::string("x"));
-    in >> seed;
-    if (!in || !(in >> std::ws).eof()) s->second.fail("'seed' must be a whole number >= 0");
-    loader.world.seed = seed;
+  Sections sections;
+  std::vector<std::string> chain;
+  try {
+    collect(text, source_name, chain, sections);
+  } catch (const YAML::Exception& e) {  // a safety net: the readers above check before converting
+    throw WorldError(source_name, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML: " + e.msg);
   }
-  if (auto s = sections.find("name"); s != sections.end() && !s->second.node.IsScalar())
-    s->second.fail("'name' must be a single value");
+  const auto seed = sections.single.find("seed");
+  const auto name = sections.single.find("name");
+  Loader loader(sections);
+  loader.top_file = source_name;
+  loader.load();
+  if (seed != sections.single.end()) {
+    const YAML::Node& n = seed->second.node;
+    unsigned long long value = 0;
+    std::istringstream in(n.IsScalar() ? n.Scalar() : std::string("x"));
+    in >> value;
+    if (!in || !(in >> std::ws).eof()) seed->second.fail("'seed' must be a whole number >= 0");
+    loader.world.seed = value;
+  }
+  if (name != sections.single.end() && !name->second.node.IsScalar())
+    name->second.fail("'name' must be a single value");
   loader.world.source = source_name;
   return std::move(loader.world);
 }
 
 World load_world(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw WorldError(path.string(), 0, "cannot read the world file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_world(buffer.str(), path.string());
+  return parse_world(read_world_text(path.string(), nullptr), path.string());
 }
 
 }  // namespace airet::sim

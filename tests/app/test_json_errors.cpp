@@ -61,4 +61,67 @@ TEST(JsonErrors, WithoutJsonNothingIsPrintedOnStdout) {
   EXPECT_FALSE(r.err.empty());
 }
 
+// The commands that used to print shapes of their own (issue #11) print the same one.
+TEST(JsonErrors, SimCheckBtRunAndKbCheckShareTheShape) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("airet-json-shapes-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto world = dir / "bad.yaml";
+  std::ofstream(world) << "airet_world: 1\nsmell: fresh\n";
+  auto e = error_of(run_cli({"sim", "check", world.string(), "--json"}));
+  EXPECT_EQ(e["kind"], "world");
+  EXPECT_EQ(e["file"], world.string());
+  EXPECT_EQ(e["line"], 2);
+
+  const auto tree = dir / "bad.xml";
+  std::ofstream(tree) << "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"T\">\n"
+                         "    <NoSuchNode/>\n  </BehaviorTree>\n</root>\n";
+  const auto bt = run_cli({"bt", "run", tree.string(), "--json"});
+  EXPECT_EQ(bt.status, 1);
+  e = error_of(bt);
+  EXPECT_EQ(e["file"], tree.string());
+  EXPECT_EQ(e["line"], 3);
+
+  std::ofstream(dir / "bad.ttl") << "@prefix airet: <http://purl.org/airet/ontology#> .\n"
+                                    "@prefix lab: <http://purl.org/airet/airlab#> .\n"
+                                    "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+                                    "lab:E a airet:PriorOverPlans ;\n"
+                                    "  airet:valuePriorPlan \"1.5\"^^xsd:double .\n";
+  const auto kb = run_cli({"kb", "check", "--json", "--no-dl", "--kb",
+                           source_path("ontology").string(), "--kb", (dir / "bad.ttl").string()});
+  EXPECT_EQ(kb.status, 1);
+  const auto doc = nlohmann::json::parse(kb.out);  // the report, with the first error beside it
+  EXPECT_FALSE(doc["ok"].get<bool>());
+  e = error_of(kb);
+  EXPECT_EQ(e["kind"], "knowledge");
+  EXPECT_EQ(e["file"], (dir / "bad.ttl").string());
+  EXPECT_EQ(e["line"], 5);
+  EXPECT_NE(e["message"].get<std::string>().find("outside [0, 1]"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// The last resort: memory runs out (here under a 150 MB address-space limit) and the CLI says so.
+TEST(JsonErrors, OutOfMemoryIsAClearMessage) {
+  const auto model = std::filesystem::temp_directory_path() /
+                     ("airet-oom-" + std::to_string(::getpid()) + ".json");
+  // 2^20 policies of 20 steps: inside the policy bound, but over 1 GB to enumerate.
+  std::ofstream(model) << R"({"A": [[[1.0]]], "B": [[[[1.0, 1.0]]]], "obs": [[0]],
+                              "params": {"policy_len": 20}})";
+  const std::string command = "ulimit -v 150000; exec " + airet::testing::shell_quote(AIRET_CLI) +
+                              " aif --json --model " + airet::testing::shell_quote(model.string()) +
+                              " 2>&1";
+  FILE* pipe = ::popen(("sh -c " + airet::testing::shell_quote(command)).c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  std::filesystem::remove(model);
+  EXPECT_EQ(WEXITSTATUS(status), 1) << out;
+  EXPECT_NE(out.find("airet: out of memory"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"kind\": \"out_of_memory\""), std::string::npos) << out;
+}
+#endif
+
 }  // namespace

@@ -51,7 +51,10 @@ TEST(BtCli, LoadErrorsAreJsonAndExitOne) {
   auto r = run_cli({"bt", "run", source_path("examples/trees/04_bad_unknown_node.xml"), "--json"});
   EXPECT_EQ(r.status, 1);
   auto j = nlohmann::json::parse(r.out);
-  EXPECT_NE(j["error"].get<std::string>().find("04_bad_unknown_node.xml:6:"), std::string::npos);
+  // The one --json error shape (issue #11): {"error": {kind, message, file, line, column}}.
+  EXPECT_NE(j["error"]["file"].get<std::string>().find("04_bad_unknown_node.xml"),
+            std::string::npos);
+  EXPECT_EQ(j["error"]["line"], 6) << r.out;
   auto c = run_cli({"bt", "check", source_path("examples/trees/04_bad_unknown_node.xml")});
   EXPECT_EQ(c.status, 1);
   EXPECT_NE(c.err.find(":6: unknown node ID \"OpenGripper\""), std::string::npos) << c.err;

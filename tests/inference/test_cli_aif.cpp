@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -52,7 +53,45 @@ TEST(CliAif, SyntaxErrorNamesTheLine) {
   std::ofstream(path) << "{\n  \"A\": [1,\n}\n";
   const auto r = run_cli({"aif", "--model", path});
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("line 3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(path + ":3:1: syntax error"), std::string::npos) << r.err;
+}
+
+TEST(CliAif, ANumberOutOfDoubleRangeNamesFileAndLine) {
+  const std::string path = ::testing::TempDir() + "/overflow_model.json";
+  std::ofstream(path) << "{\n  \"A\": [[[1.0]]],\n  \"B\": [[[[1e999]]]],\n  \"obs\": [[0]]\n}\n";
+  const auto r = run_cli({"aif", "--model", path, "--json"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(path + ":3:12: number overflow parsing '1e999'"), std::string::npos)
+      << r.err;
+  const auto e = nlohmann::json::parse(r.out)["error"];
+  EXPECT_EQ(e["kind"], "model");
+  EXPECT_EQ(e["file"], path);
+  EXPECT_EQ(e["line"], 3);
+  EXPECT_EQ(e["column"], 12);
+}
+
+TEST(CliAif, AFileTooLargeIsRefusedByItsSizeBeforeReading) {
+  const std::string path = ::testing::TempDir() + "/huge_model.json";
+  std::ofstream(path) << "{}";
+  std::filesystem::resize_file(path, std::uintmax_t{65} << 20);  // sparse: nothing is written
+  const auto r = run_cli({"aif", "--model", path});
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(path + ": the file is larger than a model file may be (64 MiB)"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(CliAif, APolicySpaceTooLargeIsRefusedAtOnceWithItsSize) {
+  // 4 controls, policy_len 30: 4^30 policies would take terabytes.
+  const std::string path = ::testing::TempDir() + "/huge_policy_model.json";
+  std::ofstream(path) << R"({"A": [[[1.0]]], "B": [[[[1.0, 1.0, 1.0, 1.0]]]], "obs": [[0]],
+                            "params": {"policy_len": 30}})";
+  const auto r = run_cli({"aif", "--model", path});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("params.policy_len: the policy space (4)^30 is larger than 1048576"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(CliAif, MissingModelOptionIsUsageError) {

@@ -150,3 +150,43 @@ TEST(ModelValidation, UnknownKeysAndParameterValues) {
   j["params"] = {{"policy_len", 0}};
   EXPECT_EQ(error_of(j), "params.policy_len: must be at least 1");
 }
+
+// Spaces that would not fit in memory are refused before anything is allocated for them.
+TEST(ModelValidation, AJointOutcomeSpaceTooLargeIsRefusedWithItsSize) {
+  json j = json::parse(R"({"B": [[[[1.0]]]], "obs": [[]]})");
+  j["A"] = json::array();
+  for (int m = 0; m < 20; ++m)
+    j["A"].push_back(
+        json::parse("[[0.1],[0.1],[0.1],[0.1],[0.1],"
+                    "[0.1],[0.1],[0.1],[0.1],[0.1]]"));
+  j["obs"][0] = std::vector<int>(20, 0);
+  const auto e = error_of(j);
+  EXPECT_NE(e.find("A: the joint outcome space 10 x 10 x"), std::string::npos) << e;
+  EXPECT_NE(e.find("larger than 4194304 entries"), std::string::npos) << e;
+  // The per-modality form of the information gain does not need the joint space.
+  j["params"] = {{"info_gain", "per_modality"}};
+  EXPECT_EQ(error_of(j), "");
+}
+
+TEST(ModelValidation, APolicySpaceTooLargeIsRefusedUnlessThePoliciesAreGiven) {
+  json j = fixture();
+  j["params"] = {{"policy_len", 21}};  // 2^21 policies
+  EXPECT_NE(error_of(j).find("params.policy_len: the policy space (2)^21 is larger than 1048576"),
+            std::string::npos)
+      << error_of(j);
+  j["params"] = {{"policy_len", 20}};  // 2^20: at the limit, allowed
+  j["policies"] = json::parse("[[[0]], [[1]]]");
+  EXPECT_EQ(error_of(j), "");
+}
+
+TEST(ModelValidation, TheAgentRefusesTheSameSpaces) {
+  ModelFile f = parse_model(fixture());
+  Params p = f.params;
+  p.policy_len = 40;
+  try {
+    Agent agent(f.model, p, std::nullopt, {});
+    ADD_FAILURE() << "accepted 2^40 policies";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("(2)^40"), std::string::npos) << e.what();
+  }
+}

@@ -34,8 +34,9 @@ TEST(SimCli, CheckRejectsABadWorldWithFileAndLine) {
   const auto j = run_cli({"sim", "check", path.string(), "--json"});
   EXPECT_EQ(j.status, 1);
   const auto doc = nlohmann::json::parse(j.out);
-  EXPECT_FALSE(doc["valid"].get<bool>());
-  EXPECT_EQ(doc["line"], 4);
+  EXPECT_EQ(doc["error"]["kind"], "world");  // the one --json error shape
+  EXPECT_EQ(doc["error"]["file"], path.string());
+  EXPECT_EQ(doc["error"]["line"], 4);
   std::filesystem::remove(path);
   EXPECT_EQ(run_cli({"sim", "check"}).status, 2);
 }

@@ -35,8 +35,9 @@ struct Scenario {
   Expectation expect;
 };
 
-// Throws std::runtime_error "FILE:LINE: what" for a malformed scenario (unknown keys, missing
-// values, a framework or task that does not exist, files that are not there).
+// Throws airet::Error "FILE:LINE: what" (kind "scenario") for a malformed scenario: unknown or
+// duplicate keys, missing values, a list where one value belongs, a framework, task or robot that
+// does not exist, files that are not there, a file over 1 MiB. World errors are sim::WorldError.
 Scenario load_scenario(const std::filesystem::path& file);
 // Every *.yaml in the folder, sorted by id.
 std::vector<Scenario> load_scenarios(const std::filesystem::path& folder);

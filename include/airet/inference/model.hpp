@@ -67,8 +67,22 @@ struct GenerativeModel {
 // 0.93, not 1". The loader prefixes the file name.
 class ModelError : public airet::Error {
  public:
-  explicit ModelError(const std::string& message) : airet::Error(message, "model") {}
+  explicit ModelError(const std::string& message,
+                      std::optional<airet::SourceLocation> where = std::nullopt)
+      : airet::Error(message, "model", std::move(where)) {}
 };
+
+// The largest spaces a model may span; beyond them the engine would exhaust memory or run for
+// hours, so the model is refused before anything is allocated for them.
+inline constexpr std::size_t kMaxJointStates = std::size_t{1} << 22;
+inline constexpr std::size_t kMaxJointOutcomes = std::size_t{1} << 22;  // joint info gain only
+inline constexpr std::size_t kMaxPolicies = std::size_t{1} << 20;
+
+// Refuses (ModelError naming the size) a model whose joint state space, joint outcome space (when
+// the joint form of the state information gain needs it) or policy space (when the policies are
+// to be enumerated from policy_len) is larger than the limits above. Needs num_states,
+// num_controls and num_obs only.
+void check_model_size(const GenerativeModel& model, const Params& params, bool enumerate_policies);
 
 // pymdp's np.allclose(sum, 1): |sum - 1| <= 1e-8 + 1e-5.
 inline constexpr double kNormalisationTolerance = 1e-8 + 1e-5;

@@ -15,11 +15,10 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
-#include <random>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "airet/sim/world.hpp"
@@ -62,13 +61,19 @@ class Simulator final : public skills::RobotBackend {
   Simulator(World world, std::string_view robot, std::optional<std::uint64_t> seed = {});
   static Simulator from_file(const std::filesystem::path& world_file, std::string_view robot,
                              std::optional<std::uint64_t> seed = {});
+  // A copy continues independently from the same truth, time and random streams.
+  Simulator(const Simulator& other);
+  Simulator& operator=(const Simulator& other);
+  Simulator(Simulator&& other) noexcept;
+  Simulator& operator=(Simulator&& other) noexcept;
+  ~Simulator() override;
 
   // Back to the world's initial truth at time 0 with a new seed (default: the world's), keeping
   // the resolved names: cheap, for Monte-Carlo runs. Skill ids keep counting up.
   void reset(std::optional<std::uint64_t> seed = {});
 
   // Simulated time, seconds since the start (skills::RobotBackend).
-  double now() const override { return now_; }
+  double now() const override;
   void wait(double seconds) override { advance(seconds); }
   void advance(double seconds);
   void advance_to(double time);
@@ -98,8 +103,8 @@ class Simulator final : public skills::RobotBackend {
   std::vector<skills::FaultSignal> poll_fault_signals() override;
 
   // Truth inspection.
-  const World& world() const { return world_; }  // current poses, slots and health
-  const Robot& robot() const { return world_.robots[robot_]; }
+  const World& world() const;  // current poses, slots and health
+  const Robot& robot() const;
   Pose pose_of(std::string_view product) const;
   Health health_of(std::string_view component) const;
   std::string robot_location() const;                   // "" while travelling
@@ -112,86 +117,8 @@ class Simulator final : public skills::RobotBackend {
   void fail_component(std::string_view component);
 
  private:
-  struct Record {
-    skills::SkillId id = 0;
-    SkillKind kind = SkillKind::idle;
-    skills::SkillState state = skills::SkillState::failed;
-    std::string_view cause;
-    Index arm = no_index, product = no_index, location = no_index, slot = no_index;
-    double start = 0, end = 0;
-    bool stalled = false;  // started with a failed part: it will not move
-  };
-  struct ArmState {
-    Index holding = no_index;
-    bool busy = false;
-    double heat = 0, heat_time = 0;
-    double shutdown_until = -1;
-  };
-  struct ComponentState {
-    int uses = 0;
-    double failed_at = never;
-    int failed_attempts = 0;
-    bool reported = false;
-    double report_at = never;
-    Index fault = no_index;  // index into world_.faults (indices survive copies)
-  };
-  struct Entity {
-    enum Type : std::uint8_t { location, place, slot, product, arm, gripper, component } type;
-    Index index;
-  };
-  struct NameHash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
-  };
-
-  static constexpr std::size_t record_capacity = 1024;
-
-  World world_;
-  Index robot_;
-  double now_ = 0;
-  Index at_ = no_index;             // current location; no_index while travelling
-  Index last_location_ = no_index;  // where travel started, for travel times
-  bool base_busy_ = false;
-  std::vector<ArmState> arms_;
-  std::vector<ComponentState> comp_;
-  std::vector<Index> slot_occupant_;
-  std::vector<Record> records_;
-  std::vector<std::string> errors_;  // why a request was invalid, by record slot
-  std::vector<std::size_t> active_;  // record slots of running skills
-  skills::SkillId next_id_ = 1;
-  std::vector<skills::FaultSignal> signals_;
-  std::unordered_map<std::string, Entity, NameHash, std::equal_to<>> names_;
-  std::mt19937_64 outcome_rng_, perception_rng_, fault_rng_;
-  double component_event_ = never;  // earliest pending fault or detection report
-  std::vector<std::pair<Pose, Index>> initial_products_;  // the truth at time 0
-  std::vector<Health> initial_health_;
-
-  double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-  bool chance(double p) { return p >= 1 || (p > 0 && uniform(outcome_rng_) < p); }
-
-  const Entity* find(std::string_view name) const;
-  Index arm_of(std::string_view name) const;
-  Record& new_record();
-  const Record* record(skills::SkillId id) const;
-  skills::SkillId fail_now(Record& r, std::string_view cause);
-  void finish(Record& r);
-  void complete(Record& r);
-  void complete_pick(Record& r);
-  void complete_place(Record& r);
-  void complete_push(Record& r);
-  void release(const Record& r);
-  bool parts_work(const std::vector<Index>& components) const;
-  const Detection& detection_of(Index component) const;
-  void use_components(const std::vector<Index>& components);
-  void use(Index component);
-  void fail_component(Index component, double time);
-  void count_failed_attempt(const Record& r);
-  double next_event_time() const;
-  void refresh_component_event();
-  void process_events_at(double time);
-  bool within_reach(Index product, Index slot) const;
-  bool fits(Index product, Index slot) const;
-  void drop(Index product, Index slot, std::string_view& cause);
+  struct State;  // everything the simulation tracks (simulator.cpp)
+  std::unique_ptr<State> s_;
 };
 
 }  // namespace airet::sim
