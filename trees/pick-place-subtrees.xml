@@ -6,7 +6,8 @@
   <BehaviorTree ID="PickObject">
     <ReactiveSequence>
       <UpdateKnowledge/>
-      <Reason robot_type="TIAGo++" robot="{robot}" task="pick" object="{object}" priors="{pick_priors}"/>
+      <Reason robot_type="TIAGo++" robot="{robot}" task="pick" object="{object}" target="{target}"
+              priors="{pick_priors}"/>
       <Fallback>
         <IsHolding object="{object}"/>
         <DesiredState predicate="isHolding" object="{object}" priors="{pick_priors}"/>

@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
+#include "airet/agent/retry.hpp"
 #include "desire_domain.hpp"
 
 namespace airet::agent {
@@ -102,7 +104,14 @@ class ReasonNode : public bt::SyncActionNode {
 class DesiredStateNode : public bt::StatefulActionNode {
  public:
   DesiredStateNode(const std::string& name, const bt::NodeConfig& config, AgentContext& context)
-      : StatefulActionNode(name, config), context_(context) {}
+      : StatefulActionNode(name, config), context_(context) {
+    context_.settle_ended_skills.emplace_back(this, [this] { settle(); });
+  }
+  ~DesiredStateNode() override {
+    std::erase_if(context_.settle_ended_skills, [this](const auto& s) { return s.first == this; });
+  }
+  DesiredStateNode(const DesiredStateNode&) = delete;
+  DesiredStateNode& operator=(const DesiredStateNode&) = delete;
 
   static PortsList providedPorts() {
     return {InputPort<std::string>("predicate", "isHolding | isPlacedAt | isAt | isReachable"),
@@ -122,6 +131,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     spec_.value = value ? value.value() : true;
     spec_.side = input_or(*this, "side");
     attempts_ = 0;
+    failed_attempts_.clear();
     selector_.reset();
     return step();
   }
@@ -139,6 +149,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
  private:
   struct RunningSkill {
     skills::SkillId id = 0;
+    std::string action;  // the domain action's name
     detail::ActionBinding binding;
     double started_at = 0;
   };
@@ -147,6 +158,13 @@ class DesiredStateNode : public bt::StatefulActionNode {
     if (context_.backend == nullptr)
       throw bt::RuntimeError("node [" + fullPath() + "] runs without a robot backend");
     return *context_.backend;
+  }
+
+  // A skill of this node that ended since the last tick is reported now (see AgentContext).
+  void settle() {
+    if (!running_ || context_.backend == nullptr) return;
+    const auto status = backend().status(running_->id);
+    if (status.state != skills::SkillState::running) finish_skill(status);
   }
 
   NodeStatus step() {
@@ -174,7 +192,9 @@ class DesiredStateNode : public bt::StatefulActionNode {
       observations[o.predicate] = seen.value;
       observed[o.predicate] = seen.value;
     }
-    const auto E = detail::habits_of(domain, priors.get());
+    auto E = detail::habits_of(domain, priors.get());
+    for (std::size_t i = 0; i < E.size(); ++i)
+      if (barred(domain.bindings[i], domain.domain.actions[i].name)) E[i] = barred_prior;
     const auto decision = selector_->decide(domain.goal, observations, E);
     report(domain, decision, observed, E);
 
@@ -201,6 +221,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
       return NodeStatus::FAILURE;
     }
     RunningSkill skill;
+    skill.action = domain.domain.actions[*decision.action].name;
     skill.binding = binding;
     skill.started_at = context_.now();
     skill.id = backend().start(binding.request);
@@ -224,6 +245,56 @@ class DesiredStateNode : public bt::StatefulActionNode {
   void stop_waiting() {
     if (waiting_) backend().cancel(*waiting_);
     waiting_.reset();
+  }
+
+  // The prior of an action the retry rules stop: as unlikely as an infeasible one, so active
+  // inference prefers idle (the desire declines) or another arm.
+  static constexpr double barred_prior = 1e-16;
+
+  bool barred(const detail::ActionBinding& b, const std::string& action) const {
+    if (b.task != "pick" && b.task != "place") return false;
+    const auto rules = context_.strategy->retry_rules();
+    const auto failed = failed_attempts_.find(action);
+    if (failed != failed_attempts_.end() && failed->second >= rules.transient_attempts) return true;
+    for (const auto& bar : context_.barred)
+      if (bar.task == b.task && bar.arm == b.candidate.arm &&
+          (bar.object.empty() || bar.object == spec_.object) && bar.target == spec_.target)
+        return true;
+    return false;
+  }
+
+  // The retry rules (retry.hpp) applied to a pick or place that failed.
+  void judge_failure(const ExecutedAction& a, const std::string& action) {
+    const auto rules = context_.strategy->retry_rules();
+    const auto kind = classify_failure(a.cause);
+    std::string verdict;
+    if (kind == FailureKind::Permanent && rules.bar_permanent) {
+      const bool any_object = a.task == "pick" && a.cause == skills::cause::hand_not_free;
+      context_.barred.push_back(
+          {a.task, a.arm, any_object ? std::string() : a.object, a.target, a.cause});
+      verdict = fmt::format("{} is not retried: {} cannot change by repeating it", action, a.cause);
+    } else if (kind == FailureKind::Transient) {
+      const std::size_t n = ++failed_attempts_[action];
+      if (n < rules.transient_attempts) return;
+      verdict = fmt::format("{} is not retried: {} failed attempts ({}, transient) reach the bound",
+                            action, n, a.cause);
+    } else {
+      return;
+    }
+    Event e;
+    e.time = context_.now();
+    e.kind = "decision";
+    e.message = verdict;
+    e.data = {
+        {"desire", spec_.predicate}, {"action", action}, {"cause", a.cause}, {"retried", false}};
+    context_.log.add(std::move(e));
+  }
+
+  // A hand known emptied lifts the "hand not free" bar on that arm's picks.
+  void lift_hand_bars(const std::string& arm) {
+    std::erase_if(context_.barred, [&](const BarredAction& bar) {
+      return bar.task == "pick" && bar.arm == arm && bar.cause == skills::cause::hand_not_free;
+    });
   }
 
   static bool same_actions(const inference::Domain& a, const inference::Domain& b) {
@@ -253,7 +324,8 @@ class DesiredStateNode : public bt::StatefulActionNode {
     a.ended_at = context_.now();
     if (success && b.task == "pick") context_.held_by[spec_.object] = b.candidate.arm;
     if (success && b.task == "place") context_.held_by.erase(spec_.object);
-    if (context_.strategy != nullptr && !cancelled && (b.task == "pick" || b.task == "place"))
+    const bool manipulation = b.task == "pick" || b.task == "place";
+    if (context_.strategy != nullptr && !cancelled && manipulation)
       context_.strategy->on_outcome(b.candidate, success);
 
     Event e;
@@ -264,8 +336,29 @@ class DesiredStateNode : public bt::StatefulActionNode {
                             success ? "" : " because " + a.cause);
     e.data = to_json(a);
     context_.log.add(std::move(e));
+    if (context_.strategy != nullptr && !cancelled && manipulation) {
+      const auto changes = context_.strategy->on_skill_ended(
+          {b.task, b.candidate, a.object, a.target, success, a.cause});
+      if (!changes.empty()) {
+        Event k;
+        k.time = context_.now();
+        k.kind = "knowledge";
+        std::string text;
+        for (const auto& c : changes) text += (text.empty() ? "" : "; ") + c;
+        k.message = "knowledge updated: " + text;
+        k.data = {{"changes", changes}};
+        context_.log.add(std::move(k));
+      }
+      const bool hand_emptied =
+          b.task == "place" && (success || a.cause == skills::cause::object_dropped ||
+                                a.cause == skills::cause::object_broken);
+      if (hand_emptied) lift_hand_bars(a.arm);
+      if (!success) judge_failure(a, running_->action);
+    }
     context_.log.add_action(std::move(a));
     running_.reset();
+    // The next decision is told again, even when it repeats this one: each attempt is a line.
+    last_choice_.clear();
   }
 
   // The desire cannot be reached: the robot stays idle rather than try (thesis case 1-B).
@@ -326,6 +419,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
   std::optional<RunningSkill> running_;
   std::optional<skills::SkillId> waiting_;  // the idle skill of the last idle decision
   std::size_t attempts_ = 0;
+  std::map<std::string, std::size_t> failed_attempts_;  // per domain action, this activation
   std::string last_choice_;
 };
 
@@ -341,6 +435,7 @@ class UpdateKnowledgeNode : public bt::SyncActionNode {
  protected:
   NodeStatus tick() override {
     if (context_.backend == nullptr) return NodeStatus::SUCCESS;
+    for (const auto& [node, settle] : context_.settle_ended_skills) settle();
     for (const auto& signal : context_.backend->poll_fault_signals()) apply(signal);
     return NodeStatus::SUCCESS;
   }

@@ -1,5 +1,5 @@
-// `airet run`, `airet cases`, `airet sweep`, `airet demo` and `airet bench decide`: thin wrappers
-// around the harness room (missions in the simulator).
+// `airet run`, `airet cases`, `airet missions`, `airet sweep`, `airet demo` and `airet bench
+// decide`: thin wrappers around the harness room (missions in the simulator).
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -15,6 +15,7 @@
 
 #include "airet/agent/nodes.hpp"
 #include "airet/harness/demo.hpp"
+#include "airet/harness/generated_missions.hpp"
 #include "airet/harness/mission.hpp"
 #include "airet/harness/scenario.hpp"
 #include "airet/harness/sweep.hpp"
@@ -238,6 +239,29 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
   cases->add_option("--only", cases_args->only, "scenario ids to run, e.g. 1-A 4-B");
   cases->add_flag("--json", cases_args->json, "print one JSON document");
   cases->callback([cases_args] { run_cases(*cases_args); });
+
+  auto missions_args = std::make_shared<harness::GeneratedMissionsConfig>();
+  auto missions_json = std::make_shared<bool>(false);
+  auto* missions = app.add_subcommand(
+      "missions", "Pick-and-place missions over generated stores: Airet vs the baseline");
+  missions->add_option("--generated", missions_args->count, "how many missions to generate")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+  missions->add_option("--seed", missions_args->seed, "seed of the first mission (then +1, …)")
+      ->capture_default_str();
+  missions
+      ->add_option("--time-budget", missions_args->time_budget_s, "simulated seconds per mission")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  missions->add_flag("--json", *missions_json, "print one JSON document");
+  missions->callback([missions_args, missions_json] {
+    missions_args->data_dir = data_directory();
+    const auto report = harness::run_generated_missions(*missions_args);
+    if (*missions_json)
+      std::cout << harness::to_json(report).dump(2) << '\n';
+    else
+      std::cout << harness::to_table(report);
+  });
 
   auto sweep_args = std::make_shared<SweepArgs>();
   auto* sweep = app.add_subcommand("sweep", "Recompute thesis Figures 4-6 and 4-7 with the engine");

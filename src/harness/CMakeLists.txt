@@ -1,4 +1,4 @@
 airet_add_room(harness
-  SOURCES mission.cpp scenario.cpp sweep.cpp demo.cpp
+  SOURCES mission.cpp scenario.cpp sweep.cpp demo.cpp generated_missions.cpp
   DEPS airet::agent airet::sim nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt yaml-cpp)

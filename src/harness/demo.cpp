@@ -61,8 +61,16 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
             result.declined.end())
       result.declined.push_back(a.object);
   }
-  for (const auto& e : result.mission.events)
-    if (e.kind == "knowledge") result.adapted.push_back(e.message);
+  // Fault reports that changed the plan; the hand and slot bookkeeping after each pick and place
+  // (events with "changes") is counted apart.
+  std::size_t bookkeeping = 0;
+  for (const auto& e : result.mission.events) {
+    if (e.kind != "knowledge") continue;
+    if (e.data.contains("changes"))
+      ++bookkeeping;
+    else
+      result.adapted.push_back(e.message);
+  }
   result.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 
@@ -78,10 +86,12 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
       if (a.outcome == "fail") ++failed;
     }
     *progress << fmt::format(
-        "\nSummary: stocked {} of 5 products ({}); declined safely: {}; knowledge updates: {}; "
-        "{} picks, {} failed skills; {} damaged; {:.0f} s simulated in {:.0f} ms.\n",
+        "\nSummary: stocked {} of 5 products ({}); declined safely: {}; knowledge updates: {} "
+        "(and {} of hands and slots); {} picks, {} failed skills; {} damaged; {:.0f} s simulated "
+        "in {:.0f} ms.\n",
         result.stocked.size(), list(result.stocked), list(result.declined),
-        result.adapted.empty() ? std::string("none") : list(result.adapted), picks, failed,
+        result.adapted.empty() ? std::string("none") : list(result.adapted), bookkeeping, picks,
+        failed,
         result.mission.irrecoverable ? list(result.mission.damaged) : std::string("nothing"),
         result.mission.sim_time, result.wall_ms);
   }

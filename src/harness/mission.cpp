@@ -82,8 +82,7 @@ agent::RobotConfiguration declared_configuration(const sim::World& world, std::s
   return out;
 }
 
-Mission::Mission(MissionConfig config) : config_(std::move(config)) {
-  world_ = sim::load_world(config_.world);
+void Mission::check_robot_and_tree() {
   if (world_.robot_index(config_.robot) == sim::no_index)
     throw airet::Error(
         fmt::format("{}: no robot '{}' in this world", config_.world.string(), config_.robot),
@@ -94,6 +93,21 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
   bt::BehaviorTreeFactory factory;
   agent::register_agent_nodes(factory, probe);
   factory.registerBehaviorTreeFromFile(config_.tree);
+}
+
+Mission::Mission(MissionConfig config, sim::World world,
+                 std::shared_ptr<const knowledge::Snapshot> knowledge)
+    : config_(std::move(config)), world_(std::move(world)), knowledge_(std::move(knowledge)) {
+  config_.journal.reset();  // the knowledge is the snapshot's; nothing to replay
+  check_robot_and_tree();
+  if (config_.mode == Mode::Airet && !knowledge_)
+    throw airet::Error("Airet mode needs knowledge: a snapshot of the robot's knowledge base",
+                       "mission");
+}
+
+Mission::Mission(MissionConfig config) : config_(std::move(config)) {
+  world_ = sim::load_world(config_.world);
+  check_robot_and_tree();
   if (config_.mode == Mode::Airet) {
     if (config_.knowledge.empty())
       throw airet::Error("Airet mode needs knowledge (--kb): the ontology and the store",

@@ -277,6 +277,10 @@ std::uint64_t Reasoner::evaluations() const {
   return impl_->evaluations;
 }
 
+knowledge::KnowledgeBase& Reasoner::knowledge() const {
+  return impl_->kb;
+}
+
 const Options& Reasoner::options() const {
   return impl_->options;
 }
@@ -348,9 +352,10 @@ TermId component_of(knowledge::KnowledgeBase& kb, const detail::Terms& t, TermId
 
 void Reasoner::report_fault(std::string_view component) {
   Impl& m = *impl_;
-  const TermId id = m.resolve_component(component);
-  m.kb.set(component_of(m.kb, m.terms, id), m.terms.has_health,
-           knowledge::Value::resource(m.terms.failed));
+  const TermId id = component_of(m.kb, m.terms, m.resolve_component(component));
+  // A component already known out of service stays so: a fault report says less.
+  if (m.kb.object(id, m.terms.has_health) == m.terms.out_of_service) return;
+  m.kb.set(id, m.terms.has_health, knowledge::Value::resource(m.terms.failed));
 }
 
 void Reasoner::report_out_of_service(std::string_view component) {

@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -49,6 +50,14 @@ class MissionLog {
   std::vector<ExecutedAction> actions_;
 };
 
+// An action a permanent failure has barred for the rest of the mission (retry.hpp).
+struct BarredAction {
+  std::string task, arm;
+  std::string object;  // empty: every object (a pick with a hand that is not free)
+  std::string target;
+  std::string cause;
+};
+
 struct AgentContext {
   std::string robot;                        // the default for Reason nodes without a `robot`
   skills::RobotBackend* backend = nullptr;  // skills, perception, fault signals, time
@@ -59,6 +68,13 @@ struct AgentContext {
   MissionLog log;
   // Which arm holds which object, as the agent believes from its own successful picks.
   std::map<std::string, std::string> held_by;
+  // Actions a permanent failure barred (never retried in this mission).
+  std::vector<BarredAction> barred;
+  // Each DesiredState node's "report a skill of mine that has ended": UpdateKnowledge calls them
+  // before it applies fault reports, so a failure is told (and its knowledge updates made)
+  // before the fault report it caused.
+  // In the order the nodes were built (deterministic).
+  std::vector<std::pair<const void*, std::function<void()>>> settle_ended_skills;
 
   double now() const { return backend != nullptr ? backend->now() : 0.0; }
 };

@@ -8,7 +8,9 @@
 #include <string_view>
 #include <vector>
 
+#include "airet/agent/hand_and_slots.hpp"
 #include "airet/agent/priors.hpp"
+#include "airet/agent/retry.hpp"
 #include "airet/agent/robot.hpp"
 #include "airet/agent/selector.hpp"
 #include "airet/inference/action_selection.hpp"
@@ -29,6 +31,15 @@ struct TaskRequest {
   std::string target;
 };
 
+// A pick or place that ended (not cancelled), as the robot itself saw it: the backend's cause.
+struct SkillEnded {
+  std::string task;  // "pick" | "place"
+  CandidateAction candidate;
+  std::string object, target;
+  bool success = false;
+  std::string cause;  // skills::cause, empty on success
+};
+
 // What a fault report did to the agent's knowledge, for the mission's story.
 struct FaultResponse {
   bool knowledge_changed = false;
@@ -47,6 +58,11 @@ class Strategy {
   virtual FaultResponse on_fault(const skills::FaultSignal& signal) = 0;
   // A pick or place ended (for learning the reliabilities); `candidate` is the action executed.
   virtual void on_outcome(const CandidateAction& candidate, bool success) = 0;
+  // What the pick or place changed in the knowledge (hand contents, slot occupancy): one line per
+  // changed fact, for the mission's story. The default knows nothing and changes nothing.
+  virtual std::vector<std::string> on_skill_ended(const SkillEnded&) { return {}; }
+  // When a failed action is tried again (retry.hpp).
+  virtual RetryRules retry_rules() const { return {}; }
 };
 
 // Airet: E from the reasoner over the knowledge base; faults become knowledge updates.
@@ -58,14 +74,23 @@ class AiretStrategy final : public Strategy {
   std::unique_ptr<Selector> make_selector(inference::Domain domain) const override;
   FaultResponse on_fault(const skills::FaultSignal& signal) override;
   void on_outcome(const CandidateAction& candidate, bool success) override;
+  // Keeps airet:holds and airet:occupiedBy true (HandAndSlots), through the knowledge room.
+  std::vector<std::string> on_skill_ended(const SkillEnded& ended) override;
+  RetryRules retry_rules() const override { return rules_; }
+  void set_retry_rules(RetryRules rules) { rules_ = rules; }
 
  private:
+  void check_the_place_after(ActionPriors& priors, const reasoner::Query& pick);
+
   reasoner::Reasoner& reasoner_;
   inference::SelectorOptions options_;
+  HandAndSlots hands_;
+  RetryRules rules_;
 };
 
 // The baseline (Pezzato et al.): no reasoner; one template per arm of the declared configuration
-// in a fixed side order, equal habits; fault reports are logged and ignored.
+// in a fixed side order, equal habits; fault reports are logged and ignored; no knowledge to keep
+// up to date; failures are retried until the per-desire attempt cap, whatever their cause.
 class BaselineStrategy final : public Strategy {
  public:
   BaselineStrategy(RobotConfiguration robot,
@@ -76,6 +101,7 @@ class BaselineStrategy final : public Strategy {
   std::unique_ptr<Selector> make_selector(inference::Domain domain) const override;
   FaultResponse on_fault(const skills::FaultSignal& signal) override;
   void on_outcome(const CandidateAction&, bool) override {}
+  RetryRules retry_rules() const override { return unbounded_retries; }
 
  private:
   RobotConfiguration robot_;

@@ -79,6 +79,11 @@ class Trial {
 class Mission {
  public:
   explicit Mission(MissionConfig config);  // throws with "FILE:LINE: what" on bad input
+  // A world and knowledge made in memory (generated missions): `config.world` and
+  // `config.knowledge` are then only names for the story; each trial starts from `knowledge`
+  // (Airet mode) and from `world`.
+  Mission(MissionConfig config, sim::World world,
+          std::shared_ptr<const knowledge::Snapshot> knowledge);
 
   // One trial to the end. `on_event` sees every event as it happens (progress, trace);
   // `keep_events` keeps them in the result as well.
@@ -91,6 +96,8 @@ class Mission {
   const MissionConfig& config() const { return config_; }
 
  private:
+  void check_robot_and_tree();
+
   MissionConfig config_;
   sim::World world_;
   agent::RobotConfiguration declared_robot_;  // from the world file, for the baseline

@@ -144,6 +144,9 @@ class Reasoner {
   // see that a change recomputes only the actions that depend on it.
   [[nodiscard]] std::uint64_t evaluations() const;
 
+  // The knowledge base it reasons over (for callers that keep it up to date, e.g. the agent).
+  [[nodiscard]] knowledge::KnowledgeBase& knowledge() const;
+
   [[nodiscard]] const Options& options() const;
   void set_options(const Options& options);  // clears the cache
 
