@@ -83,8 +83,7 @@ agent::RobotConfiguration declared_configuration(const sim::World& world, std::s
   return out;
 }
 
-Mission::Mission(MissionConfig config) : config_(std::move(config)) {
-  world_ = sim::load_world(config_.world);
+void Mission::check_robot_and_tree() {
   if (world_.robot_index(config_.robot) == sim::no_index)
     throw airet::Error(
         fmt::format("{}: no robot '{}' in this world", config_.world.string(), config_.robot),
@@ -96,6 +95,27 @@ Mission::Mission(MissionConfig config) : config_(std::move(config)) {
   agent::register_agent_nodes(factory, probe);
   factory.registerBehaviorTreeFromFile(config_.tree);
   if (config_.mode != Mode::Airet) agent::require_valid_ports(config_.tree, nullptr);
+}
+
+Mission::Mission(MissionConfig config, sim::World world,
+                 std::shared_ptr<const knowledge::Snapshot> knowledge)
+    : config_(std::move(config)), world_(std::move(world)), knowledge_(std::move(knowledge)) {
+  config_.journal.reset();  // the knowledge is the snapshot's; nothing to replay
+  check_robot_and_tree();
+  if (config_.mode == Mode::Airet && !knowledge_)
+    throw airet::Error("Airet mode needs knowledge: a snapshot of the robot's knowledge base",
+                       "mission");
+  if (config_.mode == Mode::Airet) {
+    const auto kb = knowledge::KnowledgeBase::from_snapshot(*knowledge_);
+    auto values = config_.blackboard;
+    values.emplace("robot", config_.robot);
+    agent::require_valid_ports(config_.tree, &kb, values);  // names the file and line
+  }
+}
+
+Mission::Mission(MissionConfig config) : config_(std::move(config)) {
+  world_ = sim::load_world(config_.world);
+  check_robot_and_tree();
   if (config_.mode == Mode::Airet) {
     if (config_.knowledge.empty())
       throw airet::Error("Airet mode needs knowledge (--kb): the ontology and the store",
