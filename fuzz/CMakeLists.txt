@@ -5,3 +5,7 @@ foreach(room IN LISTS AIRET_BUILT_ROOMS)
     add_subdirectory(${room})
   endif()
 endforeach()
+# airetd's request decoder needs no room (fuzz/service compiles it in): always fuzzed.
+if(NOT "service" IN_LIST AIRET_BUILT_ROOMS)
+  add_subdirectory(service)
+endif()

@@ -25,9 +25,11 @@
 #include <nlohmann/json.hpp>
 
 #include "airet/knowledge/knowledge.hpp"
+#include "airet/knowledge/update_text.hpp"
 #include "bench_timing.hpp"
 #include "command.hpp"
 #include "kb_loading.hpp"
+#include "remote.hpp"
 
 namespace airet::app {
 
@@ -41,6 +43,7 @@ struct KbArgs {
   std::vector<std::string> catalogs;
   std::string journal;
   bool json = false;
+  std::string server;  // kb show|set: ask airetd instead
 };
 
 // With positional arguments after the options, --kb takes one path per occurrence (repeat it);
@@ -48,8 +51,7 @@ struct KbArgs {
 void add_kb_options(CLI::App* cmd, KbArgs& args, bool has_positionals = false) {
   auto* kb = cmd->add_option("--kb", args.paths,
                              "Ontology/store files or folders (Turtle, N-Triples, RDF/XML); "
-                             "repeat for several")
-                 ->required();
+                             "repeat for several");
   if (has_positionals)
     kb->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--catalog", args.catalogs, "Protégé catalog-v001.xml for owl:imports");
@@ -66,6 +68,7 @@ bool same_file(const fs::path& a, const fs::path& b) {
 
 kn::KnowledgeBase load(const KbArgs& args, bool collect_errors,
                        const std::optional<fs::path>& skip = std::nullopt, bool announce = true) {
+  if (args.paths.empty()) throw CLI::RequiredError("--kb");
   return load_with_journals(std::vector<fs::path>(args.paths.begin(), args.paths.end()),
                             std::vector<fs::path>(args.catalogs.begin(), args.catalogs.end()),
                             args.journal, collect_errors, skip, announce);
@@ -202,7 +205,11 @@ void add_show(CLI::App& kb_cmd) {
       "show", "What is known about an individual (or class); inferred facts are marked");
   add_kb_options(cmd, *args, true);
   cmd->add_option("NAME", *name, "Local name, prefixed name or full IRI")->required();
+  cmd->add_option("--server", args->server, "Ask a running airetd (http://HOST:PORT) instead");
   cmd->callback([=] {
+    if (!args->server.empty())
+      throw ExitStatus{
+          remote({args->server, "GET", "/v1/knowledge/" + path_segment(*name), "", args->json})};
     const auto kb = load(*args, false);
     const kn::TermId subject = kb.require(*name);
     auto facts = kb.facts_about(subject);
@@ -247,90 +254,7 @@ void add_show(CLI::App& kb_cmd) {
   });
 }
 
-// ---- kb set -----------------------------------------------------------------------------------
-
-// A decimal number as XSD writes it ([+-]digits[.digits][e[+-]digits]); never NaN, an infinity
-// or a hex float (which strtod also reads). nullopt when `text` is not written as a number.
-std::optional<double> finite_number(const std::string& text, const kn::KnowledgeBase& kb,
-                                    kn::TermId property) {
-  std::size_t i = 0;
-  auto digits = [&] {
-    const std::size_t from = i;
-    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
-    return i - from;
-  };
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-  std::size_t mantissa = digits();
-  if (i < text.size() && text[i] == '.') {
-    ++i;
-    mantissa += digits();
-  }
-  bool ok = mantissa > 0;
-  if (ok && i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-    ++i;
-    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-    ok = digits() > 0;
-  }
-  std::string lower = text;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (!lower.empty() && (lower[0] == '+' || lower[0] == '-')) lower.erase(0, 1);
-  if (lower == "nan" || lower == "inf" || lower == "infinity")
-    throw kn::KnowledgeError("value '" + text + "' for " + kb.display(property) +
-                             " is not a finite number (NaN and infinities are never quantities)");
-  if (!ok || i != text.size()) return std::nullopt;
-  const double v = std::strtod(text.c_str(), nullptr);
-  if (!std::isfinite(v))
-    throw kn::KnowledgeError("value '" + text + "' for " + kb.display(property) +
-                             " is out of the range of a double");
-  return v;
-}
-
-// The value for `property`: a resource for object properties (or a known name), else a literal
-// typed by the property's declared range, else a number or a string.
-kn::Value parse_value(const kn::KnowledgeBase& kb, kn::TermId property, const std::string& text) {
-  const std::string owl(kn::vocab::owl), xsd(kn::vocab::xsd);
-  const kn::TermId type = kb.find_iri(std::string(kn::vocab::rdf) + "type");
-  const kn::TermId range_p = kb.find_iri(std::string(kn::vocab::rdfs) + "range");
-  const kn::TermId object_property = kb.find_iri(owl + "ObjectProperty");
-  const kn::TermId datatype_property = kb.find_iri(owl + "DatatypeProperty");
-  const bool is_object = kb.is_instance_of(property, object_property) || property == type;
-  if (is_object) return kn::Value::resource(kb.require(text));
-  for (kn::TermId r : kb.objects(property, range_p)) {
-    const std::string& range = kb.term(r).text;
-    if (range.rfind(xsd, 0) != 0) continue;
-    const std::string local = range.substr(xsd.size());
-    if (local == "string") return kn::Value::text(text);
-    if (local == "double" || local == "float" || local == "decimal") {
-      const auto v = finite_number(text, kb, property);
-      if (!v)
-        throw kn::KnowledgeError("value '" + text + "' for " + kb.display(property) +
-                                 " is not a number (its range is " + kb.display(r) + ")");
-      if (local == "double") return kn::Value::number(*v);
-      return kn::Value::literal(text, range);
-    }
-    return kn::Value::literal(text, range);
-  }
-  if (!kb.is_instance_of(property, datatype_property))
-    if (const kn::TermId known = kb.resolve(text);
-        known != kn::kNoTerm && kb.term(known).kind != kn::TermKind::Literal)
-      return kn::Value::resource(known);
-  if (const auto v = finite_number(text, kb, property)) return kn::Value::number(*v);
-  if (text == "true" || text == "false") return kn::Value::boolean(text == "true");
-  return kn::Value::text(text);
-}
-
-// The errors of `after` that `before` does not have (same check and message).
-std::vector<kn::Diagnostic> new_errors(const std::vector<kn::Diagnostic>& before,
-                                       const std::vector<kn::Diagnostic>& after) {
-  std::set<std::pair<std::string, std::string>> known;
-  for (const auto& d : before)
-    if (d.severity == kn::Severity::Error) known.emplace(d.check, d.message);
-  std::vector<kn::Diagnostic> out;
-  for (const auto& d : after)
-    if (d.severity == kn::Severity::Error && !known.count({d.check, d.message})) out.push_back(d);
-  return out;
-}
+// ---- kb set ----------------------------------------------------------------------------------
 
 void add_set(CLI::App& kb_cmd) {
   auto args = std::make_shared<KbArgs>();
@@ -359,11 +283,20 @@ void add_set(CLI::App& kb_cmd) {
         ->group("");
   cmd->add_flag("--add", *add_only, "Add the value, keeping the existing ones");
   cmd->add_flag("--remove", *remove, "Remove this value");
+  cmd->add_option("--server", args->server, "Send the update to a running airetd instead");
   cmd->callback([=] {
     if (value->empty()) *value = *negative_word;
     if (value->empty() || (!negative_word->empty() && *value != *negative_word)) {
       std::cerr << "airet kb set: expected NAME PROPERTY VALUE\n";
       throw ExitStatus{2};
+    }
+    if (!args->server.empty()) {
+      const nlohmann::json body{{"value", *value},
+                                {"mode", *remove ? "remove" : (*add_only ? "add" : "set")}};
+      throw ExitStatus{
+          remote({args->server, "PUT",
+                  "/v1/knowledge/" + path_segment(*name) + "/" + path_segment(*property),
+                  body.dump(), args->json})};
     }
     // One validation, before anything is journalled: the update is tried on a copy loaded
     // without a journal open for writing, and refused if `kb check` would then report an error
@@ -689,40 +622,6 @@ void add_knowledge_commands(CLI::App& app, CLI::App& bench) {
   add_set(*kb);
   add_stats(*kb);
   add_bench(bench);
-}
-
-fs::path journal_beside(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return path / "airet-updates.journal";
-  return fs::path(path.string() + ".journal");
-}
-
-kn::KnowledgeBase load_with_journals(const std::vector<fs::path>& paths,
-                                     const std::vector<fs::path>& catalogs, const fs::path& journal,
-                                     bool collect_errors, const std::optional<fs::path>& skip,
-                                     bool announce) {
-  kn::LoadOptions options;
-  for (const auto& c : catalogs) options.catalogs.emplace_back(c);
-  options.throw_on_error = !collect_errors;
-  auto kb = kn::KnowledgeBase::load(paths, options);
-  std::vector<fs::path> journals;
-  if (!journal.empty())
-    journals.push_back(journal);
-  else
-    for (const auto& p : paths) journals.push_back(journal_beside(p));
-  std::vector<fs::path> replayed;
-  for (const auto& j : journals) {
-    if ((skip && same_file(j, *skip)) ||
-        std::any_of(replayed.begin(), replayed.end(),
-                    [&](const fs::path& r) { return same_file(r, j); }))
-      continue;
-    const std::size_t records = kb.replay_journal(j);
-    replayed.push_back(j);
-    if (records > 0 && announce)
-      std::cerr << "airet: replayed " << records << " update(s) from " << j.string()
-                << " (delete it to return to the files as written)\n";
-  }
-  return kb;
 }
 
 }  // namespace airet::app

@@ -15,6 +15,7 @@
 #include "bench_timing.hpp"
 #include "command.hpp"
 #include "kb_loading.hpp"
+#include "remote.hpp"
 
 namespace airet::app {
 
@@ -30,11 +31,20 @@ struct ReasonArgs {
   std::vector<std::string> out_of_service;
   bool json = false;
   bool no_timing = false;
+  std::string server;
 };
 
 void run_reason(const ReasonArgs& args) {
   const auto task = reasoner::parse_task(args.task);
   if (!task) throw CLI::ValidationError("--task", "must be pick, place or move");
+  if (!args.server.empty()) {  // airetd answers with the same JSON document
+    if (!args.failed.empty() || !args.out_of_service.empty())
+      throw CLI::ValidationError("--server", "report faults to airetd with POST /v1/faults");
+    nlohmann::json body{{"robot", args.robot}, {"task", args.task}, {"object", args.object}};
+    if (!args.target.empty()) body["target"] = args.target;
+    throw ExitStatus{remote({args.server, "POST", "/v1/reason", body.dump(), args.json})};
+  }
+  if (args.kb.empty()) throw CLI::RequiredError("--kb");
   // The same knowledge as `kb show` sees: the files plus the journals `kb set` wrote beside them.
   std::vector<std::filesystem::path> paths(args.kb.begin(), args.kb.end());
   auto kb = load_with_journals(paths, {}, {}, false, std::nullopt, true);
@@ -266,8 +276,8 @@ void add_reasoner_commands(CLI::App& app, CLI::App& bench) {
   CLI::App* reason = app.add_subcommand(
       "reason", "The reasoner's answer for one query: candidate actions, constraints, priors E");
   reason->add_option("--kb", args->kb, "Knowledge files or folders (several allowed)")
-      ->required()
       ->check(CLI::ExistingPath);
+  reason->add_option("--server", args->server, "Ask a running airetd (http://HOST:PORT) instead");
   reason->add_option("--robot", args->robot, "Robot individual, e.g. Tiago1")->required();
   reason->add_option("--task", args->task, "pick | place | move")
       ->required()

@@ -1,0 +1,35 @@
+#pragma once
+// Updates written as text, as `airet kb set` and airetd take them: the journals that belong to
+// the --kb paths, a value typed by its property, and the check that refuses an update which
+// would make `airet kb check` fail.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "airet/knowledge/diagnostic.hpp"
+#include "airet/knowledge/knowledge_base.hpp"
+
+namespace airet::knowledge {
+
+// The journal that belongs to one --kb path (a folder's airet-updates.journal, FILE.journal).
+std::filesystem::path journal_beside(const std::filesystem::path& path);
+
+// Loads `paths` and replays `journal` if given, else the journal beside every path, except
+// `skip` (which the caller opens itself). Each replay is announced on stderr when `announce`.
+KnowledgeBase load_with_journals(const std::vector<std::filesystem::path>& paths,
+                                 const std::vector<std::filesystem::path>& catalogs,
+                                 const std::filesystem::path& journal, bool collect_errors,
+                                 const std::optional<std::filesystem::path>& skip, bool announce);
+
+// The value for `property` written as `text`: a resource for object properties (or a known
+// name), else a literal typed by the property's declared range, else a number or a string.
+// Throws KnowledgeError (NaN, infinities, a non-number for a numeric range) or UnknownNameError.
+Value parse_value(const KnowledgeBase& kb, TermId property, const std::string& text);
+
+// The errors of `after` that `before` does not have (same check and message): what an update
+// would add to `airet kb check`.
+std::vector<Diagnostic> new_errors(const std::vector<Diagnostic>& before,
+                                   const std::vector<Diagnostic>& after);
+
+}  // namespace airet::knowledge

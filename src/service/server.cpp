@@ -1,0 +1,466 @@
+// airetd's HTTP front (see server.hpp): routing, authentication, limits, event streams, drain.
+#include "airet/service/server.hpp"
+
+#include <csignal>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include <boost/asio.hpp>
+#include <boost/asio/co_spawn.hpp>
+#include <boost/asio/detached.hpp>
+#include <boost/asio/redirect_error.hpp>
+#include <boost/asio/use_awaitable.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
+#include "airet/knowledge/diagnostic.hpp"
+#include "airet/service/request.hpp"
+
+namespace airet::service {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+using tcp = asio::ip::tcp;
+using asio::awaitable;
+using asio::use_awaitable;
+
+namespace {
+
+// One client connection; the coroutine serving it owns it, the server keeps a weak reference to
+// close it when draining. Everything but `wake` is touched only on the connection's strand.
+struct Connection {
+  explicit Connection(tcp::socket socket)
+      : stream(std::move(socket)), timer(stream.get_executor()) {}
+  beast::tcp_stream stream;
+  asio::steady_timer timer;  // an event stream waits on it for the next event
+  bool busy = false;         // a request is being read or answered
+  std::atomic<bool> wake{false};
+};
+
+std::string_view sv(beast::string_view s) {
+  return {s.data(), s.size()};
+}
+
+std::string_view path_of(std::string_view target) {
+  return target.substr(0, target.find('?'));
+}
+
+// The value of `name` in the query string of `target`, "" when absent.
+std::string query_value(std::string_view target, std::string_view name) {
+  const auto q = target.find('?');
+  if (q == std::string_view::npos) return {};
+  auto rest = target.substr(q + 1);
+  while (!rest.empty()) {
+    const auto amp = rest.find('&');
+    const auto pair = rest.substr(0, amp);
+    if (pair.substr(0, name.size()) == name && pair.size() > name.size() &&
+        pair[name.size()] == '=')
+      return std::string(pair.substr(name.size() + 1));
+    if (amp == std::string_view::npos) break;
+    rest.remove_prefix(amp + 1);
+  }
+  return {};
+}
+
+std::optional<std::uint64_t> event_id(std::string_view text) {
+  if (text.empty() || text.size() > 19) return std::nullopt;
+  std::uint64_t v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    v = v * 10 + static_cast<std::uint64_t>(c - '0');
+  }
+  return v;
+}
+
+}  // namespace
+
+struct Server::Impl {
+  Impl(Service& s, ServerOptions o)
+      : service(s),
+        options(std::move(o)),
+        ioc(static_cast<int>(std::max(1u, options.threads))),
+        acceptor(ioc),
+        signals(ioc, SIGTERM, SIGINT),
+        drain_deadline(ioc) {}
+
+  Service& service;
+  ServerOptions options;
+  asio::io_context ioc;
+  tcp::acceptor acceptor;
+  asio::signal_set signals;
+  asio::steady_timer drain_deadline;
+  asio::thread_pool writer{1};  // updates are serialised anyway; they fsync off the io threads
+  std::atomic<bool> draining{false};
+  std::atomic<std::size_t> connections{0}, streams{0};
+  std::mutex registry_mutex;
+  std::set<std::shared_ptr<Connection>> registry;
+
+  Reply failure(int status, const std::string& kind, const std::string& message) const {
+    return service.error(status, airet::Error(message, kind));
+  }
+
+  bool authorised(const http::request<http::string_body>& req, bool write) const {
+    if (!write && options.open_reads) return true;
+    const auto it = req.find(http::field::authorization);
+    return it != req.end() && options.tokens.accepts(sv(it->value()));
+  }
+
+  // Runs `work` on the writer thread and resumes the calling coroutine on its strand with the
+  // reply. Not a coroutine itself, and called with a named function: GCC 12 destroys twice a
+  // temporary holding a string that lives across a co_await.
+  auto on_writer(const std::function<Reply()>& work) {
+    return asio::async_initiate<const asio::use_awaitable_t<>&, void(Reply)>(
+        [this, work](auto handler) {
+          asio::post(writer, [work, h = std::move(handler)]() mutable {
+            Reply reply = work();
+            auto resume_on = asio::get_associated_executor(h);
+            asio::post(resume_on, [h = std::move(h), reply = std::move(reply)]() mutable {
+              std::move(h)(std::move(reply));
+            });
+          });
+        },
+        use_awaitable);
+  }
+
+  // A reply for every request but the event stream. Domain errors become 4xx here.
+  awaitable<Reply> answer(const http::request<http::string_body>& req, Route& route) {
+    const std::string_view target(req.target().data(), req.target().size());
+    const std::string_view path = path_of(target);
+    const auto method = req.method();
+    const std::string body = req.body();
+    auto need = [&](http::verb verb, Route r) {
+      route = r;
+      return method == verb;
+    };
+    auto wrong_method = [&](const char* allowed) {
+      return failure(405, "request",
+                     std::string(path) + " takes " + allowed + ", not " +
+                         std::string(sv(req.method_string())));
+    };
+    auto unauthorised = [&] {
+      return failure(401, "auth", "a valid 'Authorization: Bearer TOKEN' header is required");
+    };
+    auto json_body = [&]() -> std::optional<Reply> {
+      const auto ct = req.find(http::field::content_type);
+      if (ct != req.end() && sv(ct->value()).substr(0, 16) != "application/json")
+        return failure(415, "request", "the body must be application/json");
+      return std::nullopt;
+    };
+    try {
+      if (path == "/v1/health") {
+        if (!need(http::verb::get, Route::Health)) co_return wrong_method("GET");
+        co_return service.health();
+      }
+      if (path == "/metrics") {
+        if (!need(http::verb::get, Route::Metrics)) co_return wrong_method("GET");
+        if (!authorised(req, false)) co_return unauthorised();
+        co_return service.metrics_text(streams.load(), connections.load());
+      }
+      if (path == "/v1/reason") {
+        if (!need(http::verb::post, Route::Reason)) co_return wrong_method("POST");
+        if (!authorised(req, false)) co_return unauthorised();
+        if (auto bad = json_body()) co_return *bad;
+        co_return service.reason(body);
+      }
+      if (path == "/v1/faults" || path == "/v1/repairs") {
+        const bool repair = path == "/v1/repairs";
+        if (!need(http::verb::post, repair ? Route::Repairs : Route::Faults))
+          co_return wrong_method("POST");
+        if (!authorised(req, true)) co_return unauthorised();
+        if (auto bad = json_body()) co_return *bad;
+        const std::function<Reply()> work = [this, body, repair] { return guarded(body, repair); };
+        Reply reply = co_await on_writer(work);
+        co_return reply;
+      }
+      constexpr std::string_view knowledge = "/v1/knowledge/";
+      if (path.substr(0, knowledge.size()) == knowledge) {
+        const auto rest = path.substr(knowledge.size());
+        const auto slash = rest.find('/');
+        if (slash == std::string_view::npos) {
+          if (!need(http::verb::get, Route::KnowledgeGet)) co_return wrong_method("GET");
+          if (!authorised(req, false)) co_return unauthorised();
+          co_return service.knowledge_get(rest);
+        }
+        if (!need(http::verb::put, Route::KnowledgePut)) co_return wrong_method("PUT");
+        if (!authorised(req, true)) co_return unauthorised();
+        if (auto bad = json_body()) co_return *bad;
+        const std::string individual(rest.substr(0, slash)), property(rest.substr(slash + 1));
+        const std::function<Reply()> work = [this, individual, property, body] {
+          return guarded_put(individual, property, body);
+        };
+        Reply reply = co_await on_writer(work);
+        co_return reply;
+      }
+      route = Route::Other;
+      co_return failure(404, "request", "no such resource: " + std::string(path).substr(0, 200));
+    } catch (const std::exception& e) {
+      co_return classify(e, route == Route::KnowledgeGet || route == Route::KnowledgePut);
+    }
+  }
+
+  Reply classify(const std::exception& e, bool names_in_path) const {
+    if (const auto* r = dynamic_cast<const RequestError*>(&e)) return service.error(r->status(), e);
+    if (names_in_path && dynamic_cast<const knowledge::UnknownNameError*>(&e) != nullptr)
+      return service.error(404, e);
+    if (dynamic_cast<const airet::Error*>(&e) != nullptr) return service.error(422, e);
+    return service.error(500, e);
+  }
+  Reply guarded(const std::string& body, bool repair) {
+    try {
+      return service.report(body, repair);
+    } catch (const std::exception& e) {
+      return classify(e, false);
+    }
+  }
+  Reply guarded_put(const std::string& individual, const std::string& property,
+                    const std::string& body) {
+    try {
+      return service.knowledge_put(individual, property, body);
+    } catch (const std::exception& e) {
+      return classify(e, true);
+    }
+  }
+
+  // GET /v1/events: Server-Sent Events until the client goes or the server drains. Resumes after
+  // Last-Event-ID (or ?after=N); without either, starts with the next event.
+  awaitable<void> stream_events(std::shared_ptr<Connection> c,
+                                const http::request<http::string_body>& req) {
+    std::uint64_t last = service.events().last_id();
+    if (const auto it = req.find("Last-Event-ID"); it != req.end()) {
+      if (auto id = event_id(sv(it->value()))) last = *id;
+    } else if (auto id = event_id(query_value(sv(req.target()), "after"))) {
+      last = *id;
+    }
+    beast::error_code ec;
+    std::string head =
+        "HTTP/1.1 200 OK\r\nServer: airetd\r\nContent-Type: text/event-stream\r\n"
+        "Cache-Control: no-cache\r\nConnection: close\r\n\r\nretry: 1000\n\n";
+    c->stream.expires_after(options.request_timeout);
+    co_await asio::async_write(c->stream, asio::buffer(head),
+                               asio::redirect_error(use_awaitable, ec));
+    if (ec) co_return;
+    streams.fetch_add(1);
+    std::weak_ptr<Connection> weak = c;
+    const auto subscription = service.events().subscribe([weak] {
+      if (auto conn = weak.lock())
+        if (!conn->wake.exchange(true))
+          asio::post(conn->stream.get_executor(), [conn] { conn->timer.cancel(); });
+    });
+    while (!draining.load()) {
+      c->wake.store(false);
+      bool gap = false;
+      const auto batch = service.events().since(last, 256, &gap);
+      std::string text;
+      if (gap) text += "event: gap\ndata: {\"message\":\"events were dropped from the log\"}\n\n";
+      for (const auto& e : batch) {
+        text += "id: " + std::to_string(e.id) + "\nevent: " + e.type + "\ndata: " + e.data + "\n\n";
+        last = e.id;
+      }
+      if (!text.empty()) {
+        c->stream.expires_after(options.request_timeout);
+        co_await asio::async_write(c->stream, asio::buffer(text),
+                                   asio::redirect_error(use_awaitable, ec));
+        if (ec) break;
+        continue;  // more may have come meanwhile
+      }
+      if (c->wake.load()) continue;
+      c->timer.expires_after(std::chrono::seconds(15));
+      co_await c->timer.async_wait(asio::redirect_error(use_awaitable, ec));
+      if (!ec) {  // quiet for 15 s: a comment keeps proxies from closing the stream
+        c->stream.expires_after(options.request_timeout);
+        co_await asio::async_write(c->stream, asio::buffer(std::string_view(": keep-alive\n\n")),
+                                   asio::redirect_error(use_awaitable, ec));
+        if (ec) break;
+      }
+    }
+    service.events().unsubscribe(subscription);
+    streams.fetch_sub(1);
+  }
+
+  awaitable<void> session(tcp::socket socket) {
+    auto c = std::make_shared<Connection>(std::move(socket));
+    {
+      std::lock_guard lock(registry_mutex);
+      registry.insert(c);
+    }
+    connections.fetch_add(1);
+    beast::flat_buffer buffer;
+    for (;;) {
+      c->busy = false;
+      if (draining.load()) break;
+      http::request_parser<http::string_body> parser;
+      parser.header_limit(static_cast<std::uint32_t>(options.header_limit));
+      parser.body_limit(options.body_limit);
+      beast::error_code ec;
+      c->stream.expires_after(options.idle_timeout);
+      co_await http::async_read_header(c->stream, buffer, parser,
+                                       asio::redirect_error(use_awaitable, ec));
+      c->busy = true;
+      const auto started = std::chrono::steady_clock::now();
+      if (!ec && !parser.is_done()) {
+        c->stream.expires_after(options.request_timeout);
+        co_await http::async_read(c->stream, buffer, parser,
+                                  asio::redirect_error(use_awaitable, ec));
+      }
+      if (ec == http::error::end_of_stream || ec == asio::error::operation_aborted ||
+          ec == beast::error::timeout || ec == asio::error::connection_reset ||
+          ec == asio::error::eof)
+        break;
+      if (ec) {  // a request we cannot read: say why, then close
+        Reply r;
+        if (ec == http::error::body_limit)
+          r = failure(413, "request",
+                      "the body is larger than " + std::to_string(options.body_limit) + " bytes");
+        else if (ec == http::error::header_limit)
+          r = failure(
+              431, "request",
+              "the headers are larger than " + std::to_string(options.header_limit) + " bytes");
+        else
+          r = failure(400, "request", "malformed HTTP request: " + ec.message());
+        http::response<http::string_body> res{static_cast<http::status>(r.status), 11};
+        res.set(http::field::server, "airetd");
+        res.set(http::field::content_type, r.content_type);
+        res.keep_alive(false);
+        res.body() = std::move(r.body);
+        res.prepare_payload();
+        c->stream.expires_after(options.request_timeout);
+        co_await http::async_write(c->stream, res, asio::redirect_error(use_awaitable, ec));
+        break;
+      }
+      auto req = parser.release();
+      if (path_of(sv(req.target())) == "/v1/events" && req.method() == http::verb::get) {
+        if (authorised(req, false)) {
+          co_await stream_events(c, req);
+          service.metrics().observe(Route::Events, 200, 0);
+          break;
+        }
+      }
+      Route route = Route::Other;
+      Reply r;
+      if (path_of(sv(req.target())) == "/v1/events") {
+        route = Route::Events;
+        r = req.method() == http::verb::get
+                ? failure(401, "auth", "a valid 'Authorization: Bearer TOKEN' header is required")
+                : failure(405, "request", "/v1/events takes GET");
+      } else {
+        r = co_await answer(req, route);
+      }
+      http::response<http::string_body> res{static_cast<http::status>(r.status), req.version()};
+      res.set(http::field::server, "airetd");
+      res.set(http::field::content_type, r.content_type);
+      if (r.version != 0) res.set("X-Knowledge-Version", std::to_string(r.version));
+      if (r.status == 401) res.set(http::field::www_authenticate, "Bearer");
+      res.keep_alive(req.keep_alive() && !draining.load());
+      res.body() = std::move(r.body);
+      res.prepare_payload();
+      c->stream.expires_after(options.request_timeout);
+      co_await http::async_write(c->stream, res, asio::redirect_error(use_awaitable, ec));
+      service.metrics().observe(
+          route, r.status,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+      if (ec || !res.keep_alive()) break;
+    }
+    beast::error_code ignored;
+    c->stream.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    {
+      std::lock_guard lock(registry_mutex);
+      registry.erase(c);
+    }
+    if (connections.fetch_sub(1) == 1 && draining.load())
+      asio::post(ioc, [this] { drain_deadline.cancel(); });
+  }
+
+  awaitable<void> accept_loop() {
+    for (;;) {
+      beast::error_code ec;
+      tcp::socket socket = co_await acceptor.async_accept(asio::make_strand(ioc),
+                                                          asio::redirect_error(use_awaitable, ec));
+      if (draining.load()) co_return;
+      if (ec) {
+        if (ec == asio::error::operation_aborted) co_return;
+        // Out of descriptors or similar: wait a little instead of spinning.
+        asio::steady_timer pause(ioc, std::chrono::milliseconds(10));
+        co_await pause.async_wait(use_awaitable);
+        continue;
+      }
+      if (connections.load() >= options.max_connections) continue;  // the socket closes here
+      auto executor = socket.get_executor();
+      asio::co_spawn(executor, session(std::move(socket)), asio::detached);
+    }
+  }
+
+  void begin_drain() {
+    if (draining.exchange(true)) return;
+    asio::post(ioc, [this] {
+      beast::error_code ignored;
+      acceptor.close(ignored);
+      signals.cancel(ignored);
+      std::vector<std::shared_ptr<Connection>> open;
+      {
+        std::lock_guard lock(registry_mutex);
+        open.assign(registry.begin(), registry.end());
+      }
+      // Idle connections and event streams end now; a request in flight is answered first.
+      for (auto& c : open)
+        asio::post(c->stream.get_executor(), [c] {
+          c->timer.cancel();
+          if (!c->busy) c->stream.cancel();
+        });
+      if (!open.empty()) {
+        drain_deadline.expires_after(options.drain_timeout);
+        drain_deadline.async_wait([this](beast::error_code ec) {
+          if (!ec) ioc.stop();  // requests still in flight after the drain timeout
+        });
+      }
+    });
+  }
+};
+
+Server::Server(Service& service, ServerOptions options)
+    : impl_(std::make_unique<Impl>(service, std::move(options))) {
+  auto& a = impl_->acceptor;
+  beast::error_code ec;
+  const auto address = asio::ip::make_address(impl_->options.host, ec);
+  if (ec)
+    throw airet::Error("listen address '" + impl_->options.host + "' is not an IP address",
+                       "config");
+  const tcp::endpoint endpoint(address, impl_->options.port);
+  a.open(endpoint.protocol(), ec);
+  if (!ec) a.set_option(asio::socket_base::reuse_address(true), ec);
+  if (!ec) a.bind(endpoint, ec);
+  if (!ec) a.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec)
+    throw airet::Error("cannot listen on " + impl_->options.host + ":" +
+                           std::to_string(impl_->options.port) + ": " + ec.message(),
+                       "config");
+}
+
+Server::~Server() = default;
+
+std::uint16_t Server::port() const {
+  return impl_->acceptor.local_endpoint().port();
+}
+
+void Server::run() {
+  auto& i = *impl_;
+  i.signals.async_wait([&i](beast::error_code ec, int) {
+    if (!ec) i.begin_drain();
+  });
+  asio::co_spawn(i.ioc, i.accept_loop(), asio::detached);
+  std::vector<std::thread> threads;
+  for (unsigned t = 1; t < std::max(1u, i.options.threads); ++t)
+    threads.emplace_back([&i] { i.ioc.run(); });
+  i.ioc.run();
+  for (auto& t : threads) t.join();
+  i.writer.join();
+}
+
+void Server::stop() {
+  impl_->begin_drain();
+}
+
+}  // namespace airet::service

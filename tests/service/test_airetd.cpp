@@ -1,0 +1,361 @@
+// airetd over HTTP: the thesis numbers, faults and knowledge updates journalled, every bad
+// request a 4xx naming what is wrong, tokens, events, metrics, configuration, drain.
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <atomic>
+#include <map>
+#include <mutex>
+
+#include <nlohmann/json.hpp>
+
+#include "daemon.hpp"
+
+namespace airet::testing {
+namespace {
+
+using json = nlohmann::json;
+
+json reason(service::Client& c, const std::string& robot, const std::string& object) {
+  const auto r =
+      c.post("/v1/reason", json{{"robot", robot}, {"task", "pick"}, {"object", object}}.dump());
+  EXPECT_EQ(r.status, 200) << r.body;
+  return json::parse(r.body);
+}
+
+const json& action(const json& answer, const std::string& id) {
+  for (const auto& a : answer["actions"])
+    if (a["id"] == id) return a;
+  static const json none;
+  ADD_FAILURE() << "no action " << id << " in " << answer.dump();
+  return none;
+}
+
+std::vector<std::string> args(const Scratch& s, std::vector<std::string> more = {}) {
+  auto a = airlab_kb();
+  for (const char* x : {"--journal"}) a.emplace_back(x);
+  a.push_back(s.journal().string());
+  a.emplace_back("--token-file");
+  a.push_back(s.tokens().string());
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+
+TEST(Airetd, ThesisCasesOverHttp) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  // Case 2: Tiago2 picks the cereal box with its vacuum gripper, E = 0.876826.
+  const auto case2 = reason(*c, "Tiago2", "CerealBox1");
+  EXPECT_TRUE(action(case2, "PickVacBoxTiago2Left")["feasible"].get<bool>());
+  EXPECT_NEAR(action(case2, "PickVacBoxTiago2Left")["prior"].get<double>(), 0.876826, 5e-7);
+  // Case 4: the fault report changes the cached left pick of Tiago1, and the answer says so.
+  const auto before = reason(*c, "Tiago1", "TomatoBox1");
+  EXPECT_NEAR(action(before, "PickServoBoxTiago1Left")["prior"].get<double>(), 0.8589, 2e-4);
+  const auto fault = c->post("/v1/faults", R"({"component": "ServomotorLeftTiago1"})");
+  ASSERT_EQ(fault.status, 200) << fault.body;
+  const auto report = json::parse(fault.body);
+  EXPECT_TRUE(report["changed"].get<bool>());
+  bool listed = false;
+  for (const auto& a : report["changed_actions"])
+    if (a["action"] == "PickServoBoxTiago1Left") {
+      listed = true;
+      EXPECT_NEAR(a["after"]["prior"].get<double>(), 0.0259, 2e-4);
+    }
+  EXPECT_TRUE(listed) << fault.body;
+  const auto after = reason(*c, "Tiago1", "TomatoBox1");
+  EXPECT_NEAR(action(after, "PickServoBoxTiago1Left")["prior"].get<double>(), 0.0259, 2e-4);
+  EXPECT_GT(action(after, "PickServoBoxTiago1Right")["prior"].get<double>(), 0.8);
+  // The same JSON document as `airet reason --json`, keys included.
+  for (const char* key : {"query", "actions", "idle", "elapsed_us"})
+    EXPECT_TRUE(after.contains(key));
+  // Journalled: a restart (even after kill -9) still has the fault.
+  d.stop(SIGKILL);
+  Daemon again(s, args(s));
+  const auto restarted = reason(*again.client(), "Tiago1", "TomatoBox1");
+  EXPECT_NEAR(action(restarted, "PickServoBoxTiago1Left")["prior"].get<double>(), 0.0259, 2e-4);
+  // A repair brings the thesis value back.
+  ASSERT_EQ(again.client()->post("/v1/repairs", R"({"component": "ServomotorLeftTiago1"})").status,
+            200);
+  const auto repaired = reason(*again.client(), "Tiago1", "TomatoBox1");
+  EXPECT_NEAR(action(repaired, "PickServoBoxTiago1Left")["prior"].get<double>(), 0.8589, 2e-4);
+}
+
+// Every malformed request is a 4xx with the one JSON error shape naming what is wrong.
+TEST(Airetd, BadRequestsAreNamed4xx) {
+  Scratch s;
+  std::ofstream(s.dir / "limits.yaml") << "limits:\n  body_bytes: 2048\n";
+  Daemon d(s, args(s, {"--config", (s.dir / "limits.yaml").string()}));
+  auto c = d.client();
+  const auto journal_size = [&] { return fs::file_size(s.journal()); };
+  const auto journal_before = journal_size();
+  struct Case {
+    const char* method;
+    std::string target, body;
+    int status;
+    std::string kind, says;
+  };
+  const std::vector<Case> cases{
+      {"POST", "/v1/reason", "{\"robot\": ", 400, "request", "not valid JSON"},
+      {"POST", "/v1/reason", "[1, 2]", 400, "request", "JSON object"},
+      {"POST", "/v1/reason", R"({"robot": "Tiago1", "task": "pick"})", 400, "request", "'object'"},
+      {"POST", "/v1/reason", R"({"robot": 7, "task": "pick", "object": "X"})", 400, "request",
+       "'robot' must be a string"},
+      {"POST", "/v1/reason", R"({"robot": "Tiago1", "task": "fly", "object": "X"})", 400, "request",
+       "pick, place or move"},
+      {"POST", "/v1/reason", R"({"robot": "Tiago1", "task": "pick", "object": "X", "colour": 1})",
+       400, "request", "unknown field 'colour'"},
+      {"POST", "/v1/reason", R"({"robot": "Tiago9", "task": "pick", "object": "CerealBox1"})", 422,
+       "", "Tiago9"},
+      {"POST", "/v1/faults", R"({"component": "NoSuchServo"})", 422, "unknown_name", "NoSuchServo"},
+      {"POST", "/v1/repairs", R"({"component": "ServomotorLeftTiago1", "out_of_service": true})",
+       400, "request", "unknown field 'out_of_service'"},
+      {"GET", "/v1/knowledge/NoSuchThing", "", 404, "unknown_name", "NoSuchThing"},
+      {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "nan"})", 422, "knowledge",
+       "not a finite number"},
+      {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "wide"})", 422, "knowledge",
+       "is not a number"},
+      {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": [1]})", 400, "request",
+       "'value' must be a string, number or boolean"},
+      {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "0.1", "mode": "swap"})", 400,
+       "request", "set, add or remove"},
+      {"PUT", "/v1/knowledge/CerealBox1/airet:noSuchProperty", R"({"value": "1"})", 404,
+       "unknown_name", "noSuchProperty"},
+      {"POST", "/v1/reason", std::string(4096, ' '), 413, "request", "larger than 2048"},
+      {"GET", "/v1/nothing", "", 404, "request", "no such resource"},
+      {"DELETE", "/v1/reason", "", 405, "request", "takes POST"},
+  };
+  for (const auto& k : cases) {
+    SCOPED_TRACE(std::string(k.method) + " " + k.target + " " + k.body.substr(0, 80));
+    auto fresh = d.client();  // a 413 closes the connection
+    const auto r = fresh->request(k.method, k.target, k.body);
+    EXPECT_EQ(r.status, k.status) << r.body;
+    const auto doc = json::parse(r.body, nullptr, false);
+    ASSERT_TRUE(doc.is_object() && doc.contains("error")) << r.body;
+    if (!k.kind.empty()) {
+      EXPECT_EQ(doc["error"]["kind"], k.kind) << r.body;
+    }
+    EXPECT_NE(doc["error"]["message"].get<std::string>().find(k.says), std::string::npos) << r.body;
+    for (const char* key : {"file", "line", "column"}) EXPECT_TRUE(doc["error"].contains(key));
+  }
+  // Nothing refused reached the journal.
+  EXPECT_EQ(journal_size(), journal_before);
+  // Still serving.
+  EXPECT_EQ(c->get("/v1/health").status, 200);
+}
+
+TEST(Airetd, WritesNeedTheTokenAndReadsTooUnlessOpened) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto anonymous = d.client(false);
+  service::Client wrong(d.url(), "not-the-token");
+  const std::string fault = R"({"component": "ServomotorLeftTiago1"})";
+  EXPECT_EQ(anonymous->post("/v1/faults", fault).status, 401);
+  EXPECT_EQ(wrong.post("/v1/faults", fault).status, 401);
+  EXPECT_EQ(
+      anonymous->post("/v1/reason", R"({"robot":"Tiago2","task":"pick","object":"CerealBox1"})")
+          .status,
+      401);
+  EXPECT_EQ(anonymous->get("/v1/knowledge/CerealBox1").status, 401);
+  EXPECT_EQ(anonymous->get("/v1/health").status, 200);
+  d.stop();
+  Daemon open(s, args(s, {"--open-reads", "true"}));
+  auto reader = open.client(false);
+  EXPECT_EQ(reader->get("/v1/knowledge/CerealBox1").status, 200);
+  EXPECT_EQ(reader->post("/v1/faults", fault).status, 401);  // writes still need it
+}
+
+TEST(Airetd, RefusesATokenFileOthersCanRead) {
+  Scratch s;
+  fs::permissions(s.tokens(), fs::perms::group_read, fs::perm_options::add);
+  Daemon d(s, args(s), false);
+  EXPECT_EQ(d.wait_exit(), 1);
+  EXPECT_NE(d.log().find("chmod 600"), std::string::npos) << d.log();
+}
+
+TEST(Airetd, ConfigurationErrorsNameFileAndLine) {
+  Scratch s;
+  const auto file = s.dir / "airetd.yaml";
+  std::ofstream(file) << "listen: 127.0.0.1:0\nthreads: 2\nlimits:\n  body_byte: 10\n";
+  Daemon d(s, args(s, {"--config", file.string()}), false);
+  EXPECT_EQ(d.wait_exit(), 1);
+  EXPECT_NE(d.log().find("airetd.yaml:4: unknown key 'body_byte'"), std::string::npos) << d.log();
+  std::ofstream(file, std::ios::trunc) << "threads: many\n";
+  Daemon d2(s, args(s, {"--config", file.string()}), false);
+  EXPECT_EQ(d2.wait_exit(), 1);
+  EXPECT_NE(d2.log().find("airetd.yaml:1: 'threads' must be an integer"), std::string::npos)
+      << d2.log();
+}
+
+TEST(Airetd, KnowledgeUpdatesAreValidatedJournalledAndRead) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  const auto put = c->request("PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": 0.061})");
+  ASSERT_EQ(put.status, 200) << put.body;
+  const auto doc = json::parse(put.body);
+  EXPECT_TRUE(doc["changed"].get<bool>());
+  EXPECT_EQ(doc["journal"], s.journal().string());
+  const auto shown = json::parse(c->get("/v1/knowledge/CerealBox1").body);
+  bool found = false;
+  for (const auto& f : shown["facts"])
+    if (f["property"] == "airet:width") {
+      EXPECT_EQ(f["value"], "0.061");
+      found = true;
+    }
+  EXPECT_TRUE(found) << shown.dump();
+  EXPECT_GT(c->get("/v1/knowledge/CerealBox1").knowledge_version, 0u);
+  d.stop(SIGKILL);
+  Daemon again(s, args(s));
+  const auto replayed = json::parse(again.client()->get("/v1/knowledge/CerealBox1").body);
+  std::string width;
+  for (const auto& f : replayed["facts"])
+    if (f["property"] == "airet:width") width = f["value"];
+  EXPECT_EQ(width, "0.061");
+}
+
+// Reads one SSE stream: the "id:"/"event:" pairs of the first `n` events.
+std::vector<std::pair<std::uint64_t, std::string>> read_events(int port, std::size_t n,
+                                                               const std::string& last_id = "") {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  timeval timeout{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::vector<std::pair<std::uint64_t, std::string>> out;
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) return out;
+  std::string req =
+      "GET /v1/events HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer " + kToken + "\r\n";
+  if (!last_id.empty()) req += "Last-Event-ID: " + last_id + "\r\n";
+  req += "\r\n";
+  (void)::write(fd, req.data(), req.size());
+  std::string text;
+  char buf[4096];
+  while (out.size() < n) {
+    const auto got = ::read(fd, buf, sizeof buf);
+    if (got <= 0) break;
+    text.append(buf, static_cast<std::size_t>(got));
+    std::size_t end;
+    while (out.size() < n && (end = text.find("\n\n")) != std::string::npos) {
+      const std::string frame = text.substr(0, end);
+      text.erase(0, end + 2);
+      const auto id = frame.find("id: ");
+      const auto ev = frame.find("event: ");
+      if (id == std::string::npos || ev == std::string::npos) continue;
+      out.emplace_back(std::stoull(frame.substr(id + 4)),
+                       frame.substr(ev + 7, frame.find('\n', ev) - ev - 7));
+    }
+  }
+  ::close(fd);
+  return out;
+}
+
+TEST(Airetd, EventStreamInOrderAndResumable) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  // The first stream subscribes from "now": start it, then make three events.
+  std::vector<std::pair<std::uint64_t, std::string>> live;
+  std::thread reader([&] { live = read_events(d.port(), 3, "0"); });
+  (void)reason(*c, "Tiago2", "CerealBox1");
+  ASSERT_EQ(c->post("/v1/faults", R"({"component": "ServomotorLeftTiago1"})").status, 200);
+  ASSERT_EQ(
+      c->request("PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "0.062"})").status,
+      200);
+  reader.join();
+  ASSERT_EQ(live.size(), 3u);
+  EXPECT_EQ(live[0].second, "decision");
+  EXPECT_EQ(live[1].second, "fault");
+  EXPECT_EQ(live[2].second, "knowledge");
+  EXPECT_LT(live[0].first, live[1].first);
+  EXPECT_LT(live[1].first, live[2].first);
+  // Resuming after the first event gives the other two again.
+  const auto resumed = read_events(d.port(), 2, std::to_string(live[0].first));
+  ASSERT_EQ(resumed.size(), 2u);
+  EXPECT_EQ(resumed[0], live[1]);
+  EXPECT_EQ(resumed[1], live[2]);
+}
+
+TEST(Airetd, MetricsInPrometheusText) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  (void)reason(*c, "Tiago2", "CerealBox1");
+  (void)reason(*c, "Tiago2", "CerealBox1");
+  const auto m = c->get("/metrics");
+  ASSERT_EQ(m.status, 200);
+  EXPECT_NE(m.content_type.find("text/plain"), std::string::npos);
+  EXPECT_NE(m.body.find("airetd_requests_total{route=\"/v1/reason\",code=\"2xx\"} 2"),
+            std::string::npos)
+      << m.body;
+  EXPECT_NE(m.body.find("airetd_request_seconds_count{route=\"/v1/reason\"} 2"), std::string::npos);
+  EXPECT_NE(m.body.find("airetd_reason_cache_total{result=\"hit\"} 1"), std::string::npos)
+      << m.body;
+  EXPECT_NE(m.body.find("airetd_knowledge_version 0"), std::string::npos) << m.body;
+}
+
+TEST(Airetd, SigtermDrainsAndExitsZero) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  (void)reason(*c, "Tiago2", "CerealBox1");  // an idle keep-alive connection stays open
+  EXPECT_EQ(d.stop(SIGTERM), 0) << d.log();
+}
+
+// kill -9 at any moment, with writers running: every update that was answered 200 is there
+// after the restart (the one in flight may or may not be).
+TEST(Airetd, KillNineLosesNoAcknowledgedUpdate) {
+  Scratch s;
+  const std::vector<std::string> subjects{"CerealBox1", "TomatoBox1", "YoghurtBottle1"};
+  std::map<std::string, std::string> acknowledged;  // subject -> last value answered 200
+  std::map<std::string, std::string> in_flight;     // subject -> value sent, not answered
+  int counter = 0;
+  for (int round = 0; round < 4; ++round) {
+    Daemon d(s, args(s));
+    // What the previous round acknowledged survived the kill.
+    for (const auto& subject : subjects) {
+      if (!acknowledged.count(subject)) continue;
+      const auto doc = json::parse(d.client()->get("/v1/knowledge/" + subject).body);
+      std::string comment;
+      for (const auto& f : doc["facts"])
+        if (f["property"] == "rdfs:comment") comment = f["value"];
+      EXPECT_TRUE(comment == acknowledged[subject] || comment == in_flight[subject])
+          << subject << ": " << comment << " (acknowledged " << acknowledged[subject] << ")";
+      acknowledged[subject] = comment;  // the in-flight one, when it made it, is the latest
+    }
+    std::mutex m;
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> writers;
+    for (const auto& subject : subjects)
+      writers.emplace_back([&, subject] {
+        auto c = d.client();
+        while (!stop.load()) {
+          std::string value;
+          {
+            std::lock_guard lock(m);
+            value = "round" + std::to_string(round) + "-" + std::to_string(++counter);
+            in_flight[subject] = value;
+          }
+          try {
+            const auto r = c->request("PUT", "/v1/knowledge/" + subject + "/rdfs:comment",
+                                      json{{"value", value}}.dump());
+            if (r.status != 200) break;
+            std::lock_guard lock(m);
+            acknowledged[subject] = value;
+          } catch (const std::exception&) {
+            break;  // killed
+          }
+        }
+      });
+    std::this_thread::sleep_for(std::chrono::milliseconds(150 + 50 * round));
+    d.stop(SIGKILL);
+    stop = true;
+    for (auto& w : writers) w.join();
+  }
+  EXPECT_GE(acknowledged.size(), subjects.size());
+}
+
+}  // namespace
+}  // namespace airet::testing

@@ -1,0 +1,65 @@
+// The request decoder alone: strict, and every refusal names the field.
+#include <gtest/gtest.h>
+
+#include "airet/service/request.hpp"
+
+namespace airet::service {
+namespace {
+
+int status_of(const std::function<void()>& fn, std::string* field = nullptr) {
+  try {
+    fn();
+  } catch (const RequestError& e) {
+    if (field != nullptr) *field = e.field();
+    return e.status();
+  }
+  return 0;
+}
+
+TEST(RequestDecoder, ReasonFields) {
+  const auto r = decode_reason(R"({"robot": "Tiago1", "task": "place", "object": "Milk1",
+                                  "target": "ShelfA2"})");
+  EXPECT_EQ(r.robot, "Tiago1");
+  EXPECT_EQ(r.task, "place");
+  EXPECT_EQ(r.target.value_or(""), "ShelfA2");
+  EXPECT_FALSE(decode_reason(R"({"robot":"a","task":"move","object":"b","target":null})").target);
+  std::string field;
+  EXPECT_EQ(status_of([] { (void)decode_reason(R"({"robot":"a","task":"pick"})"); }, &field), 400);
+  EXPECT_EQ(field, "object");
+  EXPECT_EQ(
+      status_of([] { (void)decode_reason(R"({"robot":"","task":"pick","object":"b"})"); }, &field),
+      400);
+  EXPECT_EQ(field, "robot");
+  EXPECT_EQ(
+      status_of([] { (void)decode_reason(R"({"robot":"a","task":"pick","object":"b","x":1})"); },
+                &field),
+      400);
+  EXPECT_EQ(field, "x");
+  EXPECT_EQ(status_of([&] {
+              (void)decode_reason(std::string(R"({"robot":")") +
+                                  std::string(kMaxNameBytes + 1, 'a') +
+                                  R"(","task":"pick","object":"b"})");
+            }),
+            400);
+}
+
+TEST(RequestDecoder, ValuesAndComponents) {
+  EXPECT_EQ(decode_value(R"({"value": 0.25})").value, "0.25");
+  EXPECT_EQ(decode_value(R"({"value": true})").value, "true");
+  EXPECT_EQ(decode_value(R"({"value": "Failed", "mode": "add"})").mode, "add");
+  EXPECT_EQ(status_of([] { (void)decode_value(R"({"value": null})"); }), 400);
+  EXPECT_TRUE(decode_component(R"({"component":"S","out_of_service":true})", true).out_of_service);
+  EXPECT_EQ(
+      status_of([] { (void)decode_component(R"({"component":"S","out_of_service":1})", true); }),
+      400);
+}
+
+TEST(RequestDecoder, PathSegments) {
+  EXPECT_EQ(decode_path_segment("lab%3ATiago1", "individual"), "lab:Tiago1");
+  EXPECT_EQ(status_of([] { (void)decode_path_segment("a%2Fb", "individual"); }), 400);
+  EXPECT_EQ(status_of([] { (void)decode_path_segment("a%4", "individual"); }), 400);
+  EXPECT_EQ(status_of([] { (void)decode_path_segment("", "individual"); }), 400);
+}
+
+}  // namespace
+}  // namespace airet::service
