@@ -21,6 +21,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -119,8 +120,8 @@ http::request<http::string_body> make_request(http::verb verb, const std::string
   return req;
 }
 
-awaitable<Reply> exchange(beast::tcp_stream& stream, beast::flat_buffer& buffer,
-                          http::request<http::string_body>& req) {
+awaitable<Reply> round_trip(beast::tcp_stream& stream, beast::flat_buffer& buffer,
+                            http::request<http::string_body>& req) {
   co_await http::async_write(stream, req, use_awaitable);
   http::response<http::string_body> res;
   co_await http::async_read(stream, buffer, res, use_awaitable);
@@ -152,7 +153,7 @@ awaitable<void> reason_client(tcp::endpoint at, Clock::time_point until, LoadRes
   while (Clock::now() < until) {
     const auto t0 = Clock::now();
     try {
-      const auto r = co_await exchange(stream, buffer, req);
+      const auto r = co_await round_trip(stream, buffer, req);
       if (r.status != 200) ++out.errors;
     } catch (const std::exception&) {
       ++out.errors;
@@ -196,10 +197,20 @@ struct Consistency {
   std::size_t inconsistent = 0;                    // answers differing at one version
   std::set<std::uint64_t> ack_versions;
   std::size_t duplicate_versions = 0, reordered = 0;
-  std::map<std::string, std::string> last_value;  // subject -> last acknowledged comment
+  // subject -> (version, comment) of the latest acknowledged update: by version, since answers
+  // on different connections may arrive in another order than the server applied them
+  std::map<std::string, std::pair<std::uint64_t, std::string>> last_value;
 };
 
+awaitable<void> writer_body(tcp::endpoint at, Clock::time_point until, Consistency& c, int id);
 awaitable<void> writer(tcp::endpoint at, Clock::time_point until, Consistency& c, int id) {
+  try {
+    co_await writer_body(at, until, c, id);
+  } catch (const std::exception&) {
+    ++c.refused;
+  }
+}
+awaitable<void> writer_body(tcp::endpoint at, Clock::time_point until, Consistency& c, int id) {
   beast::tcp_stream stream(co_await asio::this_coro::executor);
   co_await stream.async_connect(at, use_awaitable);
   beast::flat_buffer buffer;
@@ -217,7 +228,7 @@ awaitable<void> writer(tcp::endpoint at, Clock::time_point until, Consistency& c
       req = make_request(http::verb::put, "/v1/knowledge/" + subject + "/rdfs:comment",
                          json{{"value", value}}.dump());
     }
-    const auto r = co_await exchange(stream, buffer, req);
+    const auto r = co_await round_trip(stream, buffer, req);
     if (r.status != 200) {
       ++c.refused;
       continue;
@@ -229,18 +240,27 @@ awaitable<void> writer(tcp::endpoint at, Clock::time_point until, Consistency& c
     if (v < previous) ++c.reordered;
     previous = v;
     if (changed && !c.ack_versions.insert(v).second) ++c.duplicate_versions;
-    if (!faults) c.last_value[subject] = value;
+    if (!faults && (!c.last_value.count(subject) || c.last_value[subject].first < v))
+      c.last_value[subject] = {v, value};
   }
 }
 
+awaitable<void> reader_body(tcp::endpoint at, Clock::time_point until, Consistency& c);
 awaitable<void> reader(tcp::endpoint at, Clock::time_point until, Consistency& c) {
+  try {
+    co_await reader_body(at, until, c);
+  } catch (const std::exception&) {
+    ++c.read_errors;
+  }
+}
+awaitable<void> reader_body(tcp::endpoint at, Clock::time_point until, Consistency& c) {
   beast::tcp_stream stream(co_await asio::this_coro::executor);
   co_await stream.async_connect(at, use_awaitable);
   beast::flat_buffer buffer;
   auto req = make_request(http::verb::post, "/v1/reason",
                           R"({"robot":"Tiago1","task":"pick","object":"TomatoBox1"})");
   while (Clock::now() < until) {
-    const auto r = co_await exchange(stream, buffer, req);
+    const auto r = co_await round_trip(stream, buffer, req);
     if (r.status != 200) {
       ++c.read_errors;
       continue;
@@ -252,6 +272,22 @@ awaitable<void> reader(tcp::endpoint at, Clock::time_point until, Consistency& c
     auto [it, fresh] = c.answer_at.emplace(r.version, left);
     if (!fresh && it->second != left) ++c.inconsistent;
   }
+}
+
+// Counts `lost` when `subject` does not hold `value` as its rdfs:comment. The strings are the
+// caller's (a named coroutine: GCC 12 mishandles a lambda coroutine's captures).
+awaitable<void> holds_value(tcp::endpoint at, const std::string& subject, const std::string& value,
+                            std::size_t& lost) {
+  beast::tcp_stream stream(co_await asio::this_coro::executor);
+  co_await stream.async_connect(at, use_awaitable);
+  beast::flat_buffer buffer;
+  auto req = make_request(http::verb::get, "/v1/knowledge/" + subject, "");
+  const auto r = co_await round_trip(stream, buffer, req);
+  bool found = false;
+  if (r.status == 200)
+    for (const auto& f : json::parse(r.body)["facts"])
+      if (f["property"] == "rdfs:comment" && f["value"] == value) found = true;
+  if (!found) ++lost;
 }
 
 json consistency_load(tcp::endpoint at, double seconds) {
@@ -267,20 +303,7 @@ json consistency_load(tcp::endpoint at, double seconds) {
   {
     asio::io_context check(1);
     for (const auto& [subject, value] : c.last_value)
-      asio::co_spawn(
-          check,
-          [&, s = subject, v = value]() -> awaitable<void> {
-            beast::tcp_stream stream(co_await asio::this_coro::executor);
-            co_await stream.async_connect(at, use_awaitable);
-            beast::flat_buffer buffer;
-            auto req = make_request(http::verb::get, "/v1/knowledge/" + s, "");
-            const auto r = co_await exchange(stream, buffer, req);
-            bool found = false;
-            for (const auto& f : json::parse(r.body)["facts"])
-              if (f["property"] == "rdfs:comment" && f["value"] == v) found = true;
-            if (!found) ++lost;
-          },
-          asio::detached);
+      asio::co_spawn(check, holds_value(at, subject, value.second, lost), asio::detached);
     check.run();
   }
   return {{"writers", 100},
@@ -344,10 +367,10 @@ json stream_load(tcp::endpoint at, std::size_t streams, std::size_t events) {
         co_await stream.async_connect(at, use_awaitable);
         beast::flat_buffer buffer;
         auto health = make_request(http::verb::get, "/v1/health", "");
-        (void)co_await exchange(stream, buffer, health);
+        (void)co_await round_trip(stream, buffer, health);
         auto req = make_request(http::verb::post, "/v1/reason",
                                 R"({"robot":"Tiago2","task":"pick","object":"CerealBox1"})");
-        for (std::size_t i = 0; i < events; ++i) (void)co_await exchange(stream, buffer, req);
+        for (std::size_t i = 0; i < events; ++i) (void)co_await round_trip(stream, buffer, req);
       },
       asio::detached);
   ioc.run();
