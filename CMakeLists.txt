@@ -29,15 +29,19 @@ option(AIRET_BUILD_EXAMPLES "Build the tutorial programs in examples/ (run by ma
 option(BUILD_SHARED_LIBS "Build the rooms as shared libraries (versioned, with a SONAME)" OFF)
 # Rooms in dependency order. A developer may build a subset (-DAIRET_ROOMS="bt") while other
 # rooms are being written; the default is all of them.
-set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harness ros)
+set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harness service ros)
 set(AIRET_ROOMS "${AIRET_ALL_ROOMS}" CACHE STRING "Rooms to build (subset of ${AIRET_ALL_ROOMS})")
+# A build configured with every room before service and ros existed gets them too (ros is built
+# only when ROS is found).
+set(_airet_earlier_full_lists "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness"
+    "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness;ros"
+    "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness;service")
+if(AIRET_ROOMS IN_LIST _airet_earlier_full_lists)
+  set(AIRET_ROOMS "${AIRET_ALL_ROOMS}" CACHE STRING "Rooms to build" FORCE)
+endif()
 # The harness room was split out of agent: a build configured before the split still gets it.
 if("agent" IN_LIST AIRET_ROOMS AND "sim" IN_LIST AIRET_ROOMS AND NOT "harness" IN_LIST AIRET_ROOMS)
   list(APPEND AIRET_ROOMS harness)
-endif()
-# A build configured with every room before ros existed gets it too (built when ROS is found).
-if(AIRET_ROOMS STREQUAL "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness")
-  list(APPEND AIRET_ROOMS ros)
 endif()
 
 include(cmake/AiretHelpers.cmake)

@@ -17,62 +17,37 @@
 #include <vector>
 
 #include "airet/knowledge/knowledge_base.hpp"
+#include "airet/knowledge/update_text.hpp"
 #include "data_dir.hpp"
 
 namespace airet::app {
 
-namespace kb_loading_detail {
+using knowledge::journal_beside;
+
 inline bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
   std::error_code ec;
   return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
 }
-inline std::filesystem::path canonical(const std::filesystem::path& p) {
-  std::error_code ec;
-  auto c = std::filesystem::weakly_canonical(p, ec);
-  return ec ? p : c;
-}
-}  // namespace kb_loading_detail
 
-// The journal that belongs to one --kb path (a folder's airet-updates.journal, FILE.journal).
-inline std::filesystem::path journal_beside(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return path / "airet-updates.journal";
-  return std::filesystem::path(path.string() + ".journal");
-}
-
-// True for the shipped vocabulary folder (data_directory()/ontology) and the files in it.
-inline bool is_shipped_vocabulary(const std::filesystem::path& path) {
-  std::filesystem::path vocabulary;
+// The shipped vocabulary folder (data_directory()/ontology); empty without a data directory.
+inline std::filesystem::path shipped_vocabulary() {
   try {
-    vocabulary = kb_loading_detail::canonical(data_directory() / "ontology");
+    return data_directory() / "ontology";
   } catch (const std::exception&) {
-    return false;  // no data directory: nothing is the shipped vocabulary
+    return {};  // no data directory: nothing is the shipped vocabulary
   }
-  const auto p = kb_loading_detail::canonical(path);
-  return p == vocabulary || p.parent_path() == vocabulary;
 }
 
-// The journals a reader replays for `paths` when no --journal is given: beside every path but the
-// shipped vocabulary, in path order, each once. A journal left inside the vocabulary folder (older
-// versions wrote one there) is named in a warning and not read.
+// True for the shipped vocabulary folder and the files in it.
+inline bool is_shipped_vocabulary(const std::filesystem::path& path) {
+  return knowledge::is_in_vocabulary(path, shipped_vocabulary());
+}
+
+// The journals a reader replays for `paths` when no --journal is given (knowledge room's
+// default_journals with the shipped vocabulary left out).
 inline std::vector<std::filesystem::path> default_journals(
     const std::vector<std::filesystem::path>& paths, bool warn = true) {
-  std::vector<std::filesystem::path> out;
-  for (const auto& p : paths) {
-    const auto j = journal_beside(p);
-    if (is_shipped_vocabulary(p)) {
-      std::error_code ec;
-      if (warn && std::filesystem::exists(j, ec))
-        std::cerr << "airet: warning: ignored " << j.string()
-                  << ": the shipped vocabulary never holds a journal (move it beside the store it "
-                     "changes, or delete it)\n";
-      continue;
-    }
-    out.push_back(kb_loading_detail::canonical(j));
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return knowledge::default_journals(paths, shipped_vocabulary(), warn);
 }
 
 // The journals a command replays (`journal` if given, else default_journals()) that exist and
@@ -103,20 +78,8 @@ inline knowledge::KnowledgeBase load_with_journals(
     const std::vector<std::filesystem::path>& paths,
     const std::vector<std::filesystem::path>& catalogs, const std::filesystem::path& journal,
     bool collect_errors, const std::optional<std::filesystem::path>& skip, bool announce) {
-  knowledge::LoadOptions options;
-  for (const auto& c : catalogs) options.catalogs.emplace_back(c);
-  options.throw_on_error = !collect_errors;
-  auto kb = knowledge::KnowledgeBase::load(paths, options);
-  const auto journals = journal.empty() ? default_journals(paths, announce)
-                                        : std::vector<std::filesystem::path>{journal};
-  for (const auto& j : journals) {
-    if (skip && kb_loading_detail::same_file(j, *skip)) continue;
-    const std::size_t records = kb.replay_journal(j);
-    if (records > 0 && announce)
-      std::cerr << "airet: replayed " << records << " update(s) from " << j.string()
-                << " (delete it to return to the files as written)\n";
-  }
-  return kb;
+  return knowledge::load_with_journals(paths, catalogs, journal, collect_errors, skip, announce,
+                                       shipped_vocabulary());
 }
 
 // Where `kb set` journals an update of `subject` without --journal: the journal of the --kb path
@@ -139,9 +102,8 @@ inline std::optional<std::filesystem::path> update_journal_for(
     const fs::path file = where->file;
     for (const auto& p : stores) {
       std::error_code ec;
-      const bool inside = fs::is_directory(p, ec)
-                              ? kb_loading_detail::same_file(file.parent_path(), p)
-                              : kb_loading_detail::same_file(file, p);
+      const bool inside =
+          fs::is_directory(p, ec) ? same_file(file.parent_path(), p) : same_file(file, p);
       if (inside) ++triples_in[p];
     }
   }

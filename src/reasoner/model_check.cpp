@@ -368,4 +368,15 @@ std::vector<kn::Diagnostic> check_model(const kn::KnowledgeBase& kb) {
   return c.out;
 }
 
+std::vector<kn::Diagnostic> check_store(const kn::KnowledgeBase& kb) {
+  auto diagnostics = kb.validate();
+  auto model = check_model(kb);
+  diagnostics.insert(diagnostics.end(), model.begin(), model.end());
+  std::stable_sort(diagnostics.begin(), diagnostics.end(),
+                   [](const kn::Diagnostic& a, const kn::Diagnostic& b) {
+                     return std::tie(a.file, a.line) < std::tie(b.file, b.line);
+                   });
+  return diagnostics;
+}
+
 }  // namespace airet::reasoner

@@ -27,4 +27,8 @@ namespace airet::reasoner {
 // Every violation of the rules above in the asserted facts of `kb`, sorted by file and line.
 [[nodiscard]] std::vector<knowledge::Diagnostic> check_model(const knowledge::KnowledgeBase& kb);
 
+// What `airet kb check` reports without a DL reasoner, and what an update may not add to (kb set,
+// airetd): the knowledge room's RDF/OWL checks plus check_model(), sorted by file and line.
+[[nodiscard]] std::vector<knowledge::Diagnostic> check_store(const knowledge::KnowledgeBase& kb);
+
 }  // namespace airet::reasoner
