@@ -43,7 +43,7 @@ file(CREATE_LINK ${AIRET_ROS_BIN_DIR}/airet_ros ${_pkg}/airet_ros SYMBOLIC)
 # std::allocator<T>::rebind, which C++20 removed: the core (C++20, no ROS headers) holds the
 # knowledge, journal and reasoner; the bridge (C++17, ROS) reaches it only through core.hpp.
 # Neither is exported with the package.
-add_library(airet_ros_core STATIC core.cpp value_parsing.cpp)
+add_library(airet_ros_core STATIC core.cpp)
 target_include_directories(airet_ros_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airet_ros_core PUBLIC airet::reasoner nlohmann_json::nlohmann_json

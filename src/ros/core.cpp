@@ -2,11 +2,12 @@
 #include "airet/ros/core.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "airet/knowledge/knowledge.hpp"
+#include "airet/knowledge/update_text.hpp"
 #include "airet/reasoner/reasoner.hpp"
-#include "value_parsing.hpp"
 
 namespace airet::ros {
 
@@ -15,36 +16,16 @@ namespace {
 namespace fs = std::filesystem;
 namespace kn = knowledge;
 
-fs::path journal_beside(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return path / "airet-updates.journal";
-  return fs::path(path.string() + ".journal");
-}
-
-bool same_file(const fs::path& a, const fs::path& b) {
-  std::error_code ec;
-  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
-  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
-}
-
-// The --kb paths plus the journals beside them, as `airet reason` loads them (src/app), then the
-// journal the node appends to.
+// The --kb paths plus the journals beside them, as `airet reason` loads them (the knowledge
+// room's load_with_journals), then the journal the node appends to.
 kn::KnowledgeBase load(const CoreOptions& options) {
   if (options.kb.empty())
     throw airet::Error("no knowledge: give --kb PATH (or the parameter ~kb)", "parameter");
   const std::vector<fs::path> paths(options.kb.begin(), options.kb.end());
-  auto kb = kn::KnowledgeBase::load(paths);
   const fs::path write_journal = update_journal(options);
-  std::vector<fs::path> replayed;
-  for (const auto& p : paths) {
-    const fs::path j = journal_beside(p);
-    if (!write_journal.empty() && same_file(j, write_journal)) continue;  // opened below
-    bool seen = false;
-    for (const auto& r : replayed) seen = seen || same_file(r, j);
-    if (seen) continue;
-    (void)kb.replay_journal(j);
-    replayed.push_back(j);
-  }
+  auto kb = kn::load_with_journals(
+      paths, {}, {}, false,
+      write_journal.empty() ? std::nullopt : std::optional<fs::path>(write_journal), false);
   if (!write_journal.empty()) kb.open_journal(write_journal);
   return kb;
 }
@@ -64,7 +45,7 @@ reasoner::Options reasoner_options(const CoreOptions& o) {
 std::string update_journal(const CoreOptions& options) {
   if (options.journal == "none") return "";
   if (!options.journal.empty()) return options.journal;
-  return options.kb.empty() ? "" : journal_beside(options.kb.back()).string();
+  return options.kb.empty() ? "" : kn::journal_beside(options.kb.back()).string();
 }
 
 struct Core::Impl {
@@ -133,7 +114,7 @@ bool Core::set(const std::string& subject, const std::string& property, const st
   if (add && remove) throw airet::Error("add and remove are exclusive", "query");
   const auto s = kb.require(subject);
   const auto p = kb.require(property);
-  const auto v = parse_value(kb, p, value);
+  const auto v = kn::parse_value(kb, p, value);
   const auto before = kb.version();
   if (remove) {
     if (!kb.remove(s, p, v))
