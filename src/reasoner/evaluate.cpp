@@ -416,18 +416,10 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
     if (ev.individual != kNoTerm) type = kb.resolve(a.action_type);
     if (type == kNoTerm) type = root_class;
   }
-  const std::string side_part =
-      a.side.empty()
-          ? std::string()
-          : std::string(1, static_cast<char>(std::toupper(a.side[0]))) + a.side.substr(1);
   if (ev.individual != kNoTerm) {
     a.id = local(kb, ev.individual);
     ev.depends_on.push_back(ev.individual);
-  } else if (type != kNoTerm) {
-    // An action type but no individual: a stable made-up id of the same shape as vocab.md's.
-    a.id = a.action_type + local(kb, cand.robot) + side_part +
-           (cand.task == Task::Move ? local(kb, cand.base) : std::string());
-  }  // No action type: no action, and no id (never an invented one).
+  }  // No action individual: no id (never an invented one); a violation says why below.
 
   std::vector<Violation>& violations = a.violations;
   const std::string what =
@@ -444,6 +436,18 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
                               to_string(cand.task), a.gripper_type, shapes.empty() ? "?" : shapes,
                               local(kb, cand.object)),
                   ""});
+  }
+  if (type != kNoTerm && ev.individual == kNoTerm) {
+    // A type fits, but no action individual says the robot has this action or what its prior
+    // network is: answering with a made-up one would compute E over the wrong nodes.
+    violations.push_back(Violation{
+        "NoActionIndividual", "NoActionIndividual", a.arm.empty() ? a.gripper : a.arm, std::nullopt,
+        std::nullopt,
+        fmt::format("no action individual of type {} is described for {} with {} (declare one "
+                    "with airet:actionOf, airet:usesArm and airet:usesGripper)",
+                    a.action_type, local(kb, cand.robot),
+                    a.arm.empty() ? local(kb, cand.base) : a.arm),
+        ""});
   }
   const TermId effective_type = type == kNoTerm ? root_class : type;
 
