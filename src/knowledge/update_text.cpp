@@ -22,7 +22,7 @@ bool same_file(const fs::path& a, const fs::path& b) {
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
 }
 
-fs::path canonical(const fs::path& p) {
+fs::path weakly_canonical_or_same(const fs::path& p) {
   std::error_code ec;
   auto c = fs::weakly_canonical(p, ec);
   return ec ? p : c;
@@ -119,8 +119,8 @@ fs::path journal_beside(const fs::path& path) {
 
 bool is_in_vocabulary(const fs::path& path, const fs::path& vocabulary) {
   if (vocabulary.empty()) return false;
-  const auto v = canonical(vocabulary);
-  const auto p = canonical(path);
+  const auto v = weakly_canonical_or_same(vocabulary);
+  const auto p = weakly_canonical_or_same(path);
   return p == v || p.parent_path() == v;
 }
 
@@ -137,7 +137,7 @@ std::vector<fs::path> default_journals(const std::vector<fs::path>& paths,
                      "changes, or delete it)\n";
       continue;
     }
-    out.push_back(canonical(j));
+    out.push_back(weakly_canonical_or_same(j));
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
