@@ -38,7 +38,7 @@ struct ArmSpec {
   Health arm_health = Health::Unstated, gripper_health = Health::Unstated;
   std::vector<Part> components;      // servomotor, controllers (some may be missing)
   std::optional<std::string> holds;  // "NothingHeld" or a product; nullopt: unknown
-  bool individual = false;           // has action individuals in the store
+  bool individual = false;           // has action individuals in the store (else: no action)
 };
 
 struct RobotSpec {
@@ -158,7 +158,7 @@ Store generate(std::uint64_t seed, int robots, int products, int places) {
         arm.holds = "NothingHeld";
       else if (h < 0.35)
         arm.holds = pick_one(rng, s.products).name;
-      arm.individual = chance(rng, 0.5);
+      arm.individual = chance(rng, 0.9);
       robot.arms.push_back(arm);
     }
     s.robots.push_back(robot);
@@ -264,10 +264,10 @@ std::string turtle(const Store& s) {
         const std::string grip = arm.vacuum ? "Vac" : "Servo";
         for (const std::string shape : {"Box", "Cylinder", "Bottle"})
           out += fmt::format(
-              "g:Pick{0}{1}{2} a airet:Pick{0}{1} ; airet:actionOf g:{2} ; "
-              "airet:usesArm g:{3} ; airet:usesGripper g:{4} ; "
-              "airet:hasPriorOverPlans g:E_{3} , g:E_{4} .\n",
-              grip, shape, arm.name, arm.name, arm.gripper);
+              "g:Pick{0}{1}{2} a airet:Pick{0}{1} ; airet:actionOf g:{3} ; "
+              "airet:usesArm g:{2} ; airet:usesGripper g:{4} ; "
+              "airet:hasPriorOverPlans g:E_{2} , g:E_{4} .\n",
+              grip, shape, arm.name, robot.name, arm.gripper);
         out += fmt::format(
             "g:Place{0} a airet:PlaceAction ; airet:actionOf g:{1} ; "
             "airet:usesArm g:{0} ; airet:usesGripper g:{2} ; "
@@ -291,6 +291,8 @@ bool expected_feasible(const RobotSpec& robot, const ArmSpec& arm, const Product
                        const PlaceSpec* target, bool is_pick) {
   // An action type: box, cylinder and bottle for either gripper type; nothing for a sphere.
   if (p.shape == "SphereProduct" && is_pick) return false;
+  // No action individual for the arm: no action (never a made-up one).
+  if (!arm.individual) return false;
   // Components present in their scope: three arm components in that arm, camera and battery on
   // the robot; none out of service; a failed one only with a prior node in the network.
   for (const char* c : {"Servomotor", "HardwareController", "SoftwareController"})

@@ -189,6 +189,26 @@ lab:Orange1 a owl:NamedIndividual , airet:SphereProduct ;
   EXPECT_TRUE(reasoner::to_json(answer)["actions"][0]["id"].is_null());
 }
 
+// The newcomer's mistake of issue 17: the left vacuum arm's cylinder pick retyped for a servo
+// gripper. The vacuum type still fits, but no individual of it exists: the arm is refused (its E
+// used to come from a made-up action without the product's factor, and beat the right arm's).
+TEST(ReasonerRefusals, NoActionIndividualNoMadeUpAction) {
+  auto kb = load_airlab();
+  const auto type = kb.require("rdf:type");
+  kb.remove(kb.require("PickVacCylinderTiago2Left"), type, res(kb, "airet:PickVacCylinder"));
+  kb.add(kb.require("PickVacCylinderTiago2Left"), type, res(kb, "airet:PickServoCylinder"));
+  reasoner::Reasoner r(kb);
+  const auto answer = r.reason(pick("Tiago2", "YoghurtBottle1"));
+  ASSERT_EQ(answer.actions.size(), 2u);
+  const auto& left = answer.actions[0];
+  EXPECT_EQ(left.side, "left");
+  EXPECT_FALSE(left.feasible);
+  EXPECT_TRUE(left.id.empty()) << left.id;
+  EXPECT_TRUE(names(left, "NoActionIndividual"));
+  EXPECT_EQ(left.prior, r.options().infeasible_prior);
+  EXPECT_NE(answer.actions[1].id, "PickVacCylinderTiago2Left");
+}
+
 TEST(ReasonerRefusals, ACycleUnderOneArmLeavesTheOtherArmAnswered) {
   auto kb = load_airlab();
   kb.load_text(R"(@prefix airet: <http://purl.org/airet/ontology#> .
