@@ -33,10 +33,9 @@ set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harne
 set(AIRET_ROOMS "${AIRET_ALL_ROOMS}" CACHE STRING "Rooms to build (subset of ${AIRET_ALL_ROOMS})")
 # A build configured with every room before service and ros existed gets them too (ros is built
 # only when ROS is found).
-set(_airet_earlier_full_lists "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness"
-    "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness;ros"
-    "knowledge;bayes;reasoner;inference;bt;skills;sim;agent;harness;service")
-if(AIRET_ROOMS IN_LIST _airet_earlier_full_lists)
+string(REPLACE ";" "," _airet_rooms_text "${AIRET_ROOMS}")
+if(_airet_rooms_text MATCHES
+   "^knowledge,bayes,reasoner,inference,bt,skills,sim,agent,harness(,ros|,service)?$")
   set(AIRET_ROOMS "${AIRET_ALL_ROOMS}" CACHE STRING "Rooms to build" FORCE)
 endif()
 # The harness room was split out of agent: a build configured before the split still gets it.
