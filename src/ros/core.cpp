@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <optional>
-#include <system_error>
 
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/knowledge/update_text.hpp"
