@@ -54,6 +54,17 @@ TEST(RequestDecoder, ValuesAndComponents) {
       400);
 }
 
+// Found by fuzz_service_request in CI: a number out of double's range escaped as out_of_range.
+TEST(RequestDecoder, NumberOutOfRangeIsARefusal) {
+  std::string field = "unset";
+  EXPECT_EQ(status_of([] { (void)decode_value(R"({"value": 1e999})"); }, &field), 400);
+  EXPECT_EQ(field, "");
+  EXPECT_EQ(status_of([] { (void)decode_reason(R"({"robot": -1e999})"); }), 400);
+  static constexpr char kCrash[] = "{\"vaue\":0.06199e999\0+eeeee{\"valueeeeeeeeee\273";
+  const std::string_view crash(kCrash, sizeof kCrash - 1);
+  EXPECT_EQ(status_of([&] { (void)decode_component(crash, true); }), 400);
+}
+
 TEST(RequestDecoder, PathSegments) {
   EXPECT_EQ(decode_path_segment("lab%3ATiago1", "individual"), "lab:Tiago1");
   EXPECT_EQ(status_of([] { (void)decode_path_segment("a%2Fb", "individual"); }), 400);
