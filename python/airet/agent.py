@@ -6,13 +6,16 @@ engine notices (it compares the arrays with its own copy on each call). Differen
 are listed in docs/python.md; options the engine does not implement raise NotImplementedError
 naming the option, invalid models raise ValueError (airet.ModelError) naming the array and index.
 """
+import copy
 import itertools
+import warnings
 
 import numpy as np
 
 from ._core import _AgentCore
 
 _VANILLA_DEFAULTS = {"num_iter": 10, "dF": 1.0, "dF_tol": 0.001}
+_MMP_DEFAULTS = {"num_iter": 10, "grad_descent": True, "tau": 0.25}
 
 
 def _model_array(value, name, required=False):
@@ -73,6 +76,13 @@ def _pymdp_sample_action(q_pi, policies, num_controls, action_selection, samplin
     return action
 
 
+def _obj_array(items):
+    out = np.empty(len(items), dtype=object)
+    for i, a in enumerate(items):
+        out[i] = a
+    return out
+
+
 def construct_policies(num_controls, policy_len=1):
     """Every control sequence, in pymdp's itertools.product order."""
     x = list(num_controls) * policy_len
@@ -91,10 +101,12 @@ class Agent:
                  inference_algo="VANILLA", inference_params=None, modalities_to_learn="all",
                  lr_pA=1.0, factors_to_learn="all", lr_pB=1.0, lr_pD=1.0, use_BMA=True,
                  policy_sep_prior=False, save_belief_hist=False, *, info_gain="joint", seed=0, rng="airet"):
-        if inference_algo != "VANILLA":
+        if inference_algo is None:
+            inference_algo = "VANILLA"
+        if inference_algo not in ("VANILLA", "MMP"):
             raise NotImplementedError(
-                f"inference_algo={inference_algo!r}: airet.Agent implements VANILLA (fixed-point "
-                "iteration) only, not marginal message passing")
+                f"inference_algo={inference_algo!r}: airet.Agent implements 'VANILLA' "
+                "(fixed-point iteration) and 'MMP' (marginal message passing)")
         if action_selection not in ("deterministic", "stochastic"):
             raise ValueError(f"action_selection must be 'deterministic' or 'stochastic', "
                              f"not {action_selection!r}")
@@ -159,9 +171,26 @@ class Agent:
         self.inference_algo = inference_algo
         # pymdp 0.0.7.1 ignores the inference_params argument (its __init__ always installs the
         # defaults); assign agent.inference_params afterwards to change them, as there.
-        self.inference_params = dict(_VANILLA_DEFAULTS)
-        self.inference_horizon = inference_horizon
+        self.inference_params = dict(_VANILLA_DEFAULTS if inference_algo == "VANILLA"
+                                     else _MMP_DEFAULTS)
+        if inference_algo == "VANILLA" and inference_horizon > 1:
+            warnings.warn("If `inference_algo` is VANILLA, then inference_horizon must be 1. "
+                          "Setting inference_horizon to default value of 1...")
+        self.inference_horizon = inference_horizon if inference_algo == "MMP" else 1
         self.edge_handling_params = {"use_BMA": use_BMA, "policy_sep_prior": policy_sep_prior}
+        if policy_sep_prior and use_BMA:  # as pymdp: the two are exclusive, policy_sep_prior wins
+            warnings.warn("Inconsistent choice of `policy_sep_prior` and `use_BMA`. You have set "
+                          "`policy_sep_prior` to True, so we are setting `use_BMA` to False")
+            self.edge_handling_params["use_BMA"] = False
+        if inference_algo == "MMP":
+            if not isinstance(self.inference_horizon, int) or self.inference_horizon < 1:
+                raise ValueError(f"inference_horizon must be a positive int, not "
+                                 f"{inference_horizon!r}")
+            if not use_BMA and not policy_sep_prior:
+                raise NotImplementedError(
+                    "use_BMA=False with policy_sep_prior=False (inference_algo='MMP'): pymdp "
+                    "0.0.7.1 then passes the per-policy beliefs where one prior is expected and "
+                    "fails once the inference horizon is full; set one of the two")
         self.modalities_to_learn = modalities_to_learn
         self.factors_to_learn = factors_to_learn
         self.lr_pA = lr_pA
@@ -178,17 +207,37 @@ class Agent:
         self.prev_actions = None
         self.prev_obs = []
         self.curr_timestep = 0
+        self.F = None
+        self.latest_belief = None
         self._core = _AgentCore(self)  # validates the model: ValueError naming the array
-        self.reset()
         if save_belief_hist:
             self.qs_hist = []
             self.q_pi_hist = []
+        self.reset()
 
     # -- the loop ------------------------------------------------------------------------------
     def reset(self, init_qs=None):
-        """Back to uniform beliefs (or init_qs) at time 0; the last action is kept, as in pymdp."""
+        """Back to uniform beliefs (or init_qs) at time 0; the last action is kept, as in pymdp.
+        With MMP, qs is per policy and per step (qs[p][t][f]), only qs[p][0] filled, and the
+        window's prior (latest_belief) is D (one copy per policy with policy_sep_prior)."""
         self.curr_timestep = 0
-        self._core.reset(self, init_qs)
+        if self.inference_algo != "MMP":
+            self._core.reset(self, init_qs)
+            return self.qs
+        if init_qs is not None:
+            self.qs = init_qs
+            return self.qs
+        self.qs = np.empty(len(self.policies), dtype=object)
+        for p in range(len(self.policies)):
+            self.qs[p] = np.empty(self.inference_horizon + self.policy_len + 1, dtype=object)
+            self.qs[p][0] = _obj_array([np.ones(n) / n for n in self.num_states])
+        if self.edge_handling_params["policy_sep_prior"]:
+            first = np.empty(len(self.policies), dtype=object)
+            for p in range(len(self.policies)):
+                first[p] = copy.deepcopy(self.D)
+            self.set_latest_beliefs(last_belief=first)
+        else:
+            self.set_latest_beliefs(last_belief=self.D)
         return self.qs
 
     def step_time(self):
@@ -197,22 +246,71 @@ class Agent:
         else:
             self.prev_actions.append(self.action)
         self.curr_timestep += 1
+        if self.inference_algo == "MMP" and self.curr_timestep - self.inference_horizon >= 0:
+            self.set_latest_beliefs()
         return self.curr_timestep
 
     def infer_states(self, observation, distr_obs=False):
         """Posterior over hidden states given one observation index per modality."""
         if distr_obs:
             raise NotImplementedError("distr_obs=True: airet.Agent takes observation indices")
-        qs = self._core.infer_states(self, observation)
+        if self.inference_algo == "MMP":
+            qs = self._infer_states_mmp(observation)
+        else:
+            qs = self._core.infer_states(self, observation)
         if self.save_belief_hist:
             self.qs_hist.append(qs)
         return qs
 
+    def _mmp_params(self):
+        params = dict(self.inference_params or {})
+        unknown = set(params) - {"num_iter", "grad_descent", "tau", "last_timestep"}
+        if unknown:
+            raise TypeError(f"inference_params: {sorted(unknown)} are not MMP parameters "
+                            "(num_iter, grad_descent, tau, last_timestep)")
+        if not params.get("grad_descent", True):
+            raise NotImplementedError(
+                "inference_params['grad_descent']=False: airet.Agent's MMP implements pymdp's "
+                "gradient-descent update (grad_descent=True) only")
+        return (int(params.get("num_iter", 10)), float(params.get("tau", 0.25)),
+                bool(params.get("last_timestep", False)))
+
+    def _infer_states_mmp(self, observation):
+        """pymdp 0.0.7.1's MMP branch of infer_states: the last inference_horizon observations
+        and their actions (pymdp's slices, kept as they are), from latest_belief."""
+        num_iter, tau, last_timestep = self._mmp_params()
+        self.prev_obs.append(tuple(observation))
+        if len(self.prev_obs) > self.inference_horizon:
+            latest_obs = self.prev_obs[-self.inference_horizon:]
+            # pymdp's slice: with inference_horizon == 1 this is [-0:], i.e. every action so far.
+            latest_actions = self.prev_actions[-(self.inference_horizon - 1):]
+        else:
+            latest_obs = self.prev_obs
+            latest_actions = self.prev_actions
+        qs, F = self._core.infer_states_mmp(
+            self, latest_obs, latest_actions, self.latest_belief,
+            bool(self.edge_handling_params["policy_sep_prior"]), num_iter, tau, last_timestep)
+        self.F = F
+        self.qs = qs
+        return qs
+
     def infer_policies(self):
         """(q_pi, G): the policy posterior and pymdp's G (negative expected free energy)."""
-        result = self._core.infer_policies(self)  # (q_pi, G)
+        if self.inference_algo == "MMP":
+            if self.use_param_info_gain and self.pB is not None:
+                raise NotImplementedError(
+                    "use_param_info_gain=True with pB and inference_algo='MMP': pymdp 0.0.7.1's "
+                    "pB information gain indexes the policy past its last step there")
+            if self.F is None:
+                raise ValueError("infer_policies: call infer_states() first (MMP needs F)")
+            result = self._core.infer_policies_mmp(self, self.get_future_qs(), self.F)
+        else:
+            result = self._core.infer_policies(self)  # (q_pi, G)
         if self.save_belief_hist:
             self.q_pi_hist.append(result[0])
+            if self.inference_algo == "MMP" and len(self.q_pi_hist) > self.inference_horizon:
+                # pymdp's trimming, kept as it is ([-0:] keeps everything when the horizon is 1).
+                self.q_pi_hist = self.q_pi_hist[-(self.inference_horizon - 1):]
         return result
 
     def sample_action(self):
@@ -232,17 +330,37 @@ class Agent:
         return action
 
     # -- learning ----------------------------------------------------------------------------
+    def _refuse_mmp_learning(self, method):
+        if self.inference_algo == "MMP":
+            raise NotImplementedError(
+                f"{method} with inference_algo='MMP': pymdp 0.0.7.1 passes the policy- and "
+                "time-conditioned qs (qs[p][t][f]) where the update expects one posterior per "
+                "factor")
+
     def update_A(self, obs):
         """Dirichlet update of pA from obs and the current qs; A = E[pA]. Returns qA."""
+        self._refuse_mmp_learning("update_A")
         return self._core.update_A(self, obs)
 
     def update_B(self, qs_prev):
         """Dirichlet update of pB for the last action (call after infer_states, before
         sample_action, as pymdp's docs say). Returns qB."""
+        self._refuse_mmp_learning("update_B")
         return self._core.update_B(self, qs_prev)
 
     def update_D(self, qs_t0=None):
-        """Dirichlet update of pD from the first posterior. Returns qD."""
+        """Dirichlet update of pD from the first posterior. Returns qD. With MMP, as pymdp:
+        the belief about the window's first step (latest_belief, averaged over policies)."""
+        if self.inference_algo == "MMP":
+            if self.edge_handling_params["use_BMA"]:
+                qs_t0 = self.latest_belief
+            elif self.edge_handling_params["policy_sep_prior"]:
+                if self.save_belief_hist:
+                    begin = max(0, self.curr_timestep - self.inference_horizon)
+                    q_pi_t0 = np.copy(self.q_pi_hist[begin])
+                else:
+                    q_pi_t0 = np.copy(self.q_pi)
+                qs_t0 = _AgentCore.average_states(self.latest_belief, q_pi_t0)
         if qs_t0 is None:
             if not self.save_belief_hist or not self.qs_hist:
                 raise ValueError("update_D: pass qs_t0 or construct the agent with "
@@ -250,13 +368,38 @@ class Agent:
             qs_t0 = self.qs_hist[0]
         return self._core.update_D(self, qs_t0)
 
-    # -- what pymdp has and we do not ------------------------------------------------------------
+    # -- MMP's moving window -----------------------------------------------------------------------
     def get_future_qs(self):
-        raise NotImplementedError("get_future_qs: marginal message passing (MMP) is not supported")
+        """The last policy_len + 1 beliefs under each policy (the current step and the future)."""
+        future = np.empty(len(self.qs), dtype=object)
+        for p in range(len(self.qs)):
+            future[p] = self.qs[p][-(self.policy_len + 1):]
+        return future
 
     def set_latest_beliefs(self, last_belief=None):
-        raise NotImplementedError("set_latest_beliefs: marginal message passing (MMP) is not "
-                                  "supported")
+        """Sets (and returns) latest_belief, the prior of the window's first step: last_belief, or
+        qs[p][0] per policy, averaged over policies with use_BMA once the horizon is full (by the
+        q_pi of that time with save_belief_hist, else the current q_pi), as pymdp 0.0.7.1."""
+        if last_belief is None:
+            last_belief = np.empty(len(self.policies), dtype=object)
+            for p in range(len(self.policies)):
+                last_belief[p] = copy.deepcopy(self.qs[p][0])
+        begin = self.curr_timestep - self.inference_horizon
+        if self.edge_handling_params["use_BMA"] and begin >= 0:
+            if self.save_belief_hist:
+                if begin >= len(self.q_pi_hist):
+                    raise NotImplementedError(
+                        f"save_belief_hist=True with inference_algo='MMP', use_BMA and "
+                        f"inference_horizon={self.inference_horizon}: pymdp 0.0.7.1 trims "
+                        f"q_pi_hist to {len(self.q_pi_hist)} entries and then reads entry "
+                        f"{begin} (an IndexError there)")
+                q_pi = self.q_pi_hist[begin]
+            else:
+                q_pi = self.q_pi
+            self.latest_belief = _AgentCore.average_states(last_belief, q_pi)
+        else:
+            self.latest_belief = last_belief
+        return self.latest_belief
 
     def __repr__(self):
         return (f"airet.Agent(num_states={self.num_states}, num_obs={self.num_obs}, "

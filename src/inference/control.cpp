@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "airet/inference/inference.hpp"
 
@@ -205,6 +206,59 @@ PolicyPosterior PolicyEvaluator::evaluate(const std::vector<Vector>& qs, const V
   const Vector lnE =
       prior ? spm_log(*prior) : spm_log(Vector::Constant(P, 1.0 / static_cast<double>(P)));
   out.q_pi = softmax(out.neg_efe * params_.gamma + lnE);
+  return out;
+}
+
+PolicyPosterior PolicyEvaluator::evaluate_sequences(
+    const std::vector<std::vector<std::vector<Vector>>>& qs_seq, const Vector& F,
+    const Vector* E) const {
+  const GenerativeModel& model = *model_;
+  const auto P = static_cast<Eigen::Index>(policies_.size());
+  if (static_cast<Eigen::Index>(qs_seq.size()) != P || F.size() != P)
+    throw ModelError("qs: has " + std::to_string(qs_seq.size()) + " policies and F " +
+                     std::to_string(F.size()) + ", expected " + std::to_string(P) +
+                     " (one per policy)");
+  const bool use_pA = params_.use_param_info_gain && !wA_.empty();
+  if (params_.use_param_info_gain && !wB_.empty())
+    throw ModelError(
+        "use_param_info_gain: the pB information gain is not defined for MMP's belief "
+        "sequences (pymdp 0.0.7.1 indexes the policy past its last step)");
+  PolicyPosterior out;
+  out.neg_efe = Vector::Zero(P);
+  for (Eigen::Index p = 0; p < P; ++p) {
+    const auto& seq = qs_seq[static_cast<std::size_t>(p)];
+    // Summed per term, then the terms in pymdp's order (utility, states, pA).
+    double utility = 0, info_gain = 0, pA_gain = 0;
+    for (std::size_t t = 0; t < seq.size(); ++t) {
+      if (seq[t].size() != model.num_factors())
+        throw ModelError("qs[" + std::to_string(p) + "][" + std::to_string(t) +
+                         "]: wrong number of factors");
+      const Vector qx = joint(seq[t]);
+      std::vector<Vector> qo(model.A.size());
+      for (std::size_t m = 0; m < model.A.size(); ++m) qo[m].noalias() = model.A[m] * qx;
+      if (params_.use_utility)
+        for (std::size_t m = 0; m < qo.size(); ++m) {
+          if (log_C_[m].cols() != 1 && static_cast<std::size_t>(log_C_[m].cols()) <= t)
+            throw ModelError("C[" + std::to_string(m) + "]: has preferences for " +
+                             std::to_string(log_C_[m].cols()) + " steps, MMP needs " +
+                             std::to_string(seq.size()) + " (the current step and policy_len)");
+          const Eigen::Index col = log_C_[m].cols() == 1 ? 0 : static_cast<Eigen::Index>(t);
+          utility += qo[m].dot(log_C_[m].col(col));
+        }
+      if (params_.use_states_info_gain) info_gain += states_info_gain(qx, qo);
+      if (use_pA)
+        for (std::size_t m = 0; m < qo.size(); ++m) pA_gain -= qo[m].dot(wA_[m] * qx);
+    }
+    double G = 0;
+    if (params_.use_utility) G += utility;
+    if (params_.use_states_info_gain) G += info_gain;
+    if (use_pA) G += pA_gain;
+    out.neg_efe(p) = G;
+  }
+  const Vector* prior = E ? E : (model.E ? &*model.E : nullptr);
+  const Vector lnE =
+      prior ? spm_log(*prior) : spm_log(Vector::Constant(P, 1.0 / static_cast<double>(P)));
+  out.q_pi = softmax(out.neg_efe * params_.gamma - F + lnE);
   return out;
 }
 

@@ -26,6 +26,7 @@
 #include "airet/inference/inference.hpp"
 #include "airet/inference/io.hpp"
 #include "airet/inference/learning.hpp"
+#include "airet/inference/mmp.hpp"
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "numpy_view.hpp"
@@ -276,6 +277,104 @@ class AgentCore {
     return action_obj_;
   }
 
+  // MMP state inference (pymdp 0.0.7.1's update_posterior_states_full): obs_seq is the window's
+  // observations, prev_actions its actions (None or a list of per-factor arrays), prior the
+  // belief about the window's first step (an object array of factors, or one per policy when
+  // policy_sep). Returns (qs, F): qs[policy][step][factor] as nested object arrays, F per policy.
+  py::tuple infer_states_mmp(const py::handle& agent, const py::handle& obs_seq,
+                             const py::handle& prev_actions, const py::handle& prior,
+                             bool policy_sep, int num_iter, double tau, bool last_timestep) {
+    const Call call(*this);
+    sync(agent);
+    std::vector<inf::Vector> lik_seq;
+    std::size_t t = 0;
+    for (py::handle o : obs_seq)
+      lik_seq.push_back(inf::joint_likelihood(
+          model_, ints_from_python(o, ("prev_obs[" + std::to_string(t++) + "]").c_str())));
+    std::vector<std::vector<int>> actions;
+    if (!prev_actions.is_none()) {
+      t = 0;
+      for (py::handle a : prev_actions)
+        actions.push_back(
+            ints_from_python(a, ("prev_actions[" + std::to_string(t++) + "]").c_str()));
+    }
+    std::vector<std::vector<inf::Vector>> priors;
+    if (policy_sep) {
+      t = 0;
+      for (py::handle p : prior)
+        priors.push_back(
+            vectors_from_python(p, ("latest_belief[" + std::to_string(t++) + "]").c_str()));
+    } else {
+      priors.push_back(vectors_from_python(prior, "latest_belief"));
+    }
+    inf::MmpParams mp;
+    mp.num_iter = num_iter;
+    mp.tau = tau;
+    mp.last_timestep = last_timestep;
+    inf::MmpPosterior post;
+    {
+      const auto backward = inf::mmp_backward_transitions(model_.B);
+      py::gil_scoped_release release;
+      post = inf::update_posterior_states_full(lik_seq, model_.B, backward, policies_, actions,
+                                               priors, mp);
+    }
+    std::vector<py::object> per_policy;
+    per_policy.reserve(post.qs_seq_pi.size());
+    for (const auto& seq : post.qs_seq_pi) {
+      std::vector<py::object> steps;
+      for (const auto& qs : seq) steps.push_back(object_array_of(qs));
+      per_policy.push_back(object_array(steps));
+    }
+    return py::make_tuple(object_array(per_policy), to_numpy(post.F));
+  }
+
+  // MMP policy posterior (update_posterior_policies_full) from future_qs[policy][step][factor]
+  // (Agent.get_future_qs) and F; sets agent.q_pi and agent.G.
+  py::tuple infer_policies_mmp(const py::handle& agent, const py::handle& future_qs,
+                               const py::handle& F) {
+    const Call call(*this);
+    sync(agent);
+    read_policy_params(agent);
+    std::vector<std::vector<std::vector<inf::Vector>>> seqs;
+    std::size_t p = 0;
+    for (py::handle seq : future_qs) {
+      std::vector<std::vector<inf::Vector>> steps;
+      std::size_t t = 0;
+      for (py::handle qs : seq) {
+        if (qs.is_none())
+          throw inf::ModelError("qs[" + std::to_string(p) + "][" + std::to_string(t) +
+                                "]: no belief (call infer_states first)");
+        steps.push_back(vectors_from_python(
+            qs, ("qs[" + std::to_string(p) + "][" + std::to_string(t) + "]").c_str()));
+        ++t;
+      }
+      seqs.push_back(std::move(steps));
+      ++p;
+    }
+    const inf::Vector Fv = vector_from_numpy(float_array(F, "F"), "F");
+    inf::PolicyPosterior post;
+    {
+      py::gil_scoped_release release;
+      post = evaluator_->evaluate_sequences(seqs, Fv);
+    }
+    q_pi_ = post.q_pi;
+    q_pi_obj_ = to_numpy(post.q_pi);
+    py::object G = to_numpy(post.neg_efe);
+    agent.attr(AIRET_NAME("q_pi")) = q_pi_obj_;
+    agent.attr(AIRET_NAME("G")) = G;
+    return py::make_tuple(q_pi_obj_, G);
+  }
+
+  // Bayesian model average of per-policy beliefs (inference.average_states_over_policies).
+  static py::object average_states(const py::handle& qs_pi, const py::handle& q_pi) {
+    std::vector<std::vector<inf::Vector>> per_policy;
+    std::size_t p = 0;
+    for (py::handle qs : qs_pi)
+      per_policy.push_back(vectors_from_python(qs, ("qs_pi[" + std::to_string(p++) + "]").c_str()));
+    return object_array_of(inf::average_states_over_policies(
+        per_policy, vector_from_numpy(float_array(q_pi, "q_pi"), "q_pi")));
+  }
+
   void reset(const py::handle& agent, const py::handle& init_qs) {
     const Call call(*this);
     if (init_qs.is_none()) {
@@ -379,7 +478,9 @@ class AgentCore {
     params_.policy_len = agent.attr(AIRET_NAME("policy_len")).cast<int>();
     read_selection_params(agent);
     read_policy_params_into(agent, params_);
-    read_inference_params(agent);
+    // MMP's parameters (num_iter, grad_descent, tau) are read by airet.Agent per call.
+    if (agent.attr(AIRET_NAME("inference_algo")).cast<std::string>() == "VANILLA")
+      read_inference_params(agent);
   }
 
   void read_selection_params(const py::handle& agent) {
@@ -644,6 +745,12 @@ void bind_inference(py::module_& m) {
       .def(py::init<py::handle>(), py::arg("agent"))
       .def("infer_states", &AgentCore::infer_states)
       .def("infer_policies", &AgentCore::infer_policies)
+      .def("infer_states_mmp", &AgentCore::infer_states_mmp, py::arg("agent"), py::arg("obs_seq"),
+           py::arg("prev_actions"), py::arg("prior"), py::arg("policy_sep"), py::arg("num_iter"),
+           py::arg("tau"), py::arg("last_timestep"))
+      .def("infer_policies_mmp", &AgentCore::infer_policies_mmp, py::arg("agent"),
+           py::arg("future_qs"), py::arg("F"))
+      .def_static("average_states", &AgentCore::average_states, py::arg("qs_pi"), py::arg("q_pi"))
       .def("sample_action", &AgentCore::sample_action)
       .def("reset", &AgentCore::reset)
       .def("update_A", &AgentCore::update_A)

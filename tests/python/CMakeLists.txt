@@ -1,7 +1,7 @@
 # pytest files, one CTest case each. Without pytest the case fails ("No module named pytest"):
 # it never skips silently. The module and the airet CLI are built first.
 set(_airet_pytests test_knowledge.py test_reasoner.py test_agent_tmaze.py test_agent_errors.py
-                   test_agent_learning.py test_agent_threads.py test_agent_rng.py test_golden.py test_bt.py test_install.py)
+                   test_agent_learning.py test_agent_threads.py test_agent_rng.py test_agent_mmp.py test_golden.py test_bt.py test_install.py)
 foreach(file IN LISTS _airet_pytests)
   get_filename_component(name ${file} NAME_WE)
   string(REPLACE "test_" "" name ${name})

@@ -70,7 +70,7 @@ def test_an_array_broken_after_construction_is_caught_on_the_next_call():
         agent.infer_states([0])
 
 
-@pytest.mark.parametrize("option,value", [("inference_algo", "MMP")])
+@pytest.mark.parametrize("option,value", [("inference_algo", "VMP"), ("inference_algo", "BP")])
 def test_unsupported_constructor_options_name_themselves(option, value):
     A, B = model()
     with pytest.raises(NotImplementedError, match=option):
@@ -84,8 +84,6 @@ def test_unsupported_calls_name_themselves():
         agent.infer_states([np.array([1.0, 0.0])], distr_obs=True)
     with pytest.raises(TypeError, match="one-hot"):
         agent.infer_states([np.array([1.0, 0.0])])
-    with pytest.raises(NotImplementedError, match="MMP"):
-        agent.get_future_qs()
 
 
 def test_unknown_modes_are_value_errors_not_silent():

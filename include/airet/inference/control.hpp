@@ -38,6 +38,14 @@ class PolicyEvaluator {
   // neg_efe and q_pi for the current posterior qs; `E` overrides model.E when non-null.
   PolicyPosterior evaluate(const std::vector<Vector>& qs, const Vector* E = nullptr) const;
 
+  // MMP (pymdp 0.0.7.1's update_posterior_policies_full): each policy's G from its own belief
+  // sequence qs_seq[p][t][f] (t = 0 the current step, then one per future step, as
+  // Agent.get_future_qs), summed over every t, with C column t (a 1-D C tiled); q_pi =
+  // softmax(gamma G - F + ln(E + 1e-16)), F the policies' variational free energies. The pB
+  // information gain is not defined there (pymdp indexes the policy past its end): ModelError.
+  PolicyPosterior evaluate_sequences(const std::vector<std::vector<std::vector<Vector>>>& qs_seq,
+                                     const Vector& F, const Vector* E = nullptr) const;
+
   const std::vector<Policy>& policies() const { return policies_; }
 
  private:
