@@ -78,11 +78,11 @@ struct Snapshot {
   bool same_as(const py::handle& obj) const {
     if (obj.is_none()) return !present;
     if (!present) return false;
-    if (const auto* a = numpy_view::array(obj.ptr())) {
-      if (numpy_view::is_object_vector(a)) {
-        const auto n = static_cast<std::size_t>(a->dimensions[0]);
+    if (const numpy_view::View a(obj.ptr()); a) {
+      if (a.is_object_vector()) {
+        const auto n = static_cast<std::size_t>(a.shape()[0]);
         if (n != shapes.size()) return false;
-        PyObject* const* items = reinterpret_cast<PyObject* const*>(a->data);
+        PyObject* const* items = static_cast<PyObject* const*>(a.data());
         for (std::size_t i = 0; i < n; ++i)
           if (!same_item(items[i], i)) return false;
         return true;
@@ -103,13 +103,13 @@ struct Snapshot {
 
   // Item i is a C-contiguous float64 array of the same shape and contents.
   bool same_item(PyObject* item, std::size_t i) const {
-    const auto* a = numpy_view::array(item);
-    if (!a || !numpy_view::is_float64(a)) return false;
+    const numpy_view::View a(item);
+    if (!a || !a.is_float64()) return false;
     const auto& shape = shapes[i];
-    if (static_cast<std::size_t>(a->nd) != shape.size()) return false;
-    for (int d = 0; d < a->nd; ++d)
-      if (a->dimensions[d] != shape[static_cast<std::size_t>(d)]) return false;
-    return std::memcmp(a->data, data[i].data(), data[i].size() * sizeof(double)) == 0;
+    if (static_cast<std::size_t>(a.ndim()) != shape.size()) return false;
+    for (py::ssize_t d = 0; d < a.ndim(); ++d)
+      if (a.shape()[d] != shape[static_cast<std::size_t>(d)]) return false;
+    return std::memcmp(a.data(), data[i].data(), data[i].size() * sizeof(double)) == 0;
   }
 
   void take(const std::vector<py::array_t<double>>* arrays) {
