@@ -38,7 +38,13 @@ class Agent:
     action_selection: str
     sampling_mode: str
     inference_algo: str
-    inference_params: dict[str, float]
+    inference_params: dict[str, Any]
+    inference_horizon: int
+    edge_handling_params: dict[str, bool]
+    F: Optional[np.ndarray]             # MMP: variational free energy per policy
+    latest_belief: Any                  # MMP: prior of the window's first step
+    prev_obs: list[tuple[int, ...]]
+    q_pi_hist: list[np.ndarray]
     modalities_to_learn: Union[str, Sequence[int]]
     factors_to_learn: Union[str, Sequence[int]]
     lr_pA: float
@@ -70,3 +76,5 @@ class Agent:
     def update_A(self, obs: Sequence[int]) -> np.ndarray: ...
     def update_B(self, qs_prev: _Obj) -> np.ndarray: ...
     def update_D(self, qs_t0: Optional[_Obj] = ...) -> np.ndarray: ...
+    def get_future_qs(self) -> np.ndarray: ...
+    def set_latest_beliefs(self, last_belief: Any = ...) -> Any: ...
