@@ -33,13 +33,19 @@
 namespace airet::bt {
 namespace {
 
+// Registers a built-in. Its ports (names, types, defaults and descriptions) are those of BT.CPP
+// 4.10's providedPorts() in include/behaviortree_cpp/{controls,decorators,actions}/*.h, the
+// interface Groot2 shows; `ports` iterates in BT.CPP's order (model_ports.hpp).
 template <class T, class... Extra>
-void add(BehaviorTreeFactory& f, const std::string& id, NodeType type, PortsList ports,
+void add(BehaviorTreeFactory& f, const std::string& id, NodeType type, const ModelPorts& ports,
          Extra... extra) {
   TreeNodeManifest m;
   m.registration_ID = id;
   m.type = type;
-  m.ports = std::move(ports);
+  for (const auto& [name, info] : ports) {
+    m.ports.emplace(name, info);
+    m.port_order.push_back(name);
+  }
   f.registerBuilder(std::move(m), [=](const std::string& name, const NodeConfig& config) {
     return std::unique_ptr<TreeNode>(std::make_unique<T>(name, config, extra...));
   });
@@ -105,21 +111,18 @@ void registerBuiltinNodes(BehaviorTreeFactory& f) {
   add<LoopNode<double>>(f, "LoopDouble", D, LoopNode<double>::providedPorts());
   add<LoopNode<std::string>>(f, "LoopString", D, LoopNode<std::string>::providedPorts());
   {
-    TreeNodeManifest m;
-    m.registration_ID = "SubTree";
-    m.type = NodeType::SUBTREE;
-    // Its only declared port, as in BT.CPP's model (the other attributes are remappings).
-    m.ports.insert(InputPort<bool>("_autoremap", false,
-                                   "If true, all the ports with the same name will be remapped"));
-    f.registerBuilder(std::move(m), [](const std::string& name, const NodeConfig& config) {
-      return std::unique_ptr<TreeNode>(std::make_unique<SubTreeNode>(name, config));
-    });
+    // BT.CPP's SubTreeNode::providedPorts() (src/decorators/subtree_node.cpp): its only declared
+    // port; the other attributes of a <SubTree> are remappings.
+    PortInfo autoremap(PortDirection::INPUT, typeid(bool), detail::makeConverter<bool>());
+    autoremap.setDefault("false");
+    autoremap.setDescription("If true, all the ports with the same name will be remapped");
+    add<SubTreeNode>(f, "SubTree", NodeType::SUBTREE, ModelPorts{{"_autoremap", autoremap}});
   }
 
   add<AlwaysNode>(f, "AlwaysSuccess", A, {}, NodeStatus::SUCCESS);
   add<AlwaysNode>(f, "AlwaysFailure", A, {}, NodeStatus::FAILURE);
   add<ScriptNode>(f, "Script", A, ScriptNode::providedPorts(), false);
-  add<ScriptNode>(f, "ScriptCondition", K, ScriptNode::providedPorts(), true);
+  add<ScriptNode>(f, "ScriptCondition", K, ScriptNode::conditionPorts(), true);
   add<SetBlackboardNode>(f, "SetBlackboard", A, SetBlackboardNode::providedPorts());
   add<UnsetBlackboardNode>(f, "UnsetBlackboard", A, UnsetBlackboardNode::providedPorts());
   add<SleepNode>(f, "Sleep", A, SleepNode::providedPorts());

@@ -635,7 +635,7 @@ bool BehaviorTreeFactory::unregisterBuilder(const std::string& id) {
 
 void BehaviorTreeFactory::registerSimpleAction(const std::string& id, TickFunctor tick,
                                                PortsList ports) {
-  TreeNodeManifest m{NodeType::ACTION, id, std::move(ports), {}, {}};
+  TreeNodeManifest m{NodeType::ACTION, id, std::move(ports), {}, {}, {}};
   registerBuilder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
     return std::unique_ptr<TreeNode>(std::make_unique<SimpleActionNode>(name, config, tick));
   });
@@ -643,7 +643,7 @@ void BehaviorTreeFactory::registerSimpleAction(const std::string& id, TickFuncto
 
 void BehaviorTreeFactory::registerSimpleCondition(const std::string& id, TickFunctor tick,
                                                   PortsList ports) {
-  TreeNodeManifest m{NodeType::CONDITION, id, std::move(ports), {}, {}};
+  TreeNodeManifest m{NodeType::CONDITION, id, std::move(ports), {}, {}, {}};
   registerBuilder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
     return std::unique_ptr<TreeNode>(std::make_unique<SimpleConditionNode>(name, config, tick));
   });

@@ -1,5 +1,13 @@
 // TreeNodesModel export and the instantiated tree as XML (Groot2 / .btlog header).
+#include <cxxabi.h>
 #include <tinyxml2.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+#include <set>
+#include <string_view>
+#include <vector>
 
 #include "airet/bt/factory.hpp"
 #include "builtin_nodes.hpp"
@@ -7,20 +15,54 @@
 namespace airet::bt {
 namespace {
 
+// A port type as BT.CPP's demangle() names it in a model (no attribute for void): std::string,
+// std::string_view and the std::chrono durations by their short names, the types that stand for
+// BT.CPP's own under their BT:: names, anything else demangled (so a custom type reads as written).
+std::string modelTypeName(std::type_index type) {
+  static const std::vector<std::pair<std::type_index, const char*>> names = {
+      {typeid(std::string), "std::string"},
+      {typeid(std::string_view), "std::string_view"},
+      {typeid(std::chrono::seconds), "std::chrono::seconds"},
+      {typeid(std::chrono::milliseconds), "std::chrono::milliseconds"},
+      {typeid(std::chrono::microseconds), "std::chrono::microseconds"},
+      {typeid(AnyTypeAllowed), "BT::AnyTypeAllowed"},
+      {typeid(Any), "BT::Any"},
+      {typeid(NodeStatus), "BT::NodeStatus"},
+      {typeid(NodeType), "BT::NodeType"},
+      {typeid(PortDirection), "BT::PortDirection"},
+  };
+  for (const auto& [t, n] : names)
+    if (t == type) return n;
+  int status = 0;
+  std::unique_ptr<char, void (*)(void*)> readable(
+      abi::__cxa_demangle(type.name(), nullptr, nullptr, &status), std::free);
+  return status == 0 && readable ? std::string(readable.get()) : std::string(type.name());
+}
+
+void addPort(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* el, const std::string& name,
+             const PortInfo& info) {
+  const char* tag = info.direction() == PortDirection::INPUT    ? "input_port"
+                    : info.direction() == PortDirection::OUTPUT ? "output_port"
+                                                                : "inout_port";
+  auto* p = doc.NewElement(tag);
+  p->SetAttribute("name", name.c_str());
+  if (info.type() != typeid(void)) p->SetAttribute("type", modelTypeName(info.type()).c_str());
+  if (info.hasDefault()) p->SetAttribute("default", info.defaultValueString().c_str());
+  if (!info.description().empty()) p->SetText(info.description().c_str());
+  el->InsertEndChild(p);
+}
+
 void addModel(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* models, const TreeNodeManifest& m) {
   auto* el = doc.NewElement(toStr(m.type));
   el->SetAttribute("ID", m.registration_ID.c_str());
-  for (const auto& [name, info] : m.ports) {
-    const char* tag = info.direction() == PortDirection::INPUT    ? "input_port"
-                      : info.direction() == PortDirection::OUTPUT ? "output_port"
-                                                                  : "inout_port";
-    auto* p = doc.NewElement(tag);
-    p->SetAttribute("name", name.c_str());
-    if (info.type() != typeid(AnyTypeAllowed)) p->SetAttribute("type", info.typeName().c_str());
-    if (info.hasDefault()) p->SetAttribute("default", info.defaultValueString().c_str());
-    if (!info.description().empty()) p->SetText(info.description().c_str());
-    el->InsertEndChild(p);
+  // The recorded order first (BT.CPP's, for the built-ins), then the rest alphabetically.
+  std::set<std::string> written;
+  for (const auto& name : m.port_order) {
+    auto it = m.ports.find(name);
+    if (it != m.ports.end() && written.insert(name).second) addPort(doc, el, name, it->second);
   }
+  for (const auto& [name, info] : m.ports)
+    if (!written.count(name)) addPort(doc, el, name, info);
   if (!m.metadata.empty()) {
     auto* fields = doc.NewElement("MetadataFields");
     for (const auto& [k, v] : m.metadata) {

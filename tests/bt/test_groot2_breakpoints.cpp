@@ -78,8 +78,14 @@ TEST(Groot2Breakpoints, ReplaceRemoveAndErrors) {
   auto publisher = startPublisher(tree, port);
   ASSERT_TRUE(publisher);
   Groot2Client client(port);
-  // Replace "a := 1" by SUCCESS: the node does not tick, the sequence goes on.
+  // Replace "a := 1" by SUCCESS: the node does not tick, the sequence goes on. Inserting a hook
+  // for a node that has one updates it ('D' still lists one hook, with the new status).
+  ASSERT_TRUE(ok(client.request('I', hook(2, 1, "FAILURE"))));
   ASSERT_TRUE(ok(client.request('I', "[" + hook(2, 1, "SUCCESS") + "]")));
+  const auto hooks = nlohmann::json::parse(client.request('D')[1]);
+  ASSERT_EQ(hooks.size(), 1u);
+  EXPECT_EQ(hooks[0]["uid"], 2);
+  EXPECT_EQ(hooks[0]["desired_status"], "SUCCESS");
   EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
   EXPECT_TRUE(tree.rootBlackboard()->getAny("a").empty());
   EXPECT_EQ(tree.rootBlackboard()->getAny("b").toString(), "2");

@@ -28,6 +28,10 @@ struct TreeNodeManifest {
   PortsList ports;
   std::string description;
   std::vector<std::pair<std::string, std::string>> metadata;
+  // The order <TreeNodesModel> lists the ports in (names in `ports`; ports not named here follow
+  // in alphabetical order). The built-ins give BT.CPP's order: the iteration order of the
+  // std::unordered_map its providedPorts() fills (see src/bt/model_ports.hpp).
+  std::vector<std::string> port_order;
 };
 
 class TreeNode;

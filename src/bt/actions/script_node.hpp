@@ -1,5 +1,6 @@
 #pragma once
 // Script and ScriptCondition: run a script (the condition tests its result).
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -11,8 +12,12 @@ class ScriptNode : public SyncActionNode {
     const std::string raw = getRawPortValue("code");
     if (!isBlackboardPointer(raw)) load();
   }
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<std::string>("code", "Piece of code that can be parsed")};
+  }
+  // ScriptCondition's: in BT.CPP an untyped port with its own description.
+  static ModelPorts conditionPorts() {
+    return {InputPort("code", "Piece of code that can be parsed. Must return false or true")};
   }
   NodeType type() const override { return condition_ ? NodeType::CONDITION : NodeType::ACTION; }
 

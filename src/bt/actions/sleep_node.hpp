@@ -2,6 +2,7 @@
 // Sleep: RUNNING for msec (checked when ticked).
 #include <chrono>
 
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -11,7 +12,7 @@ using Clock = std::chrono::steady_clock;
 class SleepNode : public StatefulActionNode {
  public:
   using StatefulActionNode::StatefulActionNode;
-  static PortsList providedPorts() { return {InputPort<unsigned>("msec")}; }
+  static ModelPorts providedPorts() { return {InputPort<unsigned>("msec")}; }
   NodeStatus onStart() override {
     unsigned msec = 0;
     if (!getInput("msec", msec)) throw RuntimeError("Missing parameter [msec] in SleepNode");

@@ -1,5 +1,6 @@
 #pragma once
 // UnsetBlackboard: removes an entry.
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -7,7 +8,7 @@ namespace airet::bt {
 class UnsetBlackboardNode : public SyncActionNode {
  public:
   using SyncActionNode::SyncActionNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<std::string>("key", "Key of the entry to remove")};
   }
 

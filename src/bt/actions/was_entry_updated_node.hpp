@@ -1,5 +1,6 @@
 #pragma once
 // WasEntryUpdated: SUCCESS if the entry changed since the last tick.
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -11,7 +12,7 @@ class WasEntryUpdatedNode : public SyncActionNode {
     std::string_view stripped;
     entry_key_ = isBlackboardPointer(raw, &stripped) ? std::string(stripped) : raw;
   }
-  static PortsList providedPorts() { return {InputPort<Any>("entry", "Entry to check")}; }
+  static ModelPorts providedPorts() { return {InputPort<Any>("entry", "Entry to check")}; }
 
  protected:
   NodeStatus tick() override;

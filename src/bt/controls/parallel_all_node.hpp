@@ -2,6 +2,7 @@
 // ParallelAll: runs every child to completion; FAILURE if max_failures were reached.
 #include <set>
 
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -9,7 +10,7 @@ namespace airet::bt {
 class ParallelAllNode : public ControlNode {
  public:
   using ControlNode::ControlNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<int>("max_failures", 1,
                            "If the number of children returning FAILURE exceeds this value, "
                            "ParallelAll returns FAILURE")};

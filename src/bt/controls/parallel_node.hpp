@@ -2,6 +2,7 @@
 // Parallel: SUCCESS/FAILURE once success_count/failure_count children finished so.
 #include <set>
 
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -9,7 +10,7 @@ namespace airet::bt {
 class ParallelNode : public ControlNode {
  public:
   using ControlNode::ControlNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<int>("success_count", -1,
                            "number of children that need to succeed to trigger a SUCCESS"),
             InputPort<int>("failure_count", 1,

@@ -1,5 +1,6 @@
 #pragma once
 // Switch2..Switch6: ticks the child whose case_N equals `variable`, else the last one.
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -11,8 +12,8 @@ template <size_t N>
 class SwitchNode : public ControlNode {
  public:
   using ControlNode::ControlNode;
-  static PortsList providedPorts() {
-    PortsList ports;
+  static ModelPorts providedPorts() {
+    ModelPorts ports;
     ports.insert(InputPort<std::string>("variable"));
     for (size_t i = 1; i <= N; ++i)
       ports.insert(InputPort<std::string>("case_" + std::to_string(i)));

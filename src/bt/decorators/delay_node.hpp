@@ -2,6 +2,7 @@
 // Delay: ticks the child only after delay_msec (checked when ticked).
 #include <chrono>
 
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -11,7 +12,7 @@ using Clock = std::chrono::steady_clock;
 class DelayNode : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<unsigned>("delay_msec", "Tick the child after a few milliseconds")};
   }
 

@@ -1,6 +1,7 @@
 #pragma once
 // SkipUnlessUpdated and WaitValueUpdate: tick the child only after the entry changed.
 // SkipUnlessUpdated (if_not_updated = SKIPPED) and WaitValueUpdate (RUNNING).
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -15,7 +16,7 @@ class EntryUpdatedDecorator : public DecoratorNode {
     std::string_view stripped;
     entry_key_ = isBlackboardPointer(it->second, &stripped) ? std::string(stripped) : it->second;
   }
-  static PortsList providedPorts() { return {InputPort<Any>("entry", "Entry to check")}; }
+  static ModelPorts providedPorts() { return {InputPort<Any>("entry", "Entry to check")}; }
 
  protected:
   NodeStatus tick() override;

@@ -1,5 +1,6 @@
 #pragma once
 // LoopInt, LoopBool, LoopDouble, LoopString: tick the child once per element of a queue.
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -11,7 +12,7 @@ class LoopNode : public DecoratorNode {
     const std::string raw = getRawPortValue("queue");
     if (!isBlackboardPointer(raw)) static_queue_ = convertFromString<SharedQueue<T>>(raw);
   }
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {BidirectionalPort<SharedQueue<T>>("queue"),
             InputPort<NodeStatus>("if_empty", NodeStatus::SUCCESS,
                                   "Status to return if queue is empty: SUCCESS, FAILURE, SKIPPED"),

@@ -1,5 +1,6 @@
 #pragma once
 // Precondition: ticks the child only if the script `if` is true, else returns `else`.
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -7,7 +8,7 @@ namespace airet::bt {
 class PreconditionNode : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {
         InputPort<std::string>("if"),
         InputPort<NodeStatus>("else", NodeStatus::FAILURE, "Return status if condition is false")};

@@ -1,5 +1,6 @@
 #pragma once
 // Repeat: ticks a successful child again, up to num_cycles times.
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -7,7 +8,7 @@ namespace airet::bt {
 class RepeatNode : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<int>("num_cycles",
                            "Repeat a successful child up to N times. Use -1 to create an infinite "
                            "loop.")};

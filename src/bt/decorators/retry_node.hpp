@@ -1,5 +1,6 @@
 #pragma once
 // RetryUntilSuccessful: ticks a failing child again, up to num_attempts times.
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -7,7 +8,7 @@ namespace airet::bt {
 class RetryNode : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<int>("num_attempts",
                            "Execute again a failing child up to N times. Use -1 to create an "
                            "infinite loop.")};

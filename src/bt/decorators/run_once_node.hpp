@@ -1,5 +1,6 @@
 #pragma once
 // RunOnce: ticks the child to completion once, then skips (or repeats its status).
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -7,7 +8,7 @@ namespace airet::bt {
 class RunOnceNode : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<bool>("then_skip", true,
                             "If true, skip after the first execution, otherwise return the same "
                             "NodeStatus returned once by the child.")};

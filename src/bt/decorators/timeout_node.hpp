@@ -2,6 +2,7 @@
 // Timeout: halts the child and fails once msec have passed (checked when ticked).
 #include <chrono>
 
+#include "../model_ports.hpp"
 #include "airet/bt/node.hpp"
 
 namespace airet::bt {
@@ -11,7 +12,7 @@ using Clock = std::chrono::steady_clock;
 class TimeoutNode : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
-  static PortsList providedPorts() {
+  static ModelPorts providedPorts() {
     return {InputPort<unsigned>("msec",
                                 "After a certain amount of time, halt() the child if it is still "
                                 "running.")};
