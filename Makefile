@@ -11,7 +11,7 @@ ifdef CI
 CMAKE_ARGS += -DAIRET_WERROR=ON
 endif
 
-.PHONY: all deps configure build demo test sanitize fuzz format format-check clean
+.PHONY: all deps configure build demo test sanitize tsan fuzz format format-check clean
 
 all: build
 
@@ -38,6 +38,19 @@ sanitize: deps
 	cmake --build build-asan -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j$(JOBS)
 
+# ThreadSanitizer build of the bt room alone (its library, CLI and tests), then the bt tests under
+# it: the thread tests, the Groot2 publisher's and the rest. libzmq is linked, not loaded later;
+# tests/bt/tsan.supp lists what TSan cannot see inside it.
+TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer
+tsan: deps
+	cmake -S . -B build-tsan $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(TSAN_FLAGS)" \
+	  -DCMAKE_SHARED_LINKER_FLAGS="$(TSAN_FLAGS)" -DAIRET_ROOMS=bt -DAIRET_DEFER_LIBRARIES=OFF \
+	  -DAIRET_BUILD_BENCH=OFF -DAIRET_BUILD_EXAMPLES=OFF $(CMAKE_ARGS)
+	cmake --build build-tsan -j$(JOBS) --target test_bt
+	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/bt/tsan.supp" \
+	  build-tsan/tests/test_bt
+
 # libFuzzer targets (clang), each run for FUZZ_SECONDS.
 FUZZ_SECONDS ?= 30
 FUZZ_ROOMS   ?= knowledge;bt
@@ -56,4 +69,4 @@ format-check:
 	clang-format --dry-run --Werror $(SOURCES)
 
 clean:
-	rm -rf $(BUILD) build-asan build-fuzz
+	rm -rf $(BUILD) build-asan build-tsan build-fuzz

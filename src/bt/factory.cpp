@@ -158,15 +158,14 @@ void BehaviorTreeFactory::Impl::loadDocument(const std::string& text, const std:
     } else if (name == "BehaviorTree") {
       std::string id = el->Attribute("ID") ? el->Attribute("ID") : "";
       if (!el->Attribute("ID")) {
-        // BT.CPP's most common form in its tests: a single tree without ID (it is named
-        // BehaviorTree_N). With several trees one could not tell them apart.
+        // BT.CPP's most common form in its tests: a document whose only element is one tree
+        // without ID (it is named BehaviorTree_N). As BT.CPP's VerifyXML, any other element
+        // under <root> (a tree, <include>, <TreeNodesModel>) makes the ID mandatory.
         int count = 0;
-        for (auto* t = root->FirstChildElement("BehaviorTree"); t;
-             t = t->NextSiblingElement("BehaviorTree"))
-          ++count;
+        for (auto* t = root->FirstChildElement(); t; t = t->NextSiblingElement()) ++count;
         if (count != 1)
           fail(file, el->GetLineNum(),
-               "<BehaviorTree> without attribute [ID] in a document with several trees");
+               "<BehaviorTree> without attribute [ID] in a document with other elements");
         id = "BehaviorTree_" + std::to_string(unnamed_trees++);
         std::cerr << file << ":" << el->GetLineNum()
                   << ": warning: <BehaviorTree> without attribute [ID], loaded as \"" << id

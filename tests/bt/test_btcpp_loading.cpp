@@ -21,6 +21,11 @@ TEST(BtcppLoading, SingleTreeWithoutIdLoadsWithAWarning) {
       "<root><BehaviorTree><AlwaysSuccess/></BehaviorTree>\n"
       "<BehaviorTree><AlwaysSuccess/></BehaviorTree></root>";
   EXPECT_NE(loadError(two).find("without attribute [ID]"), std::string::npos);
+  // BT.CPP's VerifyXML counts every element under <root>: a model makes the ID mandatory too.
+  const std::string with_model =
+      "<root><BehaviorTree><AlwaysSuccess/></BehaviorTree>\n"
+      "<TreeNodesModel><Action ID=\"Move\"/></TreeNodesModel></root>";
+  EXPECT_EQ(loadError(with_model).rfind("<text>:1:", 0), 0u) << loadError(with_model);
 }
 
 TEST(BtcppLoading, ReservedAndMalformedTreeNamesAreRefused) {
