@@ -158,15 +158,14 @@ void BehaviorTreeFactory::Impl::loadDocument(const std::string& text, const std:
     } else if (name == "BehaviorTree") {
       std::string id = el->Attribute("ID") ? el->Attribute("ID") : "";
       if (!el->Attribute("ID")) {
-        // BT.CPP's most common form in its tests: a single tree without ID (it is named
-        // BehaviorTree_N). With several trees one could not tell them apart.
+        // BT.CPP's most common form in its tests: a document whose only element is one tree
+        // without ID (it is named BehaviorTree_N). As BT.CPP's VerifyXML, any other element
+        // under <root> (a tree, <include>, <TreeNodesModel>) makes the ID mandatory.
         int count = 0;
-        for (auto* t = root->FirstChildElement("BehaviorTree"); t;
-             t = t->NextSiblingElement("BehaviorTree"))
-          ++count;
+        for (auto* t = root->FirstChildElement(); t; t = t->NextSiblingElement()) ++count;
         if (count != 1)
           fail(file, el->GetLineNum(),
-               "<BehaviorTree> without attribute [ID] in a document with several trees");
+               "<BehaviorTree> without attribute [ID] in a document with other elements");
         id = "BehaviorTree_" + std::to_string(unnamed_trees++);
         std::cerr << file << ":" << el->GetLineNum()
                   << ": warning: <BehaviorTree> without attribute [ID], loaded as \"" << id
@@ -635,7 +634,7 @@ bool BehaviorTreeFactory::unregisterBuilder(const std::string& id) {
 
 void BehaviorTreeFactory::registerSimpleAction(const std::string& id, TickFunctor tick,
                                                PortsList ports) {
-  TreeNodeManifest m{NodeType::ACTION, id, std::move(ports), {}, {}};
+  TreeNodeManifest m{NodeType::ACTION, id, std::move(ports), {}, {}, {}};
   registerBuilder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
     return std::unique_ptr<TreeNode>(std::make_unique<SimpleActionNode>(name, config, tick));
   });
@@ -643,7 +642,7 @@ void BehaviorTreeFactory::registerSimpleAction(const std::string& id, TickFuncto
 
 void BehaviorTreeFactory::registerSimpleCondition(const std::string& id, TickFunctor tick,
                                                   PortsList ports) {
-  TreeNodeManifest m{NodeType::CONDITION, id, std::move(ports), {}, {}};
+  TreeNodeManifest m{NodeType::CONDITION, id, std::move(ports), {}, {}, {}};
   registerBuilder(std::move(m), [tick](const std::string& name, const NodeConfig& config) {
     return std::unique_ptr<TreeNode>(std::make_unique<SimpleConditionNode>(name, config, tick));
   });
