@@ -53,9 +53,16 @@ void TermIndex::rehash(std::size_t capacity) {
 }
 
 static std::string_view local_of(std::string_view iri) {
-  const auto cut = iri.find_last_of("#/:");
-  if (cut == std::string_view::npos || cut + 1 >= iri.size()) return iri;
-  return iri.substr(cut + 1);
+  // One backward pass (find_last_of searched the three-character set once per character: the
+  // reasoner asks for local names in its hot loop).
+  std::size_t i = iri.size();
+  while (i > 0) {
+    const char c = iri[i - 1];
+    if (c == '#' || c == '/' || c == ':') break;
+    --i;
+  }
+  if (i == 0 || i >= iri.size()) return iri;
+  return iri.substr(i);
 }
 
 TermStore::TermStore() {

@@ -172,10 +172,46 @@ struct Graph {
   std::vector<char> on_path;               // node i is on the current depth-first path
 };
 
-void reach(const Context& c, TermId node, int parent, Graph& g,
-           std::unordered_map<TermId, int>& index, std::vector<TermId>& path) {
-  if (const auto it = index.find(node); it != index.end()) {
-    if (g.on_path[static_cast<std::size_t>(it->second)]) {  // O(1): linear in the network
+// Node -> index in the graph: open addressing, no allocation per node (an unordered_map node per
+// prior node was a tenth of an evaluation).
+class NodeIndex {
+ public:
+  NodeIndex() : slots_(32, {knowledge::kNoTerm, -1}) {}
+  [[nodiscard]] int find(TermId id) const {
+    for (std::size_t i = hash(id) & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i].first == id) return slots_[i].second;
+      if (slots_[i].first == knowledge::kNoTerm) return -1;
+    }
+  }
+  [[nodiscard]] bool contains(TermId id) const { return find(id) >= 0; }
+  [[nodiscard]] int at(TermId id) const { return find(id); }
+  void emplace(TermId id, int value) {
+    if ((size_ + 1) * 2 > slots_.size()) grow();
+    put(id, value);
+    ++size_;
+  }
+
+ private:
+  static std::size_t hash(TermId id) { return static_cast<std::size_t>(id) * 0x9E3779B1u; }
+  void put(TermId id, int value) {
+    std::size_t i = hash(id) & (slots_.size() - 1);
+    while (slots_[i].first != knowledge::kNoTerm) i = (i + 1) & (slots_.size() - 1);
+    slots_[i] = {id, value};
+  }
+  void grow() {
+    std::vector<std::pair<TermId, int>> old(slots_.size() * 2, {knowledge::kNoTerm, -1});
+    old.swap(slots_);
+    for (const auto& [id, value] : old)
+      if (id != knowledge::kNoTerm) put(id, value);
+  }
+  std::vector<std::pair<TermId, int>> slots_;
+  std::size_t size_ = 0;
+};
+
+void reach(const Context& c, TermId node, int parent, Graph& g, NodeIndex& index,
+           std::vector<TermId>& path) {
+  if (const int found = index.find(node); found >= 0) {
+    if (g.on_path[static_cast<std::size_t>(found)]) {  // O(1): linear in the network
       std::string cycle;
       for (auto p = std::find(path.begin(), path.end(), node); p != path.end(); ++p)
         cycle += c.kb.display(*p) + " -> ";
@@ -184,7 +220,7 @@ void reach(const Context& c, TermId node, int parent, Graph& g,
                                        where(c.kb, path.back(), c.terms.has_prior_over_plans, node),
                                        cycle));
     }
-    if (parent >= 0) g.children[static_cast<std::size_t>(parent)].push_back(it->second);
+    if (parent >= 0) g.children[static_cast<std::size_t>(parent)].push_back(found);
     return;
   }
   const int id = static_cast<int>(g.nodes.size());
@@ -490,7 +526,7 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   std::size_t action_nodes = 0;
   bool network_ok = true;
   try {
-    std::unordered_map<TermId, int> index;
+    NodeIndex index;
     std::vector<TermId> path;
     std::vector<int> root_index;
     for (TermId r : roots) {
@@ -547,6 +583,12 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
           network_probability(c, g, action_nodes, root_index, action_value, values, observed);
     }
   } catch (const KnowledgeError& e) {
+    // What was read before the error decides it too: removing the link that closed a cycle, or
+    // giving the leaf a value, must re-evaluate this action.
+    for (TermId n : g.nodes) {
+      ev.depends_on.push_back(n);
+      if (const TermId of = kb.object(n, t.prior_of); of != kNoTerm) ev.depends_on.push_back(of);
+    }
     network_ok = false;
     a.decidable = false;
     a.reliability = 0.0;

@@ -93,6 +93,17 @@ struct Reasoner::Impl {
   std::vector<detail::TypeRule> type_rules;
   mutable detail::ApplicableCache applicable;
   bool constraints_dirty = true;
+  // The structure phase (constraints, requirements, action types) is read once per knowledge
+  // state: a notified change marks it dirty when structural; invalidate() (for loads, which are
+  // not notified) only when the knowledge may differ from what was read: another version, or
+  // another file parsed since.
+  struct Fingerprint {
+    std::uint64_t version = 0;
+    std::size_t files = 0;
+    bool operator==(const Fingerprint&) const = default;
+  };
+  std::optional<Fingerprint> structure_read_at;
+  Fingerprint fingerprint() const { return {kb.version(), kb.loaded_files().size()}; }
 
   struct Entry {
     Query names;  // the query as local names
@@ -119,7 +130,15 @@ struct Reasoner::Impl {
 
   void invalidate_all() {
     constraints_dirty = true;
+    structure_read_at.reset();
     ++generation;
+  }
+
+  // invalidate(): every answer is recomputed; the structure phase is read again unless the
+  // knowledge is provably the one it was read from.
+  void invalidate_answers() {
+    ++generation;
+    if (!structure_read_at || !(*structure_read_at == fingerprint())) invalidate_all();
   }
 
   // A change to a class, a constraint or a type can alter any answer; any other change only the
@@ -139,6 +158,9 @@ struct Reasoner::Impl {
       invalidate_all();
       return;
     }
+    // Not structural: the structure phase read stays true for the knowledge after this change.
+    if (structure_read_at && structure_read_at->version + 1 == change.version)
+      structure_read_at->version = change.version;
     for (auto& [key, entry] : cache) {
       if (entry.dirty || entry.generation != generation) continue;
       if (std::binary_search(entry.depends_on.begin(), entry.depends_on.end(), change.subject)) {
@@ -237,6 +259,7 @@ struct Reasoner::Impl {
       type_rules = detail::read_type_rules(kb, terms);
       applicable.clear();
       constraints_dirty = false;
+      structure_read_at = fingerprint();
     }
     const auto ctx = context();
     if (entry.dirty || entry.generation != generation) {
@@ -270,7 +293,7 @@ Reasoner::Reasoner(knowledge::KnowledgeBase& kb, Options options)
 Reasoner::~Reasoner() = default;
 
 void Reasoner::invalidate() {
-  impl_->invalidate_all();
+  impl_->invalidate_answers();
 }
 
 std::uint64_t Reasoner::evaluations() const {

@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers shared by the reasoner's evaluation files.
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -24,22 +25,33 @@ inline bool contains(std::span<const TermId> ids, TermId id) {
 }
 
 // Deduplicated and ordered by local name (then full IRI): output order must not depend on
-// interning order.
+// interning order. Names are looked up once each; no allocation beyond the result for up to 16
+// ids (the reasoner sorts arms, grippers and sub-factors: a handful each).
 inline std::vector<TermId> sorted_by_name(const knowledge::KnowledgeBase& kb,
                                           std::span<const TermId> ids) {
   if (ids.size() <= 1) return {ids.begin(), ids.end()};
-  // Names looked up once each: local_name() scans the IRI.
-  std::vector<std::pair<std::string_view, TermId>> keyed;
+  using Key = std::pair<std::string_view, TermId>;
+  auto less = [&](const Key& a, const Key& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return a.second != b.second && kb.term(a.second).text < kb.term(b.second).text;
+  };
+  std::vector<TermId> out;
+  out.reserve(ids.size());
+  auto emit = [&](Key* begin, Key* end) {
+    std::sort(begin, end, less);
+    for (Key* k = begin; k != end; ++k)
+      if (out.empty() || out.back() != k->second) out.push_back(k->second);
+  };
+  if (ids.size() <= 16) {
+    std::array<Key, 16> keyed;
+    for (std::size_t i = 0; i < ids.size(); ++i) keyed[i] = {kb.local_name(ids[i]), ids[i]};
+    emit(keyed.data(), keyed.data() + ids.size());
+    return out;
+  }
+  std::vector<Key> keyed;
   keyed.reserve(ids.size());
   for (TermId id : ids) keyed.emplace_back(kb.local_name(id), id);
-  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    return kb.term(a.second).text < kb.term(b.second).text;
-  });
-  std::vector<TermId> out;
-  out.reserve(keyed.size());
-  for (const auto& [name, id] : keyed)
-    if (out.empty() || out.back() != id) out.push_back(id);
+  emit(keyed.data(), keyed.data() + keyed.size());
   return out;
 }
 
