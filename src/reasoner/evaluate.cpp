@@ -164,12 +164,10 @@ std::string type_name(const Context& c, TermId individual, TermId root) {
 }
 
 // Prior nodes reachable along airet:hasPriorOverPlans, each once, depth first with children by
-// name; parents[i] is the index of the first node that reached node i (-1: a root).
+// name (a NetworkShape), plus which nodes are on the current depth-first path.
 struct Graph {
-  std::vector<TermId> nodes;
-  std::vector<int> first_parent;
-  std::vector<std::vector<int>> children;  // sub-factors, as node indices
-  std::vector<char> on_path;               // node i is on the current depth-first path
+  NetworkShape& shape;
+  std::vector<char> on_path;  // node i is on the current depth-first path
 };
 
 // Node -> index in the graph: open addressing, no allocation per node (an unordered_map node per
@@ -208,10 +206,11 @@ class NodeIndex {
   std::size_t size_ = 0;
 };
 
-void reach(const Context& c, TermId node, int parent, Graph& g, NodeIndex& index,
+void reach(const Context& c, TermId node, int parent, Graph& graph, NodeIndex& index,
            std::vector<TermId>& path) {
+  NetworkShape& g = graph.shape;
   if (const int found = index.find(node); found >= 0) {
-    if (g.on_path[static_cast<std::size_t>(found)]) {  // O(1): linear in the network
+    if (graph.on_path[static_cast<std::size_t>(found)]) {  // O(1): linear in the network
       std::string cycle;
       for (auto p = std::find(path.begin(), path.end(), node); p != path.end(); ++p)
         cycle += c.kb.display(*p) + " -> ";
@@ -228,18 +227,53 @@ void reach(const Context& c, TermId node, int parent, Graph& g, NodeIndex& index
   g.nodes.push_back(node);
   g.first_parent.push_back(parent);
   g.children.emplace_back();
-  g.on_path.push_back(1);
+  graph.on_path.push_back(1);
   if (parent >= 0) g.children[static_cast<std::size_t>(parent)].push_back(id);
   path.push_back(node);
   for (TermId child : sorted_by_name(c.kb, c.kb.objects(node, c.terms.has_prior_over_plans)))
-    reach(c, child, id, g, index, path);
+    reach(c, child, id, graph, index, path);
   path.pop_back();
-  g.on_path[static_cast<std::size_t>(id)] = 0;
+  graph.on_path[static_cast<std::size_t>(id)] = 0;
+}
+
+// The shape of the network from `roots`, extended by the observed nodes outside it; `observed`
+// gets their indices. A cycle leaves ok = false and the nodes reached until then.
+NetworkShape shape_of(const Context& c, const std::vector<TermId>& roots,
+                      const std::vector<NodeEvidence>& evidence,
+                      std::vector<std::pair<int, bool>>& observed) {
+  NetworkShape shape;
+  Graph graph{shape, {}};
+  try {
+    NodeIndex index;
+    std::vector<TermId> path;
+    for (TermId r : roots) {
+      reach(c, r, -1, graph, index, path);
+      shape.root_index.push_back(index.at(r));
+    }
+    shape.action_nodes = shape.nodes.size();
+    // Observed nodes outside the action's own network still matter when they share sub-factors.
+    for (const NodeEvidence& e : evidence) {
+      if (!index.contains(e.node)) reach(c, e.node, -1, graph, index, path);
+      observed.emplace_back(index.at(e.node), e.works);
+    }
+  } catch (const KnowledgeError& e) {
+    shape.ok = false;
+    shape.error = e.what();
+  }
+  shape.of.resize(shape.nodes.size());
+  for (std::size_t i = 0; i < shape.nodes.size(); ++i)
+    shape.of[i] = c.kb.object(shape.nodes[i], c.terms.prior_of);
+  if (shape.ok) {
+    shape.names.reserve(shape.action_nodes);
+    for (std::size_t i = 0; i < shape.action_nodes; ++i)
+      shape.names.push_back(factor_name(c, shape.nodes[i], shape.of[i]));
+  }
+  return shape;
 }
 
 // P(action works | evidence) in the network where a node works with its value when all its
 // sub-factors work and never otherwise. Exact: a node shared by several branches is one variable.
-double network_probability(const Context& c, const Graph& g, std::size_t action_nodes,
+double network_probability(const Context& c, const NetworkShape& g, std::size_t action_nodes,
                            const std::vector<int>& roots, double action_value,
                            const std::vector<double>& values,
                            const std::vector<std::pair<int, bool>>& observed) {
@@ -314,6 +348,13 @@ const Applicable& applicable_to(const Context& c, TermId type) {
     if (applies(k.applies_to)) out.constraints.push_back(&k);
   for (const Requirement& r : c.requirements)
     if (applies(r.applies_to)) out.requirements.push_back(&r);
+  std::vector<TermId> required;
+  for (TermId cls : c.kb.superclasses(type))
+    for (TermId r : c.kb.annotation_values(cls, c.terms.depends_on))
+      if (!contains(required, r)) required.push_back(r);
+  for (TermId r : c.kb.annotation_values(type, c.terms.depends_on))
+    if (!contains(required, r)) required.push_back(r);
+  out.robot_wide = sorted_by_name(c.kb, required);
   return c.applicable.emplace(type, std::move(out)).first->second;
 }
 
@@ -390,13 +431,7 @@ void check_components(const Context& c, const Candidate& cand, const Participant
     for (TermId p : found) add_parts(kb, t, p, used);
   }
   // Robot-wide requirements (airet:dependsOn annotations on the action type or its superclasses).
-  std::vector<TermId> required;
-  for (TermId cls : kb.superclasses(effective_type))
-    for (TermId r : kb.annotation_values(cls, t.depends_on))
-      if (!contains(required, r)) required.push_back(r);
-  for (TermId r : kb.annotation_values(effective_type, t.depends_on))
-    if (!contains(required, r)) required.push_back(r);
-  for (TermId r : sorted_by_name(kb, required)) {
+  for (TermId r : applicable_to(c, effective_type).robot_wide) {
     const bool among_used =
         std::any_of(used.begin(), used.end(), [&](TermId p) { return kb.is_instance_of(p, r); });
     if (among_used) continue;
@@ -522,32 +557,32 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
       if (p != kNoTerm)
         for (TermId n : sorted_by_name(kb, kb.subjects(t.prior_of, p))) roots.push_back(n);
   }
-  Graph g;
-  std::size_t action_nodes = 0;
-  bool network_ok = true;
+  std::vector<std::pair<int, bool>> observed;
+  NetworkShape built;
+  const NetworkShape* shape = &built;
+  if (evidence.empty() && c.networks) {
+    auto it = c.networks->find(roots);
+    if (it == c.networks->end())
+      it = c.networks->emplace(roots, shape_of(c, roots, {}, observed)).first;
+    shape = &it->second;
+  } else {
+    built = shape_of(c, roots, evidence, observed);
+  }
+  const NetworkShape& g = *shape;
+  const std::size_t action_nodes = g.action_nodes;
+  // Every node read decides the answer, also when the network cannot be evaluated: removing the
+  // link that closed a cycle, or giving a leaf a value, must re-evaluate this action.
+  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+    ev.depends_on.push_back(g.nodes[i]);
+    if (g.of[i] != kNoTerm) ev.depends_on.push_back(g.of[i]);
+  }
+  bool network_ok = g.ok;
   try {
-    NodeIndex index;
-    std::vector<TermId> path;
-    std::vector<int> root_index;
-    for (TermId r : roots) {
-      reach(c, r, -1, g, index, path);
-      root_index.push_back(index.at(r));
-    }
-    action_nodes = g.nodes.size();
-    // Observed nodes outside the action's own network still matter when they share sub-factors.
-    std::vector<std::pair<int, bool>> observed;
-    for (const NodeEvidence& e : evidence) {
-      if (!index.contains(e.node)) reach(c, e.node, -1, g, index, path);
-      observed.emplace_back(index.at(e.node), e.works);
-    }
-    std::vector<TermId> of(g.nodes.size());
+    if (!g.ok) throw KnowledgeError(g.error);
     std::vector<double> values(g.nodes.size());
     for (std::size_t i = 0; i < g.nodes.size(); ++i) {
-      of[i] = kb.object(g.nodes[i], t.prior_of);
-      ev.depends_on.push_back(g.nodes[i]);
-      if (of[i] != kNoTerm) ev.depends_on.push_back(of[i]);
       bool stated = false;
-      values[i] = value_of(c, g.nodes[i], of[i], stated);
+      values[i] = value_of(c, g.nodes[i], g.of[i], stated);
       if (g.children[i].empty() && !stated)
         throw KnowledgeError(
             fmt::format("{}prior node {} has no sub-factors and no airet:valuePriorPlan",
@@ -556,16 +591,15 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
     // A component that has a prior node in the action's network is one the action uses: out of
     // service, it refuses the action like any required part (a fault report only lowers E).
     for (std::size_t i = 0; i < action_nodes; ++i)
-      if (of[i] != kNoTerm && !contains(used, of[i])) used.push_back(of[i]);
+      if (g.of[i] != kNoTerm && !contains(used, g.of[i])) used.push_back(g.of[i]);
     a.factors.reserve(action_nodes);
+    ev.nodes.assign(g.nodes.begin(), g.nodes.begin() + static_cast<std::ptrdiff_t>(action_nodes));
+    ev.values.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(action_nodes));
     for (std::size_t i = 0; i < action_nodes; ++i) {
       const int parent = g.first_parent[i];
       // A first parent is reached before its sub-factors: its name is already there.
-      a.factors.push_back(
-          Factor{factor_name(c, g.nodes[i], of[i]), values[i],
-                 parent < 0 ? what : a.factors[static_cast<std::size_t>(parent)].node});
-      ev.nodes.push_back(g.nodes[i]);
-      ev.values.push_back(values[i]);
+      a.factors.push_back(Factor{g.names[i], values[i],
+                                 parent < 0 ? what : g.names[static_cast<std::size_t>(parent)]});
     }
     const double action_value =
         ev.individual != kNoTerm ? kb.probability(ev.individual, t.value_prior_plan).value_or(1.0)
@@ -580,15 +614,9 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
       a.reliability = e;
     } else {
       a.reliability =
-          network_probability(c, g, action_nodes, root_index, action_value, values, observed);
+          network_probability(c, g, action_nodes, g.root_index, action_value, values, observed);
     }
   } catch (const KnowledgeError& e) {
-    // What was read before the error decides it too: removing the link that closed a cycle, or
-    // giving the leaf a value, must re-evaluate this action.
-    for (TermId n : g.nodes) {
-      ev.depends_on.push_back(n);
-      if (const TermId of = kb.object(n, t.prior_of); of != kNoTerm) ev.depends_on.push_back(of);
-    }
     network_ok = false;
     a.decidable = false;
     a.reliability = 0.0;
@@ -613,8 +641,8 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
     if (!is_failed(c, p)) continue;
     const bool has_prior =
         network_ok &&
-        std::any_of(g.nodes.begin(), g.nodes.begin() + static_cast<std::ptrdiff_t>(action_nodes),
-                    [&](TermId n) { return kb.object(n, t.prior_of) == p; });
+        std::any_of(g.of.begin(), g.of.begin() + static_cast<std::ptrdiff_t>(action_nodes),
+                    [&](TermId of) { return of == p; });
     if (!has_prior)
       violations.push_back(Violation{
           "ComponentHealthy", "ComponentConstraint", local(kb, p), std::nullopt, std::nullopt,

@@ -1,6 +1,7 @@
 #pragma once
 // Evaluating one candidate action: action type, components, hard constraints, network, prior.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -96,8 +97,27 @@ std::vector<TypeRule> read_type_rules(const knowledge::KnowledgeBase& kb, const 
 struct Applicable {
   std::vector<const Constraint*> constraints;
   std::vector<const Requirement*> requirements;
+  // Robot-wide requirements: airet:dependsOn annotations on the type and its superclasses, by name.
+  std::vector<TermId> robot_wide;
 };
 using ApplicableCache = std::unordered_map<TermId, Applicable>;
+
+// The shape of an action's network (no evidence): its nodes depth first with sub-factors by name,
+// each node's component (airet:priorOf) and factor name. It reads only facts about its nodes, so
+// the reasoner keeps it until a change notification names one of them (or the structure phase is
+// read again); the values are read on every evaluation.
+struct NetworkShape {
+  std::vector<TermId> nodes;
+  std::vector<int> first_parent;           // index of the first node that reached it, -1: a root
+  std::vector<std::vector<int>> children;  // sub-factors, as node indices
+  std::vector<int> root_index;
+  std::vector<TermId> of;          // airet:priorOf of each node, kNoTerm: none
+  std::vector<std::string> names;  // factor names
+  std::size_t action_nodes = 0;    // nodes of the action's own network (the rest: evidence)
+  bool ok = true;
+  std::string error;  // !ok: why it cannot be evaluated (a cycle), naming FILE:LINE
+};
+using NetworkCache = std::map<std::vector<TermId>, NetworkShape>;
 
 struct Context {
   const knowledge::KnowledgeBase& kb;
@@ -106,7 +126,8 @@ struct Context {
   const std::vector<Constraint>& constraints;
   const std::vector<Requirement>& requirements;
   const std::vector<TypeRule>& type_rules;
-  ApplicableCache& applicable;  // cleared whenever the constraints are read again
+  ApplicableCache& applicable;       // cleared whenever the constraints are read again
+  NetworkCache* networks = nullptr;  // shapes by roots; nullptr: not kept
 };
 
 // The participants of a candidate action by role (kNoTerm: none in this action).

@@ -92,6 +92,8 @@ struct Reasoner::Impl {
   std::vector<detail::Requirement> requirements;
   std::vector<detail::TypeRule> type_rules;
   mutable detail::ApplicableCache applicable;
+  // Network shapes by roots: forgotten when a change names one of their nodes.
+  mutable detail::NetworkCache networks;
   bool constraints_dirty = true;
   // The structure phase (constraints, requirements, action types) is read once per knowledge
   // state: a notified change marks it dirty when structural; invalidate() (for loads, which are
@@ -118,7 +120,9 @@ struct Reasoner::Impl {
     std::vector<bool> evaluation_dirty;
   };
   std::unordered_map<std::string, Entry> cache;
-  std::unordered_map<std::string, Evaluation> last_by_action;  // for record_outcome
+  // For record_outcome: the prior nodes of each action last answered (not the whole evaluation:
+  // copying its strings on every evaluation was a tenth of one).
+  std::unordered_map<std::string, std::vector<TermId>> last_by_action;
   std::uint64_t evaluations = 0;
 
   Impl(knowledge::KnowledgeBase& k, Options o) : kb(k), options(o), terms(k) {
@@ -130,6 +134,7 @@ struct Reasoner::Impl {
 
   void invalidate_all() {
     constraints_dirty = true;
+    networks.clear();
     structure_read_at.reset();
     ++generation;
   }
@@ -161,6 +166,21 @@ struct Reasoner::Impl {
     // Not structural: the structure phase read stays true for the knowledge after this change.
     if (structure_read_at && structure_read_at->version + 1 == change.version)
       structure_read_at->version = change.version;
+    // A shape reads (node, hasPriorOverPlans) and (node, priorOf) only: a node's value or health
+    // keeps it. A change known only as "entailed facts changed" may touch either.
+    bool shape_read = change.asserted.empty();
+    for (const auto& [kind, triple] : change.asserted)
+      if (triple.subject != change.subject ||
+          kb.is_subproperty_of(triple.predicate, terms.has_prior_over_plans) ||
+          kb.is_subproperty_of(triple.predicate, terms.prior_of))
+        shape_read = true;
+    for (auto it = networks.begin(); shape_read && it != networks.end();) {
+      const auto& nodes = it->second.nodes;
+      if (std::find(nodes.begin(), nodes.end(), change.subject) != nodes.end())
+        it = networks.erase(it);
+      else
+        ++it;
+    }
     for (auto& [key, entry] : cache) {
       if (entry.dirty || entry.generation != generation) continue;
       if (std::binary_search(entry.depends_on.begin(), entry.depends_on.end(), change.subject)) {
@@ -176,7 +196,7 @@ struct Reasoner::Impl {
   }
 
   detail::Context context() const {
-    return {kb, terms, options, constraints, requirements, type_rules, applicable};
+    return {kb, terms, options, constraints, requirements, type_rules, applicable, &networks};
   }
 
   std::vector<std::string> local_names_of(std::initializer_list<TermId> classes) const {
@@ -281,8 +301,10 @@ struct Reasoner::Impl {
       entry.evaluations[i] = detail::evaluate(ctx, entry.candidates[i], entry.evidence);
       entry.evaluation_dirty[i] = false;
       ++evaluations;
-      if (!entry.evaluations[i].action.id.empty())
-        last_by_action[entry.evaluations[i].action.id] = entry.evaluations[i];
+      if (!entry.evaluations[i].action.id.empty()) {
+        auto& nodes = last_by_action[entry.evaluations[i].action.id];
+        nodes.assign(entry.evaluations[i].nodes.begin(), entry.evaluations[i].nodes.end());
+      }
     }
   }
 };
@@ -314,6 +336,7 @@ void Reasoner::set_options(const Options& options) {
   impl_->last_by_action.clear();
   impl_->constraints_dirty = true;
   impl_->applicable.clear();
+  impl_->networks.clear();
 }
 
 Answer Reasoner::reason(const Query& query) {
@@ -408,7 +431,7 @@ bool Reasoner::record_outcome(std::string_view action_id, bool success) {
                                  action_id, join(suggestions)),
                      std::string(action_id), suggestions);
   }
-  const std::vector<TermId> nodes = it->second.nodes;  // copy: updates below refresh the map
+  const std::vector<TermId> nodes = it->second;  // copy: updates below refresh the map
   std::vector<TermId> learnable;
   std::vector<double> values;
   const auto ctx = m.context();

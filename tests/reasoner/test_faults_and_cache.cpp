@@ -2,6 +2,8 @@
 // knowledge changed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "airlab.hpp"
 
 using namespace airet;
@@ -108,6 +110,36 @@ lab:ServomotorLeftTiago1 airet:hasHealth airet:Failed .
                knowledge::Syntax::Turtle, "fault.ttl");
   r.invalidate();
   EXPECT_NEAR(action_on(r.reason(pick("Tiago1", "TomatoBox1")), "left").prior, 0.026, 0.001);
+}
+
+// invalidate() keeps the constraints read only while the knowledge is provably the same: a
+// constraint loaded from a file afterwards (not notified) is read and applied.
+TEST(ReasonerCache, InvalidateReadsAConstraintLoadedLater) {
+  auto kb = load_airlab();
+  reasoner::Reasoner r(kb);
+  const auto before = r.reason(pick("Tiago1", "TomatoBox1"));
+  EXPECT_TRUE(action_on(before, "left").feasible);
+  r.invalidate();  // nothing changed: the same answer, every candidate evaluated again
+  const auto again = r.reason(pick("Tiago1", "TomatoBox1"));
+  EXPECT_EQ(reasoner::to_json(again, false).dump(), reasoner::to_json(before, false).dump());
+  EXPECT_EQ(r.evaluations(), 4u);
+  kb.load_text(R"(@prefix airet: <http://purl.org/airet/ontology#> .
+@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+airet:TinyPicksOnly a airet:MaxGripWidth ;
+    airet:appliesToActionType airet:PickAction ;
+    airet:quantityRole airet:ObjectRole ; airet:quantityProperty airet:width ;
+    airet:limitRole airet:GripperRole ; airet:limitProperty airet:gripMaxWidth ;
+    airet:comparator airet:GreaterThan .
+)",
+               knowledge::Syntax::Turtle, "tiny.ttl");
+  r.invalidate();
+  const auto after = r.reason(pick("Tiago1", "TomatoBox1"));
+  for (const auto& a : after.actions) {
+    EXPECT_FALSE(a.feasible) << a.id;
+    EXPECT_TRUE(std::any_of(a.violations.begin(), a.violations.end(), [](const auto& v) {
+      return v.constraint == "TinyPicksOnly";
+    })) << a.id;
+  }
 }
 
 TEST(ReasonerFaults, FaultSurvivesARestartThroughTheJournal) {
