@@ -493,6 +493,7 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   }  // No action individual: no id (never an invented one); a violation says why below.
 
   std::vector<Violation>& violations = a.violations;
+  ComponentCheck built_components;  // when the context keeps no component phases
   const std::string what =
       a.id.empty() ? fmt::format("the {} {} with {}", local(kb, cand.robot), to_string(cand.task),
                                  a.arm.empty() ? local(kb, cand.base) : a.arm)
@@ -533,8 +534,47 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   // Components must be present (in their scope) and in service; a failed one only when a prior
   // node says how likely the action still is.
   std::vector<TermId> used;
-  for (TermId p : {cand.arm, cand.gripper, cand.base}) add_parts(kb, t, p, used);
-  check_components(c, cand, who, effective_type, ev.individual, used, a);
+  {
+    const std::array<TermId, 6> key{cand.robot, cand.arm,      cand.gripper,
+                                    who.base,   ev.individual, effective_type};
+    ComponentCheck* known = nullptr;
+    if (c.components)
+      if (auto it = c.components->find(key); it != c.components->end()) known = &it->second;
+    if (!known) {
+      ComponentCheck check;
+      Action scratch;  // the phase's own violations, for this action's id
+      scratch.id = a.id;
+      for (TermId p : {cand.arm, cand.gripper, cand.base}) add_parts(kb, t, p, check.used);
+      check_components(c, cand, who, effective_type, ev.individual, check.used, scratch);
+      check.violations = std::move(scratch.violations);
+      // What it read: the participants, the robot's parts, the individual's dependencies and
+      // every part found (their parts and types).
+      check.reads = check.used;
+      for (TermId d : {cand.robot, cand.arm, cand.gripper, who.base, ev.individual})
+        if (d != kNoTerm) check.reads.push_back(d);
+      for (TermId scope : {cand.robot, cand.arm, cand.gripper, who.base}) {
+        if (scope == kNoTerm) continue;
+        const auto parts = kb.objects(scope, t.has_part);
+        check.reads.insert(check.reads.end(), parts.begin(), parts.end());
+      }
+      if (ev.individual != kNoTerm) {
+        const auto deps = kb.objects(ev.individual, t.depends_on);
+        check.reads.insert(check.reads.end(), deps.begin(), deps.end());
+      }
+      std::sort(check.reads.begin(), check.reads.end());
+      check.reads.erase(std::unique(check.reads.begin(), check.reads.end()), check.reads.end());
+      if (c.components) {
+        known = &c.components->insert_or_assign(key, std::move(check)).first->second;
+      } else {
+        built_components = std::move(check);
+        known = &built_components;
+      }
+    }
+    used = known->used;
+    violations.insert(violations.end(), known->violations.begin(), known->violations.end());
+    // The evaluation itself depends on the parts used (below), as before the phase was kept:
+    // a fault on the other arm's servomotor forgets this phase but does not re-evaluate.
+  }
 
   // Hard constraints declared in the ontology.
   for (const Constraint* k : applicable_to(c, effective_type).constraints) {

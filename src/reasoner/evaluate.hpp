@@ -1,5 +1,6 @@
 #pragma once
 // Evaluating one candidate action: action type, components, hard constraints, network, prior.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -119,6 +120,18 @@ struct NetworkShape {
 };
 using NetworkCache = std::map<std::vector<TermId>, NetworkShape>;
 
+// The component phase of one candidate (Algorithm 3's "present, in its scope"): the violations it
+// finds and the parts the action uses. It reads the participants' parts, the parts' types and the
+// action individual's airet:dependsOn values, never health (checked on every evaluation), so the
+// reasoner keeps it until a change to one of `reads` touches a type, a part or a dependency.
+struct ComponentCheck {
+  std::vector<Violation> violations;
+  std::vector<TermId> used;
+  std::vector<TermId> reads;  // sorted
+};
+// Key: robot, arm, gripper, base, action individual, action type.
+using ComponentCache = std::map<std::array<TermId, 6>, ComponentCheck>;
+
 struct Context {
   const knowledge::KnowledgeBase& kb;
   const Terms& terms;
@@ -126,8 +139,9 @@ struct Context {
   const std::vector<Constraint>& constraints;
   const std::vector<Requirement>& requirements;
   const std::vector<TypeRule>& type_rules;
-  ApplicableCache& applicable;       // cleared whenever the constraints are read again
-  NetworkCache* networks = nullptr;  // shapes by roots; nullptr: not kept
+  ApplicableCache& applicable;           // cleared whenever the constraints are read again
+  NetworkCache* networks = nullptr;      // shapes by roots; nullptr: not kept
+  ComponentCache* components = nullptr;  // component phases; nullptr: not kept
 };
 
 // The participants of a candidate action by role (kNoTerm: none in this action).

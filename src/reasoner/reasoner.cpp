@@ -94,6 +94,8 @@ struct Reasoner::Impl {
   mutable detail::ApplicableCache applicable;
   // Network shapes by roots: forgotten when a change names one of their nodes.
   mutable detail::NetworkCache networks;
+  // Component phases by candidate: forgotten when a change names a subject they read.
+  mutable detail::ComponentCache components;
   bool constraints_dirty = true;
   // The structure phase (constraints, requirements, action types) is read once per knowledge
   // state: a notified change marks it dirty when structural; invalidate() (for loads, which are
@@ -135,6 +137,7 @@ struct Reasoner::Impl {
   void invalidate_all() {
     constraints_dirty = true;
     networks.clear();
+    components.clear();
     structure_read_at.reset();
     ++generation;
   }
@@ -166,18 +169,31 @@ struct Reasoner::Impl {
     // Not structural: the structure phase read stays true for the knowledge after this change.
     if (structure_read_at && structure_read_at->version + 1 == change.version)
       structure_read_at->version = change.version;
-    // A shape reads (node, hasPriorOverPlans) and (node, priorOf) only: a node's value or health
-    // keeps it. A change known only as "entailed facts changed" may touch either.
+    // A shape reads (node, hasPriorOverPlans) and (node, priorOf) only: a change to a node's
+    // value, learning counts or health keeps it. Anything else (also a change known only as
+    // "entailed facts changed") may touch what it read.
     bool shape_read = change.asserted.empty();
-    for (const auto& [kind, triple] : change.asserted)
-      if (triple.subject != change.subject ||
-          kb.is_subproperty_of(triple.predicate, terms.has_prior_over_plans) ||
-          kb.is_subproperty_of(triple.predicate, terms.prior_of))
+    for (const auto& [kind, triple] : change.asserted) {
+      const TermId p = triple.predicate;
+      const bool value_only = p == terms.value_prior_plan || p == terms.failed_prior_plan ||
+                              p == terms.learned_successes || p == terms.learned_failures ||
+                              p == terms.has_health;
+      if (triple.subject != change.subject || !value_only ||
+          kb.is_subproperty_of(p, terms.has_prior_over_plans) ||
+          kb.is_subproperty_of(p, terms.prior_of))
         shape_read = true;
+    }
     for (auto it = networks.begin(); shape_read && it != networks.end();) {
       const auto& nodes = it->second.nodes;
       if (std::find(nodes.begin(), nodes.end(), change.subject) != nodes.end())
         it = networks.erase(it);
+      else
+        ++it;
+    }
+    // The component phases read types and parts of their subjects: any change to one forgets it.
+    for (auto it = components.begin(); it != components.end();) {
+      if (std::binary_search(it->second.reads.begin(), it->second.reads.end(), change.subject))
+        it = components.erase(it);
       else
         ++it;
     }
@@ -196,7 +212,8 @@ struct Reasoner::Impl {
   }
 
   detail::Context context() const {
-    return {kb, terms, options, constraints, requirements, type_rules, applicable, &networks};
+    return {kb,         terms,      options,   constraints, requirements,
+            type_rules, applicable, &networks, &components};
   }
 
   std::vector<std::string> local_names_of(std::initializer_list<TermId> classes) const {
@@ -337,6 +354,7 @@ void Reasoner::set_options(const Options& options) {
   impl_->constraints_dirty = true;
   impl_->applicable.clear();
   impl_->networks.clear();
+  impl_->components.clear();
 }
 
 Answer Reasoner::reason(const Query& query) {
