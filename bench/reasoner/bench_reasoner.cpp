@@ -59,6 +59,24 @@ void BM_FullRecompute(benchmark::State& state) {
 }
 BENCHMARK(BM_FullRecompute)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
+// As cold as a Reasoner gets without interning its terms again: set_options() forgets the cache
+// and every phase (constraints, requirements, action types, network shapes, component phases).
+void BM_FromScratch(benchmark::State& state) {
+  const ThesisCase& c = kCases[state.range(0)];
+  auto kb = kn::KnowledgeBase::load(airlab_store());
+  rs::Reasoner r(kb);
+  if (c.fault) r.report_fault("ServomotorLeftTiago1");
+  const auto q = pick(c.robot, c.object);
+  const rs::Options options = r.options();
+  for (auto _ : state) {
+    r.set_options(options);
+    benchmark::DoNotOptimize(r.reason(q));
+  }
+  state.SetLabel(
+      fmt::format("{} pick {}{}", c.robot, c.object, c.fault ? ", left servo failed" : ""));
+}
+BENCHMARK(BM_FromScratch)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
 // A change to the robot through the knowledge room: every candidate evaluated again (the robot is
 // a participant of each), the structure phase kept.
 void BM_EveryCandidateReevaluated(benchmark::State& state) {
@@ -127,15 +145,19 @@ std::string network_text(std::size_t nodes) {
   return text;
 }
 
-void network_bench(benchmark::State& state, bool with_evidence) {
+void network_bench(benchmark::State& state, bool with_evidence, bool from_scratch = false) {
   const auto nodes = static_cast<std::size_t>(state.range(0));
   auto kb = kn::KnowledgeBase::load(airlab_store());
   kb.load_text(network_text(nodes), kn::Syntax::Turtle, "network.ttl");
   rs::Reasoner r(kb);
   auto q = pick("Tiago1", "TomatoBox1");
   if (with_evidence) q.evidence.push_back({"ServomotorLeftTiago1", true});
+  const rs::Options options = r.options();
   for (auto _ : state) {
-    r.invalidate();
+    if (from_scratch)
+      r.set_options(options);  // the network's shape read again too
+    else
+      r.invalidate();
     benchmark::DoNotOptimize(r.reason(q));
   }
   state.counters["nodes"] = static_cast<double>(nodes);
@@ -145,6 +167,15 @@ void BM_NetworkNoEvidence(benchmark::State& state) {
   network_bench(state, false);
 }
 BENCHMARK(BM_NetworkNoEvidence)
+    ->RangeMultiplier(10)
+    ->Range(10, 1000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oN);
+
+void BM_NetworkFromScratch(benchmark::State& state) {
+  network_bench(state, false, true);
+}
+BENCHMARK(BM_NetworkFromScratch)
     ->RangeMultiplier(10)
     ->Range(10, 1000)
     ->Unit(benchmark::kMicrosecond)
