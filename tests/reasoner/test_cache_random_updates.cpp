@@ -2,8 +2,8 @@
 // repairs, dimensions and limits, slot occupancy, hand contents, prior values, types, parts and
 // prior links added or removed, facts removed and put back) on the AIR-lab store and on a
 // generated one, each followed by cached answers compared with those of a fresh Reasoner on a copy
-// of the same knowledge: the same feasibility, violations and E, bit for bit (the JSON document
-// with doubles in round-trip form, plus every prior compared as bits).
+// of the same knowledge: the same actions, feasibility, violations (messages included), factors
+// and E, every double compared bit for bit.
 //
 // AIRET_RANDOM_UPDATES sets the number of updates per store (default 10,000; 1,000 under a
 // sanitizer, where every step is ~20 times slower).
@@ -52,20 +52,62 @@ std::size_t update_count() {
   return kDefaultUpdates;
 }
 
-// The answer as bytes: the JSON document (round-trip doubles) or the error it raised.
-std::string outcome(reasoner::Reasoner& r, const reasoner::Query& q,
-                    std::vector<std::uint64_t>& bits) {
+// An answer, or the error it raised.
+struct Outcome {
+  std::optional<reasoner::Answer> answer;
+  std::string error;
+};
+
+Outcome outcome(reasoner::Reasoner& r, const reasoner::Query& q) {
   try {
-    const auto answer = r.reason(q);
-    for (const auto& a : answer.actions) {
-      bits.push_back(std::bit_cast<std::uint64_t>(a.prior));
-      bits.push_back(std::bit_cast<std::uint64_t>(a.reliability));
-      for (const auto& f : a.factors) bits.push_back(std::bit_cast<std::uint64_t>(f.value));
-    }
-    return reasoner::to_json(answer, false).dump();
+    return {r.reason(q), {}};
   } catch (const std::exception& e) {
-    return std::string("error: ") + e.what();
+    return {std::nullopt, e.what()};
   }
+}
+
+bool same_bits(double x, double y) {
+  return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+}
+bool same_bits(const std::optional<double>& x, const std::optional<double>& y) {
+  return x.has_value() == y.has_value() && (!x || same_bits(*x, *y));
+}
+
+// Every field of every action, doubles bit for bit (what to_json writes, without printing 17
+// digits per number: printing was three quarters of the test's time).
+bool same(const Outcome& x, const Outcome& y) {
+  if (x.answer.has_value() != y.answer.has_value()) return false;
+  if (!x.answer) return x.error == y.error;
+  const auto& a = x.answer->actions;
+  const auto& b = y.answer->actions;
+  if (a.size() != b.size() || !same_bits(x.answer->idle_prior, y.answer->idle_prior)) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto& p = a[i];
+    const auto& q = b[i];
+    if (p.id != q.id || p.action_type != q.action_type || p.arm != q.arm || p.side != q.side ||
+        p.gripper != q.gripper || p.gripper_type != q.gripper_type || p.feasible != q.feasible ||
+        p.decidable != q.decidable || !same_bits(p.prior, q.prior) ||
+        !same_bits(p.reliability, q.reliability) || p.violations.size() != q.violations.size() ||
+        p.factors.size() != q.factors.size())
+      return false;
+    for (std::size_t j = 0; j < p.violations.size(); ++j) {
+      const auto& v = p.violations[j];
+      const auto& w = q.violations[j];
+      if (v.constraint != w.constraint || v.kind != w.kind || v.subject != w.subject ||
+          !same_bits(v.value, w.value) || !same_bits(v.limit, w.limit) || v.message != w.message ||
+          v.missing != w.missing)
+        return false;
+    }
+    for (std::size_t j = 0; j < p.factors.size(); ++j)
+      if (p.factors[j].node != q.factors[j].node || p.factors[j].parent != q.factors[j].parent ||
+          !same_bits(p.factors[j].value, q.factors[j].value))
+        return false;
+  }
+  return true;
+}
+
+std::string text(const Outcome& o) {
+  return o.answer ? reasoner::to_json(*o.answer, false).dump() : "error: " + o.error;
 }
 
 template <class T>
@@ -376,8 +418,7 @@ Counts run(knowledge::KnowledgeBase kb, std::uint64_t seed, std::size_t updates)
   History history;
   Counts counts;
   for (const auto& q : queries) {  // every query cached once before the first update
-    std::vector<std::uint64_t> bits;
-    (void)outcome(cached, q, bits);
+    (void)outcome(cached, q);
   }
   for (std::size_t step = 0; step < updates; ++step) {
     const Op op = random_op(kb, store, vocab, rng, history);
@@ -404,24 +445,23 @@ Counts run(knowledge::KnowledgeBase kb, std::uint64_t seed, std::size_t updates)
     reasoner::Reasoner fresh(fresh_kb);
     for (int k = 0; k < 2; ++k) {
       const auto& q = pick_one(rng, queries);
-      std::vector<std::uint64_t> bits_cached, bits_fresh;
-      const std::string a = outcome(cached, q, bits_cached);
-      const std::string b = outcome(fresh, q, bits_fresh);
+      const Outcome a = outcome(cached, q);
+      const Outcome b = outcome(fresh, q);
       ++counts.answers;
-      if (a.rfind("error: ", 0) == 0) {
+      if (!a.answer) {
         ++counts.errors;
       } else {
-        const auto answer = cached.reason(q);
-        counts.actions += answer.actions.size();
-        for (const auto& act : answer.actions) counts.feasible += act.feasible ? 1 : 0;
+        counts.actions += a.answer->actions.size();
+        for (const auto& act : a.answer->actions) counts.feasible += act.feasible ? 1 : 0;
       }
-      if (a != b || bits_cached != bits_fresh) {
+      if (!same(a, b)) {
         ADD_FAILURE() << "step " << step << " (seed " << seed << ", op "
                       << static_cast<int>(op.kind) << " "
                       << (op.subject ? kb.display(op.subject) : op.component) << " "
                       << (op.predicate ? kb.display(op.predicate) : "") << "): " << q.robot << " "
                       << reasoner::to_string(q.task) << " " << q.object << " "
-                      << q.target.value_or("") << "\ncached: " << a << "\nfresh:  " << b;
+                      << q.target.value_or("") << "\ncached: " << text(a)
+                      << "\nfresh:  " << text(b);
         ++counts.differences;
         return counts;
       }
