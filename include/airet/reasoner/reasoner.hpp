@@ -135,9 +135,12 @@ class Reasoner {
   // prior nodes through the knowledge room. Returns false (and changes nothing) with learning off.
   bool record_outcome(std::string_view action_id, bool success);
 
-  // Forgets every cached answer. Updates through the knowledge room's update API are noticed by
-  // themselves (change notifications); loading more files into a live knowledge base is not
-  // notified, so call this after KnowledgeBase::load_paths / load_text.
+  // Forgets every cached answer (each candidate is evaluated again). Updates through the knowledge
+  // room's update API are noticed by themselves (change notifications); loading more files into a
+  // live knowledge base is not notified, so call this after KnowledgeBase::load_paths / load_text.
+  // The phases read from the knowledge (constraints, requirements, action types, network shapes,
+  // component phases; docs/reasoner.md §5) are read again only when the knowledge may differ from
+  // what they read: another version than notified, or another file parsed since.
   void invalidate();
 
   // How many candidate actions have been evaluated so far (cache misses): lets callers and tests
@@ -148,7 +151,7 @@ class Reasoner {
   [[nodiscard]] knowledge::KnowledgeBase& knowledge() const;
 
   [[nodiscard]] const Options& options() const;
-  void set_options(const Options& options);  // clears the cache
+  void set_options(const Options& options);  // clears the cache and every phase
 
  private:
   struct Impl;
