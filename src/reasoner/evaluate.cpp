@@ -164,18 +164,53 @@ std::string type_name(const Context& c, TermId individual, TermId root) {
 }
 
 // Prior nodes reachable along airet:hasPriorOverPlans, each once, depth first with children by
-// name; parents[i] is the index of the first node that reached node i (-1: a root).
+// name (a NetworkShape), plus which nodes are on the current depth-first path.
 struct Graph {
-  std::vector<TermId> nodes;
-  std::vector<int> first_parent;
-  std::vector<std::vector<int>> children;  // sub-factors, as node indices
-  std::vector<char> on_path;               // node i is on the current depth-first path
+  NetworkShape& shape;
+  std::vector<char> on_path;  // node i is on the current depth-first path
 };
 
-void reach(const Context& c, TermId node, int parent, Graph& g,
-           std::unordered_map<TermId, int>& index, std::vector<TermId>& path) {
-  if (const auto it = index.find(node); it != index.end()) {
-    if (g.on_path[static_cast<std::size_t>(it->second)]) {  // O(1): linear in the network
+// Node -> index in the graph: open addressing, no allocation per node (an unordered_map node per
+// prior node was a tenth of an evaluation).
+class NodeIndex {
+ public:
+  NodeIndex() : slots_(32, {knowledge::kNoTerm, -1}) {}
+  [[nodiscard]] int find(TermId id) const {
+    for (std::size_t i = hash(id) & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i].first == id) return slots_[i].second;
+      if (slots_[i].first == knowledge::kNoTerm) return -1;
+    }
+  }
+  [[nodiscard]] bool contains(TermId id) const { return find(id) >= 0; }
+  [[nodiscard]] int at(TermId id) const { return find(id); }
+  void emplace(TermId id, int value) {
+    if ((size_ + 1) * 2 > slots_.size()) grow();
+    put(id, value);
+    ++size_;
+  }
+
+ private:
+  static std::size_t hash(TermId id) { return static_cast<std::size_t>(id) * 0x9E3779B1u; }
+  void put(TermId id, int value) {
+    std::size_t i = hash(id) & (slots_.size() - 1);
+    while (slots_[i].first != knowledge::kNoTerm) i = (i + 1) & (slots_.size() - 1);
+    slots_[i] = {id, value};
+  }
+  void grow() {
+    std::vector<std::pair<TermId, int>> old(slots_.size() * 2, {knowledge::kNoTerm, -1});
+    old.swap(slots_);
+    for (const auto& [id, value] : old)
+      if (id != knowledge::kNoTerm) put(id, value);
+  }
+  std::vector<std::pair<TermId, int>> slots_;
+  std::size_t size_ = 0;
+};
+
+void reach(const Context& c, TermId node, int parent, Graph& graph, NodeIndex& index,
+           std::vector<TermId>& path) {
+  NetworkShape& g = graph.shape;
+  if (const int found = index.find(node); found >= 0) {
+    if (graph.on_path[static_cast<std::size_t>(found)]) {  // O(1): linear in the network
       std::string cycle;
       for (auto p = std::find(path.begin(), path.end(), node); p != path.end(); ++p)
         cycle += c.kb.display(*p) + " -> ";
@@ -184,7 +219,7 @@ void reach(const Context& c, TermId node, int parent, Graph& g,
                                        where(c.kb, path.back(), c.terms.has_prior_over_plans, node),
                                        cycle));
     }
-    if (parent >= 0) g.children[static_cast<std::size_t>(parent)].push_back(it->second);
+    if (parent >= 0) g.children[static_cast<std::size_t>(parent)].push_back(found);
     return;
   }
   const int id = static_cast<int>(g.nodes.size());
@@ -192,18 +227,53 @@ void reach(const Context& c, TermId node, int parent, Graph& g,
   g.nodes.push_back(node);
   g.first_parent.push_back(parent);
   g.children.emplace_back();
-  g.on_path.push_back(1);
+  graph.on_path.push_back(1);
   if (parent >= 0) g.children[static_cast<std::size_t>(parent)].push_back(id);
   path.push_back(node);
   for (TermId child : sorted_by_name(c.kb, c.kb.objects(node, c.terms.has_prior_over_plans)))
-    reach(c, child, id, g, index, path);
+    reach(c, child, id, graph, index, path);
   path.pop_back();
-  g.on_path[static_cast<std::size_t>(id)] = 0;
+  graph.on_path[static_cast<std::size_t>(id)] = 0;
+}
+
+// The shape of the network from `roots`, extended by the observed nodes outside it; `observed`
+// gets their indices. A cycle leaves ok = false and the nodes reached until then.
+NetworkShape shape_of(const Context& c, const std::vector<TermId>& roots,
+                      const std::vector<NodeEvidence>& evidence,
+                      std::vector<std::pair<int, bool>>& observed) {
+  NetworkShape shape;
+  Graph graph{shape, {}};
+  try {
+    NodeIndex index;
+    std::vector<TermId> path;
+    for (TermId r : roots) {
+      reach(c, r, -1, graph, index, path);
+      shape.root_index.push_back(index.at(r));
+    }
+    shape.action_nodes = shape.nodes.size();
+    // Observed nodes outside the action's own network still matter when they share sub-factors.
+    for (const NodeEvidence& e : evidence) {
+      if (!index.contains(e.node)) reach(c, e.node, -1, graph, index, path);
+      observed.emplace_back(index.at(e.node), e.works);
+    }
+  } catch (const KnowledgeError& e) {
+    shape.ok = false;
+    shape.error = e.what();
+  }
+  shape.of.resize(shape.nodes.size());
+  for (std::size_t i = 0; i < shape.nodes.size(); ++i)
+    shape.of[i] = c.kb.object(shape.nodes[i], c.terms.prior_of);
+  if (shape.ok) {
+    shape.names.reserve(shape.action_nodes);
+    for (std::size_t i = 0; i < shape.action_nodes; ++i)
+      shape.names.push_back(factor_name(c, shape.nodes[i], shape.of[i]));
+  }
+  return shape;
 }
 
 // P(action works | evidence) in the network where a node works with its value when all its
 // sub-factors work and never otherwise. Exact: a node shared by several branches is one variable.
-double network_probability(const Context& c, const Graph& g, std::size_t action_nodes,
+double network_probability(const Context& c, const NetworkShape& g, std::size_t action_nodes,
                            const std::vector<int>& roots, double action_value,
                            const std::vector<double>& values,
                            const std::vector<std::pair<int, bool>>& observed) {
@@ -278,6 +348,13 @@ const Applicable& applicable_to(const Context& c, TermId type) {
     if (applies(k.applies_to)) out.constraints.push_back(&k);
   for (const Requirement& r : c.requirements)
     if (applies(r.applies_to)) out.requirements.push_back(&r);
+  std::vector<TermId> required;
+  for (TermId cls : c.kb.superclasses(type))
+    for (TermId r : c.kb.annotation_values(cls, c.terms.depends_on))
+      if (!contains(required, r)) required.push_back(r);
+  for (TermId r : c.kb.annotation_values(type, c.terms.depends_on))
+    if (!contains(required, r)) required.push_back(r);
+  out.robot_wide = sorted_by_name(c.kb, required);
   return c.applicable.emplace(type, std::move(out)).first->second;
 }
 
@@ -354,13 +431,7 @@ void check_components(const Context& c, const Candidate& cand, const Participant
     for (TermId p : found) add_parts(kb, t, p, used);
   }
   // Robot-wide requirements (airet:dependsOn annotations on the action type or its superclasses).
-  std::vector<TermId> required;
-  for (TermId cls : kb.superclasses(effective_type))
-    for (TermId r : kb.annotation_values(cls, t.depends_on))
-      if (!contains(required, r)) required.push_back(r);
-  for (TermId r : kb.annotation_values(effective_type, t.depends_on))
-    if (!contains(required, r)) required.push_back(r);
-  for (TermId r : sorted_by_name(kb, required)) {
+  for (TermId r : applicable_to(c, effective_type).robot_wide) {
     const bool among_used =
         std::any_of(used.begin(), used.end(), [&](TermId p) { return kb.is_instance_of(p, r); });
     if (among_used) continue;
@@ -422,6 +493,7 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   }  // No action individual: no id (never an invented one); a violation says why below.
 
   std::vector<Violation>& violations = a.violations;
+  ComponentCheck built_components;  // when the context keeps no component phases
   const std::string what =
       a.id.empty() ? fmt::format("the {} {} with {}", local(kb, cand.robot), to_string(cand.task),
                                  a.arm.empty() ? local(kb, cand.base) : a.arm)
@@ -462,8 +534,47 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   // Components must be present (in their scope) and in service; a failed one only when a prior
   // node says how likely the action still is.
   std::vector<TermId> used;
-  for (TermId p : {cand.arm, cand.gripper, cand.base}) add_parts(kb, t, p, used);
-  check_components(c, cand, who, effective_type, ev.individual, used, a);
+  {
+    const std::array<TermId, 6> key{cand.robot, cand.arm,      cand.gripper,
+                                    who.base,   ev.individual, effective_type};
+    ComponentCheck* known = nullptr;
+    if (c.components)
+      if (auto it = c.components->find(key); it != c.components->end()) known = &it->second;
+    if (!known) {
+      ComponentCheck check;
+      Action scratch;  // the phase's own violations, for this action's id
+      scratch.id = a.id;
+      for (TermId p : {cand.arm, cand.gripper, cand.base}) add_parts(kb, t, p, check.used);
+      check_components(c, cand, who, effective_type, ev.individual, check.used, scratch);
+      check.violations = std::move(scratch.violations);
+      // What it read: the participants, the robot's parts, the individual's dependencies and
+      // every part found (their parts and types).
+      check.reads = check.used;
+      for (TermId d : {cand.robot, cand.arm, cand.gripper, who.base, ev.individual})
+        if (d != kNoTerm) check.reads.push_back(d);
+      for (TermId scope : {cand.robot, cand.arm, cand.gripper, who.base}) {
+        if (scope == kNoTerm) continue;
+        const auto parts = kb.objects(scope, t.has_part);
+        check.reads.insert(check.reads.end(), parts.begin(), parts.end());
+      }
+      if (ev.individual != kNoTerm) {
+        const auto deps = kb.objects(ev.individual, t.depends_on);
+        check.reads.insert(check.reads.end(), deps.begin(), deps.end());
+      }
+      std::sort(check.reads.begin(), check.reads.end());
+      check.reads.erase(std::unique(check.reads.begin(), check.reads.end()), check.reads.end());
+      if (c.components) {
+        known = &c.components->insert_or_assign(key, std::move(check)).first->second;
+      } else {
+        built_components = std::move(check);
+        known = &built_components;
+      }
+    }
+    used = known->used;
+    violations.insert(violations.end(), known->violations.begin(), known->violations.end());
+    // The evaluation itself depends on the parts used (below), as before the phase was kept:
+    // a fault on the other arm's servomotor forgets this phase but does not re-evaluate.
+  }
 
   // Hard constraints declared in the ontology.
   for (const Constraint* k : applicable_to(c, effective_type).constraints) {
@@ -486,32 +597,32 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
       if (p != kNoTerm)
         for (TermId n : sorted_by_name(kb, kb.subjects(t.prior_of, p))) roots.push_back(n);
   }
-  Graph g;
-  std::size_t action_nodes = 0;
-  bool network_ok = true;
+  std::vector<std::pair<int, bool>> observed;
+  NetworkShape built;
+  const NetworkShape* shape = &built;
+  if (evidence.empty() && c.networks) {
+    auto it = c.networks->find(roots);
+    if (it == c.networks->end())
+      it = c.networks->emplace(roots, shape_of(c, roots, {}, observed)).first;
+    shape = &it->second;
+  } else {
+    built = shape_of(c, roots, evidence, observed);
+  }
+  const NetworkShape& g = *shape;
+  const std::size_t action_nodes = g.action_nodes;
+  // Every node read decides the answer, also when the network cannot be evaluated: removing the
+  // link that closed a cycle, or giving a leaf a value, must re-evaluate this action.
+  for (std::size_t i = 0; i < g.nodes.size(); ++i) {
+    ev.depends_on.push_back(g.nodes[i]);
+    if (g.of[i] != kNoTerm) ev.depends_on.push_back(g.of[i]);
+  }
+  bool network_ok = g.ok;
   try {
-    std::unordered_map<TermId, int> index;
-    std::vector<TermId> path;
-    std::vector<int> root_index;
-    for (TermId r : roots) {
-      reach(c, r, -1, g, index, path);
-      root_index.push_back(index.at(r));
-    }
-    action_nodes = g.nodes.size();
-    // Observed nodes outside the action's own network still matter when they share sub-factors.
-    std::vector<std::pair<int, bool>> observed;
-    for (const NodeEvidence& e : evidence) {
-      if (!index.contains(e.node)) reach(c, e.node, -1, g, index, path);
-      observed.emplace_back(index.at(e.node), e.works);
-    }
-    std::vector<TermId> of(g.nodes.size());
+    if (!g.ok) throw KnowledgeError(g.error);
     std::vector<double> values(g.nodes.size());
     for (std::size_t i = 0; i < g.nodes.size(); ++i) {
-      of[i] = kb.object(g.nodes[i], t.prior_of);
-      ev.depends_on.push_back(g.nodes[i]);
-      if (of[i] != kNoTerm) ev.depends_on.push_back(of[i]);
       bool stated = false;
-      values[i] = value_of(c, g.nodes[i], of[i], stated);
+      values[i] = value_of(c, g.nodes[i], g.of[i], stated);
       if (g.children[i].empty() && !stated)
         throw KnowledgeError(
             fmt::format("{}prior node {} has no sub-factors and no airet:valuePriorPlan",
@@ -520,16 +631,15 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
     // A component that has a prior node in the action's network is one the action uses: out of
     // service, it refuses the action like any required part (a fault report only lowers E).
     for (std::size_t i = 0; i < action_nodes; ++i)
-      if (of[i] != kNoTerm && !contains(used, of[i])) used.push_back(of[i]);
+      if (g.of[i] != kNoTerm && !contains(used, g.of[i])) used.push_back(g.of[i]);
     a.factors.reserve(action_nodes);
+    ev.nodes.assign(g.nodes.begin(), g.nodes.begin() + static_cast<std::ptrdiff_t>(action_nodes));
+    ev.values.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(action_nodes));
     for (std::size_t i = 0; i < action_nodes; ++i) {
       const int parent = g.first_parent[i];
       // A first parent is reached before its sub-factors: its name is already there.
-      a.factors.push_back(
-          Factor{factor_name(c, g.nodes[i], of[i]), values[i],
-                 parent < 0 ? what : a.factors[static_cast<std::size_t>(parent)].node});
-      ev.nodes.push_back(g.nodes[i]);
-      ev.values.push_back(values[i]);
+      a.factors.push_back(Factor{g.names[i], values[i],
+                                 parent < 0 ? what : g.names[static_cast<std::size_t>(parent)]});
     }
     const double action_value =
         ev.individual != kNoTerm ? kb.probability(ev.individual, t.value_prior_plan).value_or(1.0)
@@ -544,7 +654,7 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
       a.reliability = e;
     } else {
       a.reliability =
-          network_probability(c, g, action_nodes, root_index, action_value, values, observed);
+          network_probability(c, g, action_nodes, g.root_index, action_value, values, observed);
     }
   } catch (const KnowledgeError& e) {
     network_ok = false;
@@ -571,8 +681,8 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
     if (!is_failed(c, p)) continue;
     const bool has_prior =
         network_ok &&
-        std::any_of(g.nodes.begin(), g.nodes.begin() + static_cast<std::ptrdiff_t>(action_nodes),
-                    [&](TermId n) { return kb.object(n, t.prior_of) == p; });
+        std::any_of(g.of.begin(), g.of.begin() + static_cast<std::ptrdiff_t>(action_nodes),
+                    [&](TermId of) { return of == p; });
     if (!has_prior)
       violations.push_back(Violation{
           "ComponentHealthy", "ComponentConstraint", local(kb, p), std::nullopt, std::nullopt,

@@ -92,7 +92,22 @@ struct Reasoner::Impl {
   std::vector<detail::Requirement> requirements;
   std::vector<detail::TypeRule> type_rules;
   mutable detail::ApplicableCache applicable;
+  // Network shapes by roots: forgotten when a change names one of their nodes.
+  mutable detail::NetworkCache networks;
+  // Component phases by candidate: forgotten when a change names a subject they read.
+  mutable detail::ComponentCache components;
   bool constraints_dirty = true;
+  // The structure phase (constraints, requirements, action types) is read once per knowledge
+  // state: a notified change marks it dirty when structural; invalidate() (for loads, which are
+  // not notified) only when the knowledge may differ from what was read: another version, or
+  // another file parsed since.
+  struct Fingerprint {
+    std::uint64_t version = 0;
+    std::size_t files = 0;
+    bool operator==(const Fingerprint&) const = default;
+  };
+  std::optional<Fingerprint> structure_read_at;
+  Fingerprint fingerprint() const { return {kb.version(), kb.loaded_files().size()}; }
 
   struct Entry {
     Query names;  // the query as local names
@@ -107,7 +122,9 @@ struct Reasoner::Impl {
     std::vector<bool> evaluation_dirty;
   };
   std::unordered_map<std::string, Entry> cache;
-  std::unordered_map<std::string, Evaluation> last_by_action;  // for record_outcome
+  // For record_outcome: the prior nodes of each action last answered (not the whole evaluation:
+  // copying its strings on every evaluation was a tenth of one).
+  std::unordered_map<std::string, std::vector<TermId>> last_by_action;
   std::uint64_t evaluations = 0;
 
   Impl(knowledge::KnowledgeBase& k, Options o) : kb(k), options(o), terms(k) {
@@ -119,7 +136,17 @@ struct Reasoner::Impl {
 
   void invalidate_all() {
     constraints_dirty = true;
+    networks.clear();
+    components.clear();
+    structure_read_at.reset();
     ++generation;
+  }
+
+  // invalidate(): every answer is recomputed; the structure phase is read again unless the
+  // knowledge is provably the one it was read from.
+  void invalidate_answers() {
+    ++generation;
+    if (!structure_read_at || !(*structure_read_at == fingerprint())) invalidate_all();
   }
 
   // A change to a class, a constraint or a type can alter any answer; any other change only the
@@ -139,6 +166,37 @@ struct Reasoner::Impl {
       invalidate_all();
       return;
     }
+    // Not structural: the structure phase read stays true for the knowledge after this change.
+    if (structure_read_at && structure_read_at->version + 1 == change.version)
+      structure_read_at->version = change.version;
+    // A shape reads (node, hasPriorOverPlans) and (node, priorOf) only: a change to a node's
+    // value, learning counts or health keeps it. Anything else (also a change known only as
+    // "entailed facts changed") may touch what it read.
+    bool shape_read = change.asserted.empty();
+    for (const auto& [kind, triple] : change.asserted) {
+      const TermId p = triple.predicate;
+      const bool value_only = p == terms.value_prior_plan || p == terms.failed_prior_plan ||
+                              p == terms.learned_successes || p == terms.learned_failures ||
+                              p == terms.has_health;
+      if (triple.subject != change.subject || !value_only ||
+          kb.is_subproperty_of(p, terms.has_prior_over_plans) ||
+          kb.is_subproperty_of(p, terms.prior_of))
+        shape_read = true;
+    }
+    for (auto it = networks.begin(); shape_read && it != networks.end();) {
+      const auto& nodes = it->second.nodes;
+      if (std::find(nodes.begin(), nodes.end(), change.subject) != nodes.end())
+        it = networks.erase(it);
+      else
+        ++it;
+    }
+    // The component phases read types and parts of their subjects: any change to one forgets it.
+    for (auto it = components.begin(); it != components.end();) {
+      if (std::binary_search(it->second.reads.begin(), it->second.reads.end(), change.subject))
+        it = components.erase(it);
+      else
+        ++it;
+    }
     for (auto& [key, entry] : cache) {
       if (entry.dirty || entry.generation != generation) continue;
       if (std::binary_search(entry.depends_on.begin(), entry.depends_on.end(), change.subject)) {
@@ -154,7 +212,8 @@ struct Reasoner::Impl {
   }
 
   detail::Context context() const {
-    return {kb, terms, options, constraints, requirements, type_rules, applicable};
+    return {kb,         terms,      options,   constraints, requirements,
+            type_rules, applicable, &networks, &components};
   }
 
   std::vector<std::string> local_names_of(std::initializer_list<TermId> classes) const {
@@ -237,6 +296,7 @@ struct Reasoner::Impl {
       type_rules = detail::read_type_rules(kb, terms);
       applicable.clear();
       constraints_dirty = false;
+      structure_read_at = fingerprint();
     }
     const auto ctx = context();
     if (entry.dirty || entry.generation != generation) {
@@ -258,8 +318,10 @@ struct Reasoner::Impl {
       entry.evaluations[i] = detail::evaluate(ctx, entry.candidates[i], entry.evidence);
       entry.evaluation_dirty[i] = false;
       ++evaluations;
-      if (!entry.evaluations[i].action.id.empty())
-        last_by_action[entry.evaluations[i].action.id] = entry.evaluations[i];
+      if (!entry.evaluations[i].action.id.empty()) {
+        auto& nodes = last_by_action[entry.evaluations[i].action.id];
+        nodes.assign(entry.evaluations[i].nodes.begin(), entry.evaluations[i].nodes.end());
+      }
     }
   }
 };
@@ -270,7 +332,7 @@ Reasoner::Reasoner(knowledge::KnowledgeBase& kb, Options options)
 Reasoner::~Reasoner() = default;
 
 void Reasoner::invalidate() {
-  impl_->invalidate_all();
+  impl_->invalidate_answers();
 }
 
 std::uint64_t Reasoner::evaluations() const {
@@ -291,6 +353,8 @@ void Reasoner::set_options(const Options& options) {
   impl_->last_by_action.clear();
   impl_->constraints_dirty = true;
   impl_->applicable.clear();
+  impl_->networks.clear();
+  impl_->components.clear();
 }
 
 Answer Reasoner::reason(const Query& query) {
@@ -385,7 +449,7 @@ bool Reasoner::record_outcome(std::string_view action_id, bool success) {
                                  action_id, join(suggestions)),
                      std::string(action_id), suggestions);
   }
-  const std::vector<TermId> nodes = it->second.nodes;  // copy: updates below refresh the map
+  const std::vector<TermId> nodes = it->second;  // copy: updates below refresh the map
   std::vector<TermId> learnable;
   std::vector<double> values;
   const auto ctx = m.context();
