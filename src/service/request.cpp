@@ -21,7 +21,8 @@ json parse_object(std::string_view body, std::initializer_list<std::string_view>
                            "): " + std::string(e.what()).substr(0, 200));
   } catch (const json::exception& e) {
     // A number beyond double's range (1e999) is nlohmann's out_of_range 406, not a parse_error.
-    throw RequestError(400, "", "the body is not valid JSON: " + std::string(e.what()).substr(0, 200));
+    throw RequestError(400, "",
+                       "the body is not valid JSON: " + std::string(e.what()).substr(0, 200));
   }
   if (!doc.is_object())
     throw RequestError(400, "",
