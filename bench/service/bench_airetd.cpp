@@ -14,9 +14,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -193,13 +195,13 @@ json reason_load(tcp::endpoint at, std::size_t clients, double seconds) {
 
 struct Consistency {
   std::size_t acknowledged = 0, refused = 0, reads = 0, read_errors = 0;
-  std::map<std::uint64_t, std::string> answer_at;  // version -> the left pick's prior, as text
-  std::size_t inconsistent = 0;                    // answers differing at one version
-  std::set<std::uint64_t> ack_versions;
-  std::size_t duplicate_versions = 0, reordered = 0;
-  // subject -> (version, comment) of the latest acknowledged update: by version, since answers
-  // on different connections may arrive in another order than the server applied them
-  std::map<std::string, std::pair<std::uint64_t, std::string>> last_value;
+  std::size_t reordered = 0;  // a client's acknowledgement at a lower version than its previous
+  // Every acknowledged update that changed the knowledge, by the version it produced:
+  // (subject, comment) for a knowledge update, ("", "fault"|"repair") for a fault or repair.
+  std::multimap<std::uint64_t, std::pair<std::string, std::string>> acks;
+  // Every reader's answer: (version, the left pick's prior).
+  std::vector<std::pair<std::uint64_t, double>> answers;
+  std::map<std::string, std::string> initial;  // each subject's comment before the load
 };
 
 awaitable<void> writer_body(tcp::endpoint at, Clock::time_point until, Consistency& c, int id);
@@ -235,13 +237,12 @@ awaitable<void> writer_body(tcp::endpoint at, Clock::time_point until, Consisten
     }
     ++c.acknowledged;
     const auto doc = json::parse(r.body);
-    const bool changed = doc.value("changed", false);
     const std::uint64_t v = r.version;
     if (v < previous) ++c.reordered;
     previous = v;
-    if (changed && !c.ack_versions.insert(v).second) ++c.duplicate_versions;
-    if (!faults && (!c.last_value.count(subject) || c.last_value[subject].first < v))
-      c.last_value[subject] = {v, value};
+    if (doc.value("changed", false))
+      c.acks.emplace(v, faults ? std::pair<std::string, std::string>{"", n % 2 ? "repair" : "fault"}
+                               : std::pair<std::string, std::string>{subject, value});
   }
 }
 
@@ -266,57 +267,88 @@ awaitable<void> reader_body(tcp::endpoint at, Clock::time_point until, Consisten
       continue;
     }
     ++c.reads;
-    std::string left;
-    for (const auto& a : json::parse(r.body)["actions"])
-      if (a["side"] == "left") left = a["prior"].dump();
-    auto [it, fresh] = c.answer_at.emplace(r.version, left);
-    if (!fresh && it->second != left) ++c.inconsistent;
+    // A named document: a range-for over `json::parse(...)["actions"]` iterates a destroyed
+    // temporary (this is what made the earlier bench report updates it had not lost).
+    const auto doc = json::parse(r.body);
+    double left = -1;
+    for (const auto& a : doc["actions"])
+      if (a["id"] == "PickServoBoxTiago1Left") left = a["prior"].get<double>();
+    c.answers.emplace_back(r.version, left);
   }
 }
 
-// Counts `lost` when `subject` does not hold `value` as its rdfs:comment. The strings are the
-// caller's (a named coroutine: GCC 12 mishandles a lambda coroutine's captures).
-awaitable<void> holds_value(tcp::endpoint at, const std::string& subject, const std::string& value,
-                            std::size_t& lost) {
+// The comment `subject` holds now (`out`). The strings are the caller's (a named coroutine:
+// GCC 12 mishandles a lambda coroutine's captures).
+awaitable<void> comment_of(tcp::endpoint at, const std::string& subject, std::string& out) {
   beast::tcp_stream stream(co_await asio::this_coro::executor);
   co_await stream.async_connect(at, use_awaitable);
   beast::flat_buffer buffer;
   auto req = make_request(http::verb::get, "/v1/knowledge/" + subject, "");
   const auto r = co_await round_trip(stream, buffer, req);
-  bool found = false;
-  if (r.status == 200)
-    for (const auto& f : json::parse(r.body)["facts"])
-      if (f["property"] == "rdfs:comment" && f["value"] == value) found = true;
-  if (!found) ++lost;
+  out = "(status " + std::to_string(r.status) + ")";
+  if (r.status != 200) co_return;
+  const auto doc = json::parse(r.body);
+  for (const auto& f : doc["facts"])
+    if (f["property"] == "rdfs:comment") out = f["value"].get<std::string>();
+}
+
+std::map<std::string, std::string> comments(tcp::endpoint at,
+                                            const std::vector<std::string>& subjects) {
+  std::map<std::string, std::string> out;
+  for (const auto& s : subjects) out[s];
+  asio::io_context check(1);
+  for (auto& [subject, value] : out)
+    asio::co_spawn(check, comment_of(at, subject, value), asio::detached);
+  check.run();
+  return out;
 }
 
 json consistency_load(tcp::endpoint at, double seconds) {
-  asio::io_context ioc(1);
+  const std::vector<std::string> subjects{"Tiago1", "Tiago2"};
   Consistency c;
+  c.initial = comments(at, subjects);
+  asio::io_context ioc(1);
   const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(seconds));
   for (int i = 0; i < 100; ++i) asio::co_spawn(ioc, writer(at, until, c, i), asio::detached);
   for (int i = 0; i < 900; ++i) asio::co_spawn(ioc, reader(at, until, c), asio::detached);
   ioc.run();
-  // Nothing acknowledged is lost: each subject holds the last comment acknowledged for it.
-  std::size_t lost = 0;
-  {
-    asio::io_context check(1);
-    for (const auto& [subject, value] : c.last_value)
-      asio::co_spawn(check, holds_value(at, subject, value.second, lost), asio::detached);
-    check.run();
+  // Two changes acknowledged with one version: updates were not serialised.
+  std::size_t shared_versions = 0;
+  for (auto it = c.acks.begin(); it != c.acks.end(); ++it)
+    if (std::next(it) != c.acks.end() && std::next(it)->first == it->first) ++shared_versions;
+  // Every answer is the one its version implies: the fault state of the latest fault or repair
+  // acknowledged at or before that version (case 4: 0.0259 failed, 0.8589 healthy).
+  std::size_t inconsistent = 0;
+  std::map<std::uint64_t, bool> failed_at{{0, false}};
+  for (const auto& [v, update] : c.acks)
+    if (update.first.empty()) failed_at[v] = update.second == "fault";
+  for (const auto& [v, left] : c.answers) {
+    const bool failed = std::prev(failed_at.upper_bound(v))->second;
+    if (std::abs(left - (failed ? 0.0259 : 0.8589)) > 2e-4) ++inconsistent;
   }
+  // Nothing acknowledged is lost: each subject holds the comment of the update acknowledged with
+  // the highest version (the order the server applied them in).
+  auto expected = c.initial;
+  for (const auto& [v, update] : c.acks)
+    if (!update.first.empty()) expected[update.first] = update.second;
+  const auto now = comments(at, subjects);
+  std::size_t lost = 0;
+  for (const auto& [subject, value] : expected)
+    if (now.at(subject) != value) ++lost;
+  std::set<std::uint64_t> versions;
+  for (const auto& a : c.answers) versions.insert(a.first);
   return {{"writers", 100},
           {"readers", 900},
           {"updates_acknowledged", c.acknowledged},
           {"updates_refused", c.refused},
           {"updates_lost", lost},
           {"acknowledgements_reordered", c.reordered},
-          {"versions_acknowledged_twice", c.duplicate_versions},
+          {"versions_acknowledged_twice", shared_versions},
           {"reads", c.reads},
           {"read_errors", c.read_errors},
-          {"versions_seen_by_readers", c.answer_at.size()},
-          {"answers_inconsistent_within_a_version", c.inconsistent}};
+          {"versions_seen_by_readers", versions.size()},
+          {"answers_not_implied_by_their_version", inconsistent}};
 }
 
 // ---- 1000 event streams ---------------------------------------------------------------------

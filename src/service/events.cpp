@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "airet/service/request.hpp"
+
 namespace airet::service {
 
 EventLog::EventLog(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 1)) {}
@@ -12,7 +14,7 @@ std::uint64_t EventLog::publish(std::string type, const nlohmann::json& data) {
   {
     std::lock_guard lock(mutex_);
     id = next_id_++;
-    ring_.push_back(Event{id, std::move(type), data.dump()});
+    ring_.push_back(Event{id, std::move(type), json_text(data)});
     if (ring_.size() > capacity_) ring_.pop_front();
     wake.reserve(wakers_.size());
     for (const auto& [_, w] : wakers_) wake.push_back(w);

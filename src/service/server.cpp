@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <functional>
+#include <iostream>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -202,7 +203,21 @@ struct Server::Impl {
     }
   }
 
-  Reply classify(const std::exception& e, bool names_in_path) const {
+  // The answer to a failed request, and never an exception itself: a request must not end its
+  // connection's coroutine (the client would wait until the idle timeout for nothing).
+  Reply classify(const std::exception& e, bool names_in_path) const noexcept {
+    try {
+      return classify_or_throw(e, names_in_path);
+    } catch (...) {
+      Reply r;
+      r.status = 500;
+      r.body =
+          R"({"error":{"kind":"internal","message":"the error could not be described","file":null,"line":null,"column":null}})";
+      return r;
+    }
+  }
+
+  Reply classify_or_throw(const std::exception& e, bool names_in_path) const {
     if (const auto* r = dynamic_cast<const RequestError*>(&e)) return service.error(r->status(), e);
     if (names_in_path && dynamic_cast<const knowledge::UnknownNameError*>(&e) != nullptr)
       return service.error(404, e);
@@ -288,6 +303,21 @@ struct Server::Impl {
       registry.insert(c);
     }
     connections.fetch_add(1);
+    // Leaves the registry however the coroutine ends (an exception included).
+    struct Unregister {
+      Impl& impl;
+      std::shared_ptr<Connection> c;
+      ~Unregister() {
+        beast::error_code ignored;
+        c->stream.socket().shutdown(tcp::socket::shutdown_send, ignored);
+        {
+          std::lock_guard lock(impl.registry_mutex);
+          impl.registry.erase(c);
+        }
+        if (impl.connections.fetch_sub(1) == 1 && impl.draining.load())
+          asio::post(impl.ioc, [&i = impl] { i.drain_deadline.cancel(); });
+      }
+    } unregister{*this, c};
     beast::flat_buffer buffer;
     for (;;) {
       c->busy = false;
@@ -364,14 +394,6 @@ struct Server::Impl {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       if (ec || !res.keep_alive()) break;
     }
-    beast::error_code ignored;
-    c->stream.socket().shutdown(tcp::socket::shutdown_send, ignored);
-    {
-      std::lock_guard lock(registry_mutex);
-      registry.erase(c);
-    }
-    if (connections.fetch_sub(1) == 1 && draining.load())
-      asio::post(ioc, [this] { drain_deadline.cancel(); });
   }
 
   awaitable<void> accept_loop() {
@@ -389,7 +411,16 @@ struct Server::Impl {
       }
       if (connections.load() >= options.max_connections) continue;  // the socket closes here
       auto executor = socket.get_executor();
-      asio::co_spawn(executor, session(std::move(socket)), asio::detached);
+      asio::co_spawn(executor, session(std::move(socket)), [](const std::exception_ptr& e) {
+        if (!e) return;
+        try {
+          std::rethrow_exception(e);
+        } catch (const std::exception& x) {
+          std::cerr << "airetd: a connection ended on an exception: " << x.what() << '\n';
+        } catch (...) {
+          std::cerr << "airetd: a connection ended on an unknown exception\n";
+        }
+      });
     }
   }
 

@@ -192,15 +192,15 @@ const fs::path& Service::journal() const {
 Reply Service::error(int status, const std::exception& e) const {
   Reply r;
   r.status = status;
-  r.body = state_->options.error_document ? state_->options.error_document(e).dump()
-                                          : ojson{{"error", {{"message", e.what()}}}}.dump();
+  r.body = state_->options.error_document ? json_text(state_->options.error_document(e))
+                                          : json_text(ojson{{"error", {{"message", e.what()}}}});
   return r;
 }
 
 Reply Service::health() const {
   Reply r;
   r.version = version();
-  r.body = ojson{{"live", true}, {"ready", true}, {"knowledge_version", r.version}}.dump();
+  r.body = json_text(ojson{{"live", true}, {"ready", true}, {"knowledge_version", r.version}});
   return r;
 }
 
@@ -223,7 +223,7 @@ Reply Service::reason(std::string_view body) {
   state_->remember(query);
   Reply r;
   r.version = reader->at->version;
-  r.body = reasoner::to_json(answer).dump();
+  r.body = json_text(reasoner::to_json(answer));
   // The decision the caller is told: the most likely feasible action, else staying idle.
   const reasoner::Action* best = nullptr;
   for (const auto& a : answer.actions)
@@ -272,7 +272,7 @@ Reply Service::report(std::string_view body, bool repair) {
                                                   {"changed_actions", doc["changed_actions"]}});
   Reply r;
   r.version = s.master.version();
-  r.body = doc.dump();
+  r.body = json_text(doc);
   return r;
 }
 
@@ -310,7 +310,7 @@ Reply Service::knowledge_get(std::string_view individual) {
   }
   Reply r;
   r.version = reader->at->version;
-  r.body = doc.dump();
+  r.body = json_text(doc);
   return r;
 }
 
@@ -346,7 +346,7 @@ Reply Service::knowledge_put(std::string_view individual, std::string_view prope
     auto doc = ojson::parse(r.body);
     doc["error"]["diagnostics"] = ojson::array();
     for (const auto& d : refused) doc["error"]["diagnostics"].push_back(d.to_string());
-    r.body = doc.dump();
+    r.body = json_text(doc);
     return r;
   }
   const auto before = s.outcomes();
@@ -378,7 +378,7 @@ Reply Service::knowledge_put(std::string_view individual, std::string_view prope
                                   {"knowledge_version", s.master.version()}});
   Reply r;
   r.version = s.master.version();
-  r.body = doc.dump();
+  r.body = json_text(doc);
   return r;
 }
 

@@ -3,9 +3,11 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <mutex>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -111,6 +113,10 @@ TEST(Airetd, BadRequestsAreNamed4xx) {
       {"POST", "/v1/repairs", R"({"component": "ServomotorLeftTiago1", "out_of_service": true})",
        400, "request", "unknown field 'out_of_service'"},
       {"GET", "/v1/knowledge/NoSuchThing", "", 404, "unknown_name", "NoSuchThing"},
+      // Not UTF-8 once decoded: still a 404 naming it (it used to end the connection unanswered).
+      {"GET", "/v1/knowledge/No%FFThing", "", 404, "unknown_name", "No"},
+      {"PUT", "/v1/knowledge/CerealBox1/airet:w%C3%28", R"({"value": "1"})", 404, "unknown_name",
+       "airet:w"},
       {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "nan"})", 422, "knowledge",
        "not a finite number"},
       {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "wide"})", 422, "knowledge",
@@ -302,6 +308,162 @@ TEST(Airetd, SigtermDrainsAndExitsZero) {
   auto c = d.client();
   (void)reason(*c, "Tiago2", "CerealBox1");  // an idle keep-alive connection stays open
   EXPECT_EQ(d.stop(SIGTERM), 0) << d.log();
+}
+
+// Several clients writing (knowledge updates on two subjects, fault/repair toggles) while others
+// read, at a small fixed scale: no acknowledged update is lost or reordered, and every answer is
+// the one its knowledge version implies (the fault state and the comments of the latest
+// acknowledged writes at or before that version), before and after a restart.
+TEST(Airetd, ConcurrentWritersAndReadersSeeOneVersionAndLoseNothing) {
+  Scratch s;
+  Daemon d(s, args(s));
+  const std::vector<std::string> subjects{"Tiago1", "Tiago2"};
+  struct Ack {
+    std::uint64_t version;
+    std::string subject, value;  // subject "" for a fault (value "fault") or repair
+  };
+  struct Read {
+    std::uint64_t version;
+    std::string what;  // "left=<prior>" for a reason answer, "<subject>=<comment>" for a GET
+  };
+  const auto comments = [&](Daemon& daemon) {
+    std::map<std::string, std::string> out;
+    for (const auto& subject : subjects) {
+      const auto doc = json::parse(daemon.client()->get("/v1/knowledge/" + subject).body);
+      for (const auto& f : doc["facts"])
+        if (f["property"] == "rdfs:comment") out[subject] = f["value"];
+    }
+    return out;
+  };
+  const auto initial = comments(d);  // the store's own comments, before any update
+  std::mutex m;
+  std::vector<Ack> acks;
+  std::vector<Read> reads;
+  std::atomic<int> writers_left{5};
+  std::atomic<std::size_t> reordered{0}, failed{0};
+  std::vector<std::thread> threads;
+  // Four knowledge writers, two per subject, 25 updates each, each on its own connection.
+  for (int w = 0; w < 4; ++w)
+    threads.emplace_back([&, w] {
+      auto c = d.client();
+      const auto& subject = subjects[static_cast<std::size_t>(w % 2)];
+      std::uint64_t previous = 0;
+      for (int n = 0; n < 25; ++n) {
+        const std::string value = "w" + std::to_string(w) + "-" + std::to_string(n);
+        const auto r = c->request("PUT", "/v1/knowledge/" + subject + "/rdfs:comment",
+                                  json{{"value", value}}.dump());
+        if (r.status != 200) {
+          ++failed;
+          continue;
+        }
+        if (r.knowledge_version <= previous) ++reordered;
+        previous = r.knowledge_version;
+        std::lock_guard lock(m);
+        acks.push_back({r.knowledge_version, subject, value});
+      }
+      --writers_left;
+    });
+  // One fault reporter toggling the left servomotor of Tiago1: every report changes the state.
+  threads.emplace_back([&] {
+    auto c = d.client();
+    std::uint64_t previous = 0;
+    for (int n = 0; n < 20; ++n) {
+      const bool fault = n % 2 == 0;
+      const auto r =
+          c->post(fault ? "/v1/faults" : "/v1/repairs", R"({"component": "ServomotorLeftTiago1"})");
+      if (r.status != 200 || !json::parse(r.body)["changed"].get<bool>()) {
+        ++failed;
+        continue;
+      }
+      if (r.knowledge_version <= previous) ++reordered;
+      previous = r.knowledge_version;
+      std::lock_guard lock(m);
+      acks.push_back({r.knowledge_version, "", fault ? "fault" : "repair"});
+    }
+    --writers_left;
+  });
+  // Four readers: the left pick of Tiago1 and the comments, until the writers are done.
+  for (int rd = 0; rd < 4; ++rd)
+    threads.emplace_back([&, rd] {
+      auto c = d.client();
+      for (int n = 0; writers_left.load() > 0 || n < 10; ++n) {
+        if ((n + rd) % 3 != 0) {
+          const auto r =
+              c->post("/v1/reason", R"({"robot":"Tiago1","task":"pick","object":"TomatoBox1"})");
+          if (r.status != 200) {
+            ++failed;
+            continue;
+          }
+          const auto doc = json::parse(r.body);
+          double left = -1;
+          for (const auto& a : doc["actions"])
+            if (a["id"] == "PickServoBoxTiago1Left") left = a["prior"].get<double>();
+          std::lock_guard lock(m);
+          reads.push_back({r.knowledge_version, "left=" + std::to_string(left)});
+        } else {
+          const auto& subject = subjects[static_cast<std::size_t>(n % 2)];
+          const auto r = c->get("/v1/knowledge/" + subject);
+          if (r.status != 200) {
+            ++failed;
+            continue;
+          }
+          const auto doc = json::parse(r.body);
+          std::string comment;
+          for (const auto& f : doc["facts"])
+            if (f["property"] == "rdfs:comment") comment = f["value"];
+          std::lock_guard lock(m);
+          reads.push_back({r.knowledge_version, subject + "=" + comment});
+        }
+      }
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(failed.load(), 0u);
+  EXPECT_EQ(reordered.load(), 0u);  // each client's acknowledgements in increasing versions
+  ASSERT_EQ(acks.size(), 4u * 25 + 20);
+  std::sort(acks.begin(), acks.end(),
+            [](const Ack& a, const Ack& b) { return a.version < b.version; });
+  for (std::size_t i = 1; i < acks.size(); ++i)
+    EXPECT_LT(acks[i - 1].version, acks[i].version) << "two updates acknowledged one version";
+  // The state each version implies: the latest acknowledged write at or before it.
+  const auto implied = [&](std::uint64_t version, const std::string& what) {
+    const bool is_reason = what.rfind("left=", 0) == 0;
+    const std::string subject = is_reason ? "" : what.substr(0, what.find('='));
+    std::string fault_state = "repair", comment = is_reason ? "" : initial.at(subject);
+    for (const auto& a : acks) {
+      if (a.version > version) break;
+      if (a.subject.empty())
+        fault_state = a.value;
+      else if (a.subject == subject)
+        comment = a.value;
+    }
+    if (is_reason) return fault_state;
+    return subject + "=" + comment;
+  };
+  std::size_t checked = 0;
+  for (const auto& r : reads) {
+    const auto expected = implied(r.version, r.what);
+    if (r.what.rfind("left=", 0) == 0) {
+      const double left = std::stod(r.what.substr(5));
+      const double want = expected == "fault" ? 0.0259 : 0.8589;
+      EXPECT_NEAR(left, want, 2e-4) << "a reason answer at version " << r.version;
+    } else {
+      EXPECT_EQ(r.what, expected) << "a knowledge read at version " << r.version;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 40u);
+  // Nothing acknowledged is lost: now and after kill -9 and a restart (journal replay), each
+  // subject holds the comment of its last acknowledged write.
+  auto last = initial;
+  for (const auto& a : acks)
+    if (!a.subject.empty()) last[a.subject] = a.value;
+  EXPECT_EQ(comments(d), last);
+  d.stop(SIGKILL);
+  Daemon again(s, args(s));
+  EXPECT_EQ(comments(again), last);
+  // The fault state survived too (20 toggles: repaired last).
+  const auto doc = reason(*again.client(), "Tiago1", "TomatoBox1");
+  EXPECT_NEAR(action(doc, "PickServoBoxTiago1Left")["prior"].get<double>(), 0.8589, 2e-4);
 }
 
 // kill -9 at any moment, with writers running: every update that was answered 200 is there

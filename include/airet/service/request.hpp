@@ -27,6 +27,14 @@ class RequestError : public airet::Error {
   std::string field_;
 };
 
+// A JSON document as text; bytes that are not UTF-8 (a name from a percent-escaped path such as
+// %FF) are written as U+FFFD instead of throwing nlohmann's type_error 316, so an answer about a
+// hostile name is still a 4xx, never a dead connection.
+template <typename Json>
+std::string json_text(const Json& doc) {
+  return doc.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 // Names longer than this are refused before any lookup.
 inline constexpr std::size_t kMaxNameBytes = 1024;
 
