@@ -28,21 +28,16 @@ inline int remote(const RemoteCall& call) {
   return remote_transport()(call);
 }
 
-// A name as one URL path segment.
+// How a name becomes one URL path segment: service::encode_path_segment, installed with the
+// transport (one encoder, the service room's). Without the room there is no transport either, so
+// remote() refuses the call before the target is used.
+inline std::function<std::string(std::string_view)>& remote_path_encoder() {
+  static std::function<std::string(std::string_view)> encoder;
+  return encoder;
+}
+
 inline std::string path_segment(std::string_view text) {
-  static constexpr char hex[] = "0123456789ABCDEF";
-  std::string out;
-  for (unsigned char c : text) {
-    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-        c == '_' || c == '.' || c == '~' || c == ':') {
-      out += static_cast<char>(c);
-    } else {
-      out += '%';
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    }
-  }
-  return out;
+  return remote_path_encoder() ? remote_path_encoder()(text) : std::string(text);
 }
 
 }  // namespace airet::app

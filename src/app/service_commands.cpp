@@ -46,6 +46,7 @@ void add_service_commands(CLI::App& app, CLI::App& bench) {
   (void)app;
   (void)bench;
   remote_transport() = send;
+  remote_path_encoder() = service::encode_path_segment;
 }
 
 }  // namespace airet::app

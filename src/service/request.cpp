@@ -21,7 +21,8 @@ json parse_object(std::string_view body, std::initializer_list<std::string_view>
                            "): " + std::string(e.what()).substr(0, 200));
   } catch (const json::exception& e) {
     // A number beyond double's range (1e999) is nlohmann's out_of_range 406, not a parse_error.
-    throw RequestError(400, "", "the body is not valid JSON: " + std::string(e.what()).substr(0, 200));
+    throw RequestError(400, "",
+                       "the body is not valid JSON: " + std::string(e.what()).substr(0, 200));
   }
   if (!doc.is_object())
     throw RequestError(400, "",
@@ -126,10 +127,13 @@ AifStepRequest decode_aif_step(std::string_view body) {
     throw RequestError(400, "model",
                        std::string("field 'model' must be an object (the model document), not ") +
                            model->type_name());
-  r.model_yaml = model->dump();  // JSON is YAML: the engine's reader takes it as is
+  r.model_json = json_text(*model);
   if (const auto obs = doc.find("observations"); obs != doc.end()) {
     if (!obs->is_array())
       throw RequestError(400, "observations", "field 'observations' must be an array of arrays");
+    if (obs->size() > kMaxAifSteps)
+      throw RequestError(400, "observations",
+                         "at most " + std::to_string(kMaxAifSteps) + " steps per request");
     for (const auto& step : *obs) {
       if (!step.is_array())
         throw RequestError(400, "observations",
@@ -143,8 +147,6 @@ AifStepRequest decode_aif_step(std::string_view body) {
       }
       r.observations.push_back(std::move(outcomes));
     }
-    if (r.observations.size() > 10'000)
-      throw RequestError(400, "observations", "at most 10000 steps per request");
   }
   return r;
 }

@@ -95,6 +95,9 @@ struct Server::Impl {
   asio::signal_set signals;
   asio::steady_timer drain_deadline;
   asio::thread_pool writer{1};  // updates are serialised anyway; they fsync off the io threads
+  // Long computations (the engine's runs) stay off the io threads too, one at a time, so a
+  // big model slows only the other engine runs, never the queries.
+  asio::thread_pool compute{1};
   std::atomic<bool> draining{false};
   std::atomic<std::size_t> connections{0}, streams{0};
   std::mutex registry_mutex;
@@ -113,10 +116,10 @@ struct Server::Impl {
   // Runs `work` on the writer thread and resumes the calling coroutine on its strand with the
   // reply. Not a coroutine itself, and called with a named function: GCC 12 destroys twice a
   // temporary holding a string that lives across a co_await.
-  auto on_writer(const std::function<Reply()>& work) {
+  auto on_pool(asio::thread_pool& pool, const std::function<Reply()>& work) {
     return asio::async_initiate<const asio::use_awaitable_t<>&, void(Reply)>(
-        [this, work](auto handler) {
-          asio::post(writer, [work, h = std::move(handler)]() mutable {
+        [&pool, work](auto handler) {
+          asio::post(pool, [work, h = std::move(handler)]() mutable {
             Reply reply = work();
             auto resume_on = asio::get_associated_executor(h);
             asio::post(resume_on, [h = std::move(h), reply = std::move(reply)]() mutable {
@@ -174,7 +177,15 @@ struct Server::Impl {
         if (!authorised(req, true)) co_return unauthorised();
         if (auto bad = json_body()) co_return *bad;
         const std::function<Reply()> work = [this, body, repair] { return guarded(body, repair); };
-        Reply reply = co_await on_writer(work);
+        Reply reply = co_await on_pool(writer, work);
+        co_return reply;
+      }
+      if (path == "/v1/aif/step") {
+        if (!need(http::verb::post, Route::AifStep)) co_return wrong_method("POST");
+        if (!authorised(req, false)) co_return unauthorised();
+        if (auto bad = json_body()) co_return *bad;
+        const std::function<Reply()> work = [this, body] { return guarded_aif(body); };
+        Reply reply = co_await on_pool(compute, work);
         co_return reply;
       }
       constexpr std::string_view knowledge = "/v1/knowledge/";
@@ -193,7 +204,7 @@ struct Server::Impl {
         const std::function<Reply()> work = [this, individual, property, body] {
           return guarded_put(individual, property, body);
         };
-        Reply reply = co_await on_writer(work);
+        Reply reply = co_await on_pool(writer, work);
         co_return reply;
       }
       route = Route::Other;
@@ -227,6 +238,13 @@ struct Server::Impl {
   Reply guarded(const std::string& body, bool repair) {
     try {
       return service.report(body, repair);
+    } catch (const std::exception& e) {
+      return classify(e, false);
+    }
+  }
+  Reply guarded_aif(const std::string& body) {
+    try {
+      return service.aif_step(body);
     } catch (const std::exception& e) {
       return classify(e, false);
     }
@@ -488,6 +506,7 @@ void Server::run() {
   i.ioc.run();
   for (auto& t : threads) t.join();
   i.writer.join();
+  i.compute.join();
 }
 
 void Server::stop() {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 
+#include "airet/inference/io.hpp"
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/knowledge/update_text.hpp"
 #include "airet/reasoner/model_check.hpp"
@@ -379,6 +380,27 @@ Reply Service::knowledge_put(std::string_view individual, std::string_view prope
   Reply r;
   r.version = s.master.version();
   r.body = json_text(doc);
+  return r;
+}
+
+Reply Service::aif_step(std::string_view body) {
+  const auto request = decode_aif_step(body);
+  auto doc = json::parse(request.model_json);
+  if (!request.observations.empty()) doc["obs"] = request.observations;
+  inference::ModelFile file;
+  try {
+    file = inference::parse_model(doc);
+  } catch (const json::exception& e) {
+    // A member of the wrong JSON type deep in the model: the reader's own words, as a 422.
+    throw RequestError(422, "model", std::string("the model is not valid: ") + e.what());
+  }
+  if (file.obs.size() > kMaxAifSteps)
+    throw RequestError(422, "model",
+                       "the model's obs has " + std::to_string(file.obs.size()) +
+                           " steps; at most " + std::to_string(kMaxAifSteps) + " per request");
+  const auto result = inference::run(file);
+  Reply r;
+  r.body = json_text(inference::to_json(result));
   return r;
 }
 

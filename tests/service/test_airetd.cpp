@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "airet/inference/io.hpp"
 #include "daemon.hpp"
 
 namespace airet::testing {
@@ -308,6 +309,45 @@ TEST(Airetd, SigtermDrainsAndExitsZero) {
   auto c = d.client();
   (void)reason(*c, "Tiago2", "CerealBox1");  // an idle keep-alive connection stays open
   EXPECT_EQ(d.stop(SIGTERM), 0) << d.log();
+}
+
+// POST /v1/aif/step: the engine on a model gives the document of `airet aif --json` (the same
+// reader and run, in process here); observations in the request replace the model's own; a bad
+// model is a 4xx naming the JSON path at fault.
+TEST(Airetd, AifStepIsTheEngineOnTheModel) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  const std::string path = std::string(AIRET_SOURCE_DIR) + "/examples/models/pick_or_idle.json";
+  const auto model = json::parse(read_text(path));
+  const auto r = c->post("/v1/aif/step", json{{"model", model}}.dump());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto expected = inference::to_json(inference::run(inference::load_model_file(path)));
+  EXPECT_EQ(json::parse(r.body), json::parse(expected.dump()));
+  EXPECT_EQ(json::parse(r.body)["steps"].size(), model["obs"].size());
+  // Two steps of our own: the answer has two steps, the first as the model's first.
+  auto file = inference::parse_model(model);
+  file.obs = {{1}, {1}};
+  const auto mine =
+      c->post("/v1/aif/step", json{{"model", model}, {"observations", file.obs}}.dump());
+  ASSERT_EQ(mine.status, 200) << mine.body;
+  EXPECT_EQ(json::parse(mine.body), json::parse(inference::to_json(inference::run(file)).dump()));
+  // Bad models and observations.
+  auto bad = model;
+  bad["A"][0][0][0] = 0.5;  // the column no longer sums to 1
+  const auto r1 = c->post("/v1/aif/step", json{{"model", bad}}.dump());
+  EXPECT_EQ(r1.status, 422) << r1.body;
+  EXPECT_NE(r1.body.find("A["), std::string::npos) << r1.body;
+  const auto r2 = c->post("/v1/aif/step", json{{"model", model}, {"observations", {{7}}}}.dump());
+  EXPECT_EQ(r2.status, 422) << r2.body;
+  EXPECT_NE(r2.body.find("obs[0][0]"), std::string::npos) << r2.body;
+  const auto r3 = c->post("/v1/aif/step", R"({"model": "pick_or_idle.json"})");
+  EXPECT_EQ(r3.status, 400) << r3.body;
+  auto wrong_type = model;
+  wrong_type["A"] = "not an array";
+  const auto r4 = c->post("/v1/aif/step", json{{"model", wrong_type}}.dump());
+  EXPECT_EQ(r4.status / 100, 4) << r4.body;
+  EXPECT_EQ(d.client(false)->post("/v1/aif/step", json{{"model", model}}.dump()).status, 401);
 }
 
 // Several clients writing (knowledge updates on two subjects, fault/repair toggles) while others

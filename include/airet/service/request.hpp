@@ -63,13 +63,14 @@ struct ValueRequest {
 };
 ValueRequest decode_value(std::string_view body);
 
-// POST /v1/aif/step: {"model": "file.yaml" | {...}, "observations": [[int ...] ...]?, "steps"?}
-// (the engine's model in the format `airet aif` reads; observations one list of modality
-// outcomes per step).
+// POST /v1/aif/step: {"model": {...}, "observations": [[int ...] ...]?} — the model document
+// `airet aif --model` reads (docs/inference.md, pymdp 0.0.7.1 conventions) and, when given, the
+// observations (one list of modality outcomes per step) that replace the model's own "obs".
 struct AifStepRequest {
-  std::string model_yaml;  // the model as YAML/JSON text
+  std::string model_json;  // the model document as JSON text (checked by the engine's reader)
   std::vector<std::vector<int>> observations;
 };
+inline constexpr std::size_t kMaxAifSteps = 1000;
 AifStepRequest decode_aif_step(std::string_view body);
 
 // One path segment decoded (%XX), refused when it is empty, too long or holds '/' or NUL.

@@ -57,6 +57,8 @@ class Service {
   Reply knowledge_get(std::string_view individual);
   Reply knowledge_put(std::string_view individual, std::string_view property,
                       std::string_view body);
+  // POST /v1/aif/step: the engine on the model, as `airet aif --json` (stateless).
+  Reply aif_step(std::string_view body);
   Reply metrics_text(std::size_t streams, std::size_t connections) const;
 
   // A failed request: status plus the error document naming what is wrong.
