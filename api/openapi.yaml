@@ -156,7 +156,58 @@ components:
         version: {type: integer}
         journal: {type: string}
         changed_actions: {type: array, items: {$ref: "#/components/schemas/ChangedAction"}}
+    AifStepRequest:
+      type: object
+      additionalProperties: false
+      required: [model]
+      properties:
+        model:
+          type: object
+          description: >
+            The model document `airet aif --model FILE` reads (docs/inference.md; pymdp 0.0.7.1
+            conventions): A, B, C?, D?, E?, pA?, pB?, pD?, policies?, params?, obs, actions_taken?,
+            learn?. Checked by the engine's reader; an invalid one is a 422 naming the JSON path
+            ("A[0][:][0]: column sums to 0.6, not 1").
+        observations:
+          type: array
+          maxItems: 1000
+          description: One list of modality outcome indices per step; replaces the model's obs.
+          items: {type: array, items: {type: integer, minimum: 0}}
+    AifRun:
+      type: object
+      description: The document of `airet aif --json`.
+      properties:
+        policies: {type: array, items: {type: array, items: {type: array, items: {type: integer}}}}
+        steps:
+          type: array
+          items:
+            type: object
+            properties:
+              qs: {type: array, items: {type: array, items: {type: number}}}
+              fpi_iterations: {type: integer}
+              neg_efe: {type: array, items: {type: number}}
+              q_pi: {type: array, items: {type: number}}
+              action: {type: array, items: {type: integer}}
+              action_taken: {type: array, items: {type: integer}}
 paths:
+  /v1/aif/step:
+    post:
+      summary: The active-inference engine on a model, as `airet aif --json` (stateless).
+      description: >
+        Runs off the io threads, one run at a time; at most 1000 steps per request; the body
+        limit (64 KiB by default) bounds the model. Needs a read token unless open_reads.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/AifStepRequest"}
+      responses:
+        "200":
+          description: Every step's posterior over states and policies and the action.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/AifRun"}
+        default: {$ref: "#/components/responses/Error"}
   /v1/health:
     get:
       summary: Live and ready (the knowledge is loaded and the port bound).
