@@ -4,8 +4,8 @@
 find_package(Boost 1.74 REQUIRED)
 airet_add_room(service
   SOURCES request.cpp events.cpp metrics.cpp service.cpp tokens.cpp server.cpp config.cpp
-          client.cpp
-  DEPS airet::knowledge airet::reasoner airet::inference nlohmann_json::nlohmann_json
+          client.cpp missions.cpp
+  DEPS airet::knowledge airet::reasoner airet::inference airet::harness nlohmann_json::nlohmann_json
   PRIVATE_DEPS fmt::fmt yaml-cpp crypto)
 
 add_executable(airetd airetd/main.cpp ${PROJECT_SOURCE_DIR}/src/app/json_error.cpp

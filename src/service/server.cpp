@@ -188,6 +188,37 @@ struct Server::Impl {
         Reply reply = co_await on_pool(compute, work);
         co_return reply;
       }
+      if (path == "/v1/missions") {
+        route = Route::Missions;
+        if (method == http::verb::get) {
+          if (!authorised(req, false)) co_return unauthorised();
+          co_return service.mission_list();
+        }
+        if (method != http::verb::post) co_return wrong_method("GET or POST");
+        if (!authorised(req, true)) co_return unauthorised();
+        if (auto bad = json_body()) co_return *bad;
+        const std::function<Reply()> work = [this, body] {
+          return guarded_call([&] { return service.mission_start(body); }, false);
+        };
+        Reply reply = co_await on_pool(compute, work);
+        co_return reply;
+      }
+      constexpr std::string_view missions = "/v1/missions/";
+      if (path.substr(0, missions.size()) == missions) {
+        route = Route::Missions;
+        const std::string id(path.substr(missions.size()));
+        if (method == http::verb::get) {
+          if (!authorised(req, false)) co_return unauthorised();
+          co_return service.mission_status(id);
+        }
+        if (method != http::verb::delete_) co_return wrong_method("GET or DELETE");
+        if (!authorised(req, true)) co_return unauthorised();
+        const std::function<Reply()> work = [this, id] {
+          return guarded_call([&] { return service.mission_stop(id); }, false);
+        };
+        Reply reply = co_await on_pool(compute, work);
+        co_return reply;
+      }
       constexpr std::string_view knowledge = "/v1/knowledge/";
       if (path.substr(0, knowledge.size()) == knowledge) {
         const auto rest = path.substr(knowledge.size());
@@ -240,6 +271,13 @@ struct Server::Impl {
       return service.report(body, repair);
     } catch (const std::exception& e) {
       return classify(e, false);
+    }
+  }
+  Reply guarded_call(const std::function<Reply()>& work, bool names_in_path) {
+    try {
+      return work();
+    } catch (const std::exception& e) {
+      return classify(e, names_in_path);
     }
   }
   Reply guarded_aif(const std::string& body) {

@@ -177,6 +177,16 @@ Service::Service(ServiceOptions options) : state_(std::make_unique<State>()) {
   s.master.open_journal(s.journal);
   s.writer_reasoner = std::make_unique<reasoner::Reasoner>(s.master);
   s.publish();
+  missions_ = std::make_unique<Missions>(
+      state_->options.missions,
+      [this](std::uint64_t& version) {
+        auto now = state_->published.load();
+        version = now->version;
+        return std::shared_ptr<const kn::Snapshot>(now, &now->snapshot);
+      },
+      [this](std::string type, const nlohmann::json& data) {
+        events_.publish(std::move(type), data);
+      });
   startup_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -401,6 +411,30 @@ Reply Service::aif_step(std::string_view body) {
   const auto result = inference::run(file);
   Reply r;
   r.body = json_text(inference::to_json(result));
+  return r;
+}
+
+Reply Service::mission_start(std::string_view body) {
+  Reply r;
+  r.status = 201;
+  const auto doc = missions_->start(body);
+  r.version = doc["knowledge_version"].get<std::uint64_t>();
+  r.body = json_text(doc);
+  return r;
+}
+Reply Service::mission_list() const {
+  Reply r;
+  r.body = json_text(missions_->list());
+  return r;
+}
+Reply Service::mission_status(std::string_view id) const {
+  Reply r;
+  r.body = json_text(missions_->status(decode_path_segment(id, "mission")));
+  return r;
+}
+Reply Service::mission_stop(std::string_view id) {
+  Reply r;
+  r.body = json_text(missions_->stop(decode_path_segment(id, "mission")));
   return r;
 }
 

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "airet/harness/mission.hpp"
 #include "airet/inference/io.hpp"
 #include "daemon.hpp"
 
@@ -348,6 +349,76 @@ TEST(Airetd, AifStepIsTheEngineOnTheModel) {
   const auto r4 = c->post("/v1/aif/step", json{{"model", wrong_type}}.dump());
   EXPECT_EQ(r4.status / 100, 4) << r4.body;
   EXPECT_EQ(d.client(false)->post("/v1/aif/step", json{{"model", model}}.dump()).status, 401);
+}
+
+// Missions: a tree on the simulator started over HTTP runs as the harness runs it in process
+// (same seed, same outcome), can be read and stopped, is bounded in number, reports progress on
+// the event stream, and bad requests are 4xx.
+TEST(Airetd, MissionsStartReadStopAndStream) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  const json pick = {{"tree", "pick.xml"},
+                     {"world", "airlab/world.yaml"},
+                     {"robot", "Tiago2"},
+                     {"object", "CerealBox1"},
+                     {"seed", 3}};
+  const auto started = c->post("/v1/missions", pick.dump());
+  ASSERT_EQ(started.status, 201) << started.body;
+  const auto id = json::parse(started.body)["id"].get<std::string>();
+  json status;
+  for (int i = 0; i < 2000; ++i) {  // until it ends (bounded: at most 20 s of polling)
+    status = json::parse(c->get("/v1/missions/" + id).body);
+    if (!status["running"].get<bool>()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_FALSE(status["running"].get<bool>()) << status.dump();
+  // The same mission in process: the harness with the same tree, world, knowledge and seed.
+  harness::MissionConfig config;
+  config.tree = std::string(AIRET_SOURCE_DIR) + "/trees/pick.xml";
+  config.world = std::string(AIRET_SOURCE_DIR) + "/worlds/airlab/world.yaml";
+  config.knowledge = {std::string(AIRET_SOURCE_DIR) + "/ontology",
+                      std::string(AIRET_SOURCE_DIR) + "/worlds/airlab"};
+  config.robot = "Tiago2";
+  config.blackboard["object"] = "CerealBox1";
+  const auto local = harness::Mission(config).run(3, {}, false);
+  EXPECT_EQ(status["state"], local.status) << status.dump();
+  EXPECT_EQ(status["result"]["status"], local.status);
+  EXPECT_EQ(status["result"]["ticks"].get<std::size_t>(), local.ticks) << status.dump();
+  EXPECT_NEAR(status["result"]["sim_time"].get<double>(), local.sim_time, 1e-9);
+  // Progress went to the event stream: from the start, "mission" events naming it, the last
+  // one its final state.
+  const auto events = read_events(d.port(), 3, "0");
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front().second, "mission");
+  // Bounded: two slow missions run (a pause of 1 s between ticks), a third is refused.
+  json slow = pick;
+  slow["tick_ms"] = 1000;
+  const auto a = c->post("/v1/missions", slow.dump());
+  const auto b = c->post("/v1/missions", slow.dump());
+  ASSERT_EQ(a.status, 201) << a.body;
+  ASSERT_EQ(b.status, 201) << b.body;
+  const auto third = c->post("/v1/missions", slow.dump());
+  EXPECT_EQ(third.status, 429) << third.body;
+  // Stopped on request: the answer says so, and it is no longer running.
+  for (const auto* r : {&a, &b}) {
+    const auto mid = json::parse(r->body)["id"].get<std::string>();
+    const auto stopped = c->request("DELETE", "/v1/missions/" + mid);
+    ASSERT_EQ(stopped.status, 200) << stopped.body;
+    const auto doc = json::parse(stopped.body);
+    EXPECT_EQ(doc["state"], "stopped") << stopped.body;
+    EXPECT_FALSE(doc["running"].get<bool>());
+  }
+  EXPECT_EQ(json::parse(c->get("/v1/missions").body)["missions"].size(), 3u);
+  // Bad requests.
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "../CMakeLists.txt"})").status, 422);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "/etc/passwd"})").status, 422);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "no-such.xml"})").status, 422);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "pick.xml", "speed": 2})").status, 400);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "pick.xml", "robot": "Tiago9"})").status / 100, 4);
+  EXPECT_EQ(c->get("/v1/missions/m99").status, 404);
+  EXPECT_EQ(d.client(false)->post("/v1/missions", pick.dump()).status, 401);
+  EXPECT_EQ(c->get("/v1/health").status, 200);
 }
 
 // Several clients writing (knowledge updates on two subjects, fault/repair toggles) while others

@@ -22,6 +22,7 @@
 
 #include "airet/service/events.hpp"
 #include "airet/service/metrics.hpp"
+#include "airet/service/missions.hpp"
 
 namespace airet::service {
 
@@ -35,6 +36,7 @@ struct ServiceOptions {
   // The JSON error document of a failed request (airet::Error's kind, message, place).
   std::function<nlohmann::ordered_json(const std::exception&)> error_document;
   std::size_t max_remembered_queries = 256;  // for "which cached actions changed"
+  MissionsOptions missions;                  // trees and worlds served, concurrency bound
 };
 
 struct Reply {
@@ -59,6 +61,11 @@ class Service {
                       std::string_view body);
   // POST /v1/aif/step: the engine on the model, as `airet aif --json` (stateless).
   Reply aif_step(std::string_view body);
+  // /v1/missions: start (201), list, status, stop (see missions.hpp).
+  Reply mission_start(std::string_view body);
+  Reply mission_list() const;
+  Reply mission_status(std::string_view id) const;
+  Reply mission_stop(std::string_view id);
   Reply metrics_text(std::size_t streams, std::size_t connections) const;
 
   // A failed request: status plus the error document naming what is wrong.
@@ -75,6 +82,7 @@ class Service {
   std::unique_ptr<State> state_;
   EventLog events_;
   Metrics metrics_;
+  std::unique_ptr<Missions> missions_;  // after events_: its threads publish until it is gone
   double startup_ms_ = 0;
 };
 

@@ -85,7 +85,10 @@ int main(int argc, char** argv) {
     if (!catalogs.empty()) config.service.catalogs.assign(catalogs.begin(), catalogs.end());
     if (!journal.empty()) config.service.journal = journal;
     try {
-      config.service.vocabulary = airet::app::data_directory() / "ontology";
+      const auto data = airet::app::data_directory();
+      config.service.vocabulary = data / "ontology";
+      if (config.service.missions.trees.empty()) config.service.missions.trees = data / "trees";
+      if (config.service.missions.worlds.empty()) config.service.missions.worlds = data / "worlds";
     } catch (const std::exception&) {
       // no data directory: no path is the shipped vocabulary
     }
