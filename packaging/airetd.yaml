@@ -17,3 +17,6 @@ limits:
   idle_timeout_ms: 60000        # a keep-alive connection without a request is closed
   drain_timeout_ms: 10000       # SIGTERM: longest wait for requests in flight
   max_connections: 10000
+# tls:                          # HTTPS when both are given (PEM files; the key readable by airetd)
+#   certificate: /etc/airetd/cert.pem
+#   key: /etc/airetd/key.pem

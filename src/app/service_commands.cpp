@@ -1,5 +1,6 @@
 // The service room's part of the command line: the transport of `--server URL` (remote.hpp).
-// The token comes from $AIRET_TOKEN, else the first token in $AIRET_TOKEN_FILE.
+// The token comes from $AIRET_TOKEN, else the first token in $AIRET_TOKEN_FILE; for https:// the
+// server's certificate is checked against $AIRET_CA_FILE, else the system's authorities.
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -25,7 +26,9 @@ std::string token_from_environment() {
 }
 
 int send(const RemoteCall& call) {
-  service::Client client(call.server, token_from_environment());
+  // https://: the server's certificate is checked against $AIRET_CA_FILE when set.
+  const char* ca = std::getenv("AIRET_CA_FILE");
+  service::Client client(call.server, token_from_environment(), ca != nullptr ? ca : "");
   const auto reply = client.request(call.method, call.target, call.body);
   const auto doc = nlohmann::ordered_json::parse(reply.body, nullptr, false);
   if (reply.status == 200) {

@@ -6,7 +6,7 @@ airet_add_room(service
   SOURCES request.cpp events.cpp metrics.cpp service.cpp tokens.cpp server.cpp config.cpp
           client.cpp missions.cpp
   DEPS airet::knowledge airet::reasoner airet::inference airet::harness nlohmann_json::nlohmann_json
-  PRIVATE_DEPS fmt::fmt yaml-cpp crypto)
+  PRIVATE_DEPS fmt::fmt yaml-cpp ssl crypto)
 
 add_executable(airetd airetd/main.cpp ${PROJECT_SOURCE_DIR}/src/app/json_error.cpp
                       ${PROJECT_SOURCE_DIR}/src/app/data_dir.cpp)

@@ -2,6 +2,8 @@
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/ssl.hpp>
+#include <boost/asio/ssl/host_name_verification.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
@@ -18,21 +20,43 @@ using tcp = asio::ip::tcp;
 struct Client::Impl {
   asio::io_context ioc;
   beast::tcp_stream stream{ioc};
+  std::unique_ptr<asio::ssl::context> tls;  // https://
+  std::unique_ptr<asio::ssl::stream<beast::tcp_stream&>> secure;
   beast::flat_buffer buffer;
   bool open = false;
 };
 
-Client::Client(std::string_view url, std::string token)
+Client::Client(std::string_view url, std::string token, const std::string& ca_file)
     : impl_(std::make_unique<Impl>()), token_(std::move(token)) {
-  constexpr std::string_view scheme = "http://";
-  if (url.substr(0, scheme.size()) != scheme)
-    throw airet::Error("server URL '" + std::string(url) + "' must be http://HOST:PORT", "usage");
-  auto rest = url.substr(scheme.size());
+  constexpr std::string_view plain = "http://", secure = "https://";
+  const bool https = url.substr(0, secure.size()) == secure;
+  if (url.substr(0, plain.size()) != plain && !https)
+    throw airet::Error(
+        "server URL '" + std::string(url) + "' must be http://HOST:PORT or https://HOST:PORT",
+        "usage");
+  auto rest = url.substr(https ? secure.size() : plain.size());
   while (!rest.empty() && rest.back() == '/') rest.remove_suffix(1);
   ServerOptions parsed;
   parse_listen(rest, parsed, "--server");
   host_ = parsed.host;
   port_ = parsed.port;
+  scheme_ = https ? "https" : "http";
+  if (https) {
+    // The server's certificate is checked against `ca_file` (a self-signed one is its own CA),
+    // else the system's trusted authorities, and must name the host.
+    impl_->tls = std::make_unique<asio::ssl::context>(asio::ssl::context::tls_client);
+    beast::error_code ec;
+    if (!ca_file.empty())
+      impl_->tls->load_verify_file(ca_file, ec);
+    else
+      impl_->tls->set_default_verify_paths(ec);
+    if (ec)
+      throw airet::Error(
+          (ca_file.empty() ? std::string("the system's CA certificates") : ca_file) +
+              ": cannot load them to check the server's certificate: " + ec.message(),
+          "usage");
+    impl_->tls->set_verify_mode(asio::ssl::verify_peer);
+  }
 }
 
 Client::~Client() = default;
@@ -58,24 +82,35 @@ HttpResponse Client::request(std::string_view method, std::string_view target,
     if (!s.open) {
       const auto address = asio::ip::make_address(host_, ec);
       if (!ec) s.stream.connect(tcp::endpoint(address, port_), ec);
+      if (!ec && s.tls) {
+        s.secure = std::make_unique<asio::ssl::stream<beast::tcp_stream&>>(s.stream, *s.tls);
+        s.secure->set_verify_callback(asio::ssl::host_name_verification(host_));
+        s.secure->handshake(asio::ssl::stream_base::client, ec);
+      }
       if (ec)
-        throw airet::Error(
-            "cannot connect to http://" + host_ + ":" + std::to_string(port_) + ": " + ec.message(),
-            "connection");
+        throw airet::Error("cannot connect to " + scheme_ + "://" + host_ + ":" +
+                               std::to_string(port_) + ": " + ec.message(),
+                           "connection");
       s.open = true;
       s.buffer.clear();
     }
-    http::write(s.stream, req, ec);
     http::response_parser<http::string_body> parser;
     parser.body_limit(std::uint64_t{1} << 30);
-    if (!ec) http::read(s.stream, s.buffer, parser, ec);
+    if (s.secure) {
+      http::write(*s.secure, req, ec);
+      if (!ec) http::read(*s.secure, s.buffer, parser, ec);
+    } else {
+      http::write(s.stream, req, ec);
+      if (!ec) http::read(s.stream, s.buffer, parser, ec);
+    }
     if (ec) {
       beast::error_code ignored;
       s.stream.socket().close(ignored);
+      s.secure.reset();
       s.open = false;
       if (attempt == 0) continue;
-      throw airet::Error("http://" + host_ + ":" + std::to_string(port_) + std::string(target) +
-                             ": " + ec.message(),
+      throw airet::Error(scheme_ + "://" + host_ + ":" + std::to_string(port_) +
+                             std::string(target) + ": " + ec.message(),
                          "connection");
     }
     auto res = parser.release();
@@ -89,6 +124,7 @@ HttpResponse Client::request(std::string_view method, std::string_view target,
     if (!res.keep_alive()) {
       beast::error_code ignored;
       s.stream.socket().close(ignored);
+      s.secure.reset();
       s.open = false;
     }
     return out;

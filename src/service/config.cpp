@@ -104,7 +104,7 @@ void read_config_file(const fs::path& file, DaemonConfig& config) {
   if (root.IsNull()) return;  // an empty file changes nothing
   check_keys(file, root,
              {"listen", "kb", "catalog", "journal", "token_file", "port_file", "open_reads",
-              "threads", "limits"},
+              "threads", "limits", "tls"},
              "the configuration");
   for (const auto& item : root) {
     const std::string key = item.first.Scalar();
@@ -136,6 +136,16 @@ void read_config_file(const fs::path& file, DaemonConfig& config) {
       config.server.open_reads = boolean(file, v, key);
     } else if (key == "threads") {
       config.server.threads = static_cast<unsigned>(integer(file, v, key, 1, 64));
+    } else if (key == "tls") {
+      check_keys(file, v, {"certificate", "key"}, "'tls'");
+      for (const auto& entry : v) {
+        const auto name = entry.first.as<std::string>();
+        const auto p = path_value(file, entry.second, name);
+        std::error_code ec;
+        if (!fs::is_regular_file(p, ec))
+          fail(file, entry.second.Mark(), "'tls." + name + "': no such file " + p.string());
+        (name == "certificate" ? config.server.tls_certificate : config.server.tls_key) = p;
+      }
     } else if (key == "limits") {
       check_keys(file, v,
                  {"body_bytes", "header_bytes", "request_timeout_ms", "idle_timeout_ms",

@@ -13,6 +13,7 @@
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/detached.hpp>
 #include <boost/asio/redirect_error.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/asio/use_awaitable.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -100,6 +101,7 @@ struct Server::Impl {
   asio::thread_pool compute{1};
   std::atomic<bool> draining{false};
   std::atomic<std::size_t> connections{0}, streams{0};
+  std::unique_ptr<asio::ssl::context> tls;  // set when a certificate is configured
   std::mutex registry_mutex;
   std::set<std::shared_ptr<Connection>> registry;
 
@@ -298,7 +300,8 @@ struct Server::Impl {
 
   // GET /v1/events: Server-Sent Events until the client goes or the server drains. Resumes after
   // Last-Event-ID (or ?after=N); without either, starts with the next event.
-  awaitable<void> stream_events(std::shared_ptr<Connection> c,
+  template <typename Stream>
+  awaitable<void> stream_events(std::shared_ptr<Connection> c, Stream& io,
                                 const http::request<http::string_body>& req) {
     std::uint64_t last = service.events().last_id();
     if (const auto it = req.find("Last-Event-ID"); it != req.end()) {
@@ -311,8 +314,7 @@ struct Server::Impl {
         "HTTP/1.1 200 OK\r\nServer: airetd\r\nContent-Type: text/event-stream\r\n"
         "Cache-Control: no-cache\r\nConnection: close\r\n\r\nretry: 1000\n\n";
     c->stream.expires_after(options.request_timeout);
-    co_await asio::async_write(c->stream, asio::buffer(head),
-                               asio::redirect_error(use_awaitable, ec));
+    co_await asio::async_write(io, asio::buffer(head), asio::redirect_error(use_awaitable, ec));
     if (ec) co_return;
     streams.fetch_add(1);
     std::weak_ptr<Connection> weak = c;
@@ -333,8 +335,7 @@ struct Server::Impl {
       }
       if (!text.empty()) {
         c->stream.expires_after(options.request_timeout);
-        co_await asio::async_write(c->stream, asio::buffer(text),
-                                   asio::redirect_error(use_awaitable, ec));
+        co_await asio::async_write(io, asio::buffer(text), asio::redirect_error(use_awaitable, ec));
         if (ec) break;
         continue;  // more may have come meanwhile
       }
@@ -343,7 +344,7 @@ struct Server::Impl {
       co_await c->timer.async_wait(asio::redirect_error(use_awaitable, ec));
       if (!ec) {  // quiet for 15 s: a comment keeps proxies from closing the stream
         c->stream.expires_after(options.request_timeout);
-        co_await asio::async_write(c->stream, asio::buffer(std::string_view(": keep-alive\n\n")),
+        co_await asio::async_write(io, asio::buffer(std::string_view(": keep-alive\n\n")),
                                    asio::redirect_error(use_awaitable, ec));
         if (ec) break;
       }
@@ -374,6 +375,25 @@ struct Server::Impl {
           asio::post(impl.ioc, [&i = impl] { i.drain_deadline.cancel(); });
       }
     } unregister{*this, c};
+    if (tls) {
+      // TLS: the handshake within the request time limit, then the same HTTP on top of it.
+      asio::ssl::stream<beast::tcp_stream&> secure(c->stream, *tls);
+      beast::error_code ec;
+      c->stream.expires_after(options.request_timeout);
+      co_await secure.async_handshake(asio::ssl::stream_base::server,
+                                      asio::redirect_error(use_awaitable, ec));
+      if (ec) co_return;
+      co_await serve(c, secure);
+      c->stream.expires_after(std::chrono::seconds(1));
+      co_await secure.async_shutdown(asio::redirect_error(use_awaitable, ec));
+    } else {
+      co_await serve(c, c->stream);
+    }
+  }
+
+  // The requests of one connection, over `io` (the TCP stream itself, or TLS on top of it).
+  template <typename Stream>
+  awaitable<void> serve(std::shared_ptr<Connection> c, Stream& io) {
     beast::flat_buffer buffer;
     for (;;) {
       c->busy = false;
@@ -383,14 +403,12 @@ struct Server::Impl {
       parser.body_limit(options.body_limit);
       beast::error_code ec;
       c->stream.expires_after(options.idle_timeout);
-      co_await http::async_read_header(c->stream, buffer, parser,
-                                       asio::redirect_error(use_awaitable, ec));
+      co_await http::async_read_header(io, buffer, parser, asio::redirect_error(use_awaitable, ec));
       c->busy = true;
       const auto started = std::chrono::steady_clock::now();
       if (!ec && !parser.is_done()) {
         c->stream.expires_after(options.request_timeout);
-        co_await http::async_read(c->stream, buffer, parser,
-                                  asio::redirect_error(use_awaitable, ec));
+        co_await http::async_read(io, buffer, parser, asio::redirect_error(use_awaitable, ec));
       }
       if (ec == http::error::end_of_stream || ec == asio::error::operation_aborted ||
           ec == beast::error::timeout || ec == asio::error::connection_reset ||
@@ -414,13 +432,13 @@ struct Server::Impl {
         res.body() = std::move(r.body);
         res.prepare_payload();
         c->stream.expires_after(options.request_timeout);
-        co_await http::async_write(c->stream, res, asio::redirect_error(use_awaitable, ec));
+        co_await http::async_write(io, res, asio::redirect_error(use_awaitable, ec));
         break;
       }
       auto req = parser.release();
       if (path_of(sv(req.target())) == "/v1/events" && req.method() == http::verb::get) {
         if (authorised(req, false)) {
-          co_await stream_events(c, req);
+          co_await stream_events(c, io, req);
           service.metrics().observe(Route::Events, 200, 0);
           break;
         }
@@ -444,7 +462,7 @@ struct Server::Impl {
       res.body() = std::move(r.body);
       res.prepare_payload();
       c->stream.expires_after(options.request_timeout);
-      co_await http::async_write(c->stream, res, asio::redirect_error(use_awaitable, ec));
+      co_await http::async_write(io, res, asio::redirect_error(use_awaitable, ec));
       service.metrics().observe(
           route, r.status,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
@@ -509,6 +527,28 @@ struct Server::Impl {
 
 Server::Server(Service& service, ServerOptions options)
     : impl_(std::make_unique<Impl>(service, std::move(options))) {
+  auto& o = impl_->options;
+  if (!o.tls_certificate.empty() || !o.tls_key.empty()) {
+    if (o.tls_certificate.empty() || o.tls_key.empty())
+      throw airet::Error("TLS needs both a certificate and a key (tls: {certificate, key})",
+                         "config");
+    auto ctx = std::make_unique<asio::ssl::context>(asio::ssl::context::tls_server);
+    ctx->set_options(asio::ssl::context::default_workarounds | asio::ssl::context::no_sslv2 |
+                     asio::ssl::context::no_sslv3 | asio::ssl::context::no_tlsv1 |
+                     asio::ssl::context::no_tlsv1_1);
+    beast::error_code tls_ec;
+    ctx->use_certificate_chain_file(o.tls_certificate.string(), tls_ec);
+    if (tls_ec)
+      throw airet::Error(o.tls_certificate.string() +
+                             ": cannot use it as the TLS certificate: " + tls_ec.message(),
+                         "config");
+    ctx->use_private_key_file(o.tls_key.string(), asio::ssl::context::pem, tls_ec);
+    if (tls_ec)
+      throw airet::Error(
+          o.tls_key.string() + ": cannot use it as the TLS private key: " + tls_ec.message(),
+          "config");
+    impl_->tls = std::move(ctx);
+  }
   auto& a = impl_->acceptor;
   beast::error_code ec;
   const auto address = asio::ip::make_address(impl_->options.host, ec);
@@ -527,6 +567,10 @@ Server::Server(Service& service, ServerOptions options)
 }
 
 Server::~Server() = default;
+
+bool Server::tls() const {
+  return impl_->tls != nullptr;
+}
 
 std::uint16_t Server::port() const {
   return impl_->acceptor.local_endpoint().port();

@@ -66,9 +66,12 @@ inline std::string read_text(const fs::path& p) {
 class Daemon {
  public:
   // Runs airetd with `args` (plus --listen 127.0.0.1:0 --port-file); `wait` until healthy.
-  Daemon(const Scratch& scratch, std::vector<std::string> args, bool wait = true)
+  // `ca`: the daemon serves HTTPS with a certificate this CA file (PEM) vouches for.
+  Daemon(const Scratch& scratch, std::vector<std::string> args, bool wait = true,
+         std::string ca = {})
       : port_file_(scratch.dir / ("port-" + std::to_string(++runs()))),
-        log_(scratch.dir / ("log-" + std::to_string(runs()))) {
+        log_(scratch.dir / ("log-" + std::to_string(runs()))),
+        ca_(std::move(ca)) {
     args.insert(args.begin(), AIRETD);
     for (const char* a : {"--listen", "127.0.0.1:0", "--port-file"}) args.emplace_back(a);
     args.push_back(port_file_.string());
@@ -95,7 +98,7 @@ class Daemon {
       if (exited()) FAIL() << "airetd exited early: " << read_text(log_);
       std::ifstream in(port_file_);
       if (in >> port_ && port_ > 0) {
-        service::Client c(url());
+        service::Client c(url(), {}, ca_);
         try {
           if (c.get("/v1/health").status == 200) return;
         } catch (const std::exception&) {
@@ -106,9 +109,11 @@ class Daemon {
     FAIL() << "airetd did not become ready: " << read_text(log_);
   }
 
-  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_); }
+  std::string url() const {
+    return (ca_.empty() ? "http://127.0.0.1:" : "https://127.0.0.1:") + std::to_string(port_);
+  }
   std::unique_ptr<service::Client> client(bool with_token = true) const {
-    return std::make_unique<service::Client>(url(), with_token ? kToken : std::string());
+    return std::make_unique<service::Client>(url(), with_token ? kToken : std::string(), ca_);
   }
   // Sends `signal` and waits; returns the exit status (-signal when killed by one).
   int stop(int signal = SIGTERM) {
@@ -140,6 +145,7 @@ class Daemon {
     return n;
   }
   fs::path port_file_, log_;
+  std::string ca_;
   pid_t pid_ = -1;
   int port_ = 0;
   int status_ = -1;

@@ -421,6 +421,51 @@ TEST(Airetd, MissionsStartReadStopAndStream) {
   EXPECT_EQ(c->get("/v1/health").status, 200);
 }
 
+// TLS: with a certificate configured (a throwaway self-signed one made here with the openssl
+// command), airetd serves HTTPS on loopback; the client checks the certificate against it, a
+// client trusting another CA is refused, and plain HTTP to the TLS port gets no answer.
+TEST(Airetd, ServesHttpsWithAConfiguredCertificate) {
+  Scratch s;
+  const auto cert = s.dir / "cert.pem", key = s.dir / "key.pem";
+  const std::string make =
+      "openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 "
+      "-subj /CN=127.0.0.1 -addext subjectAltName=IP:127.0.0.1 -keyout " +
+      key.string() + " -out " + cert.string() + " > " + (s.dir / "openssl.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(make.c_str()), 0) << read_text(s.dir / "openssl.log");
+  const auto config = s.dir / "tls.yaml";
+  std::ofstream(config) << "tls:\n  certificate: cert.pem\n  key: key.pem\n";
+  Daemon d(s, args(s, {"--config", config.string()}), true, cert.string());
+  EXPECT_NE(d.log().find("ready on https://"), std::string::npos) << d.log();
+  auto c = d.client();
+  const auto case2 = reason(*c, "Tiago2", "CerealBox1");
+  EXPECT_NEAR(action(case2, "PickVacBoxTiago2Left")["prior"].get<double>(), 0.876826, 5e-7);
+  const auto fault = c->post("/v1/faults", R"({"component": "ServomotorLeftTiago1"})");
+  EXPECT_EQ(fault.status, 200) << fault.body;
+  EXPECT_EQ(d.client(false)->post("/v1/faults", R"({"component": "X"})").status, 401);
+  // Another self-signed certificate as the only trusted one: the handshake is refused.
+  const auto other = s.dir / "other.pem", other_key = s.dir / "other-key.pem";
+  const std::string make_other =
+      "openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 "
+      "-subj /CN=127.0.0.1 -addext subjectAltName=IP:127.0.0.1 -keyout " +
+      other_key.string() + " -out " + other.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(make_other.c_str()), 0);
+  service::Client distrustful(d.url(), kToken, other.string());
+  EXPECT_THROW((void)distrustful.get("/v1/health"), airet::Error);
+  // Plain HTTP on the TLS port is not answered as HTTP.
+  service::Client plain("http://127.0.0.1:" + std::to_string(d.port()));
+  bool answered = false;
+  try {
+    answered = plain.get("/v1/health").status == 200;
+  } catch (const std::exception&) {
+  }
+  EXPECT_FALSE(answered);
+  // A key without a certificate is a configuration error naming both.
+  std::ofstream(config, std::ios::trunc) << "tls:\n  key: key.pem\n";
+  Daemon half(s, args(s, {"--config", config.string()}), false);
+  EXPECT_EQ(half.wait_exit(), 1);
+  EXPECT_NE(half.log().find("both a certificate and a key"), std::string::npos) << half.log();
+}
+
 // Several clients writing (knowledge updates on two subjects, fault/repair toggles) while others
 // read, at a small fixed scale: no acknowledged update is lost or reordered, and every answer is
 // the one its knowledge version implies (the fault state and the comments of the latest

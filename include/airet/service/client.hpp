@@ -17,8 +17,10 @@ struct HttpResponse {
 
 class Client {
  public:
-  // url: http://HOST:PORT (a trailing '/' allowed). Throws airet::Error ("usage") otherwise.
-  explicit Client(std::string_view url, std::string token = {});
+  // url: http://HOST:PORT or https://HOST:PORT (a trailing '/' allowed); throws airet::Error
+  // ("usage") otherwise. For https the server's certificate must be signed by `ca_file` (PEM;
+  // a self-signed certificate is its own CA) or, without one, by a system-trusted authority.
+  explicit Client(std::string_view url, std::string token = {}, const std::string& ca_file = {});
   ~Client();
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
@@ -37,7 +39,7 @@ class Client {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::string host_;
+  std::string host_, scheme_;
   std::uint16_t port_ = 0;
   std::string token_;
 };

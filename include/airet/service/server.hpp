@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,8 @@ struct ServerOptions {
   std::chrono::milliseconds drain_timeout{10'000};  // SIGTERM: longest wait for requests in flight
   unsigned threads = 2;                             // io threads (the caller's included)
   std::size_t max_connections = 10'000;
+  // TLS (HTTPS) when both are set: a PEM certificate chain and its PEM private key.
+  std::filesystem::path tls_certificate, tls_key;
 };
 
 class Server {
@@ -38,6 +41,7 @@ class Server {
   Server& operator=(const Server&) = delete;
 
   [[nodiscard]] std::uint16_t port() const;
+  [[nodiscard]] bool tls() const;  // serving HTTPS
   // Serves until SIGTERM/SIGINT (or stop()) and the drain; blocks the calling thread.
   void run();
   // Starts the same drain as SIGTERM; thread-safe.

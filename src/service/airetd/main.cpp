@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--port-file", port_file, "Write the bound port here once listening");
   app.add_option("--open-reads", open_reads, "Serve reads without a token (true|false)");
+  std::string tls_certificate, tls_key;
+  app.add_option("--tls-cert", tls_certificate, "PEM certificate chain: serve HTTPS")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tls-key", tls_key, "PEM private key of --tls-cert")->check(CLI::ExistingFile);
   app.add_option("--threads", threads, "IO threads (default 2)")->check(CLI::Range(1, 64));
   try {
     app.parse(argc, argv);
@@ -97,6 +101,8 @@ int main(int argc, char** argv) {
     if (!port_file.empty()) config.port_file = port_file;
     if (open_reads) config.server.open_reads = *open_reads;
     if (threads) config.server.threads = *threads;
+    if (!tls_certificate.empty()) config.server.tls_certificate = tls_certificate;
+    if (!tls_key.empty()) config.server.tls_key = tls_key;
     if (config.service.kb.empty()) {
       std::cerr << "airetd: --kb is required (or `kb:` in the --config file)\n";
       return 2;
@@ -113,8 +119,9 @@ int main(int argc, char** argv) {
     const double ready_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
             .count();
-    std::cerr << "airetd: ready on http://" << config.server.host << ':' << server.port() << " in "
-              << ready_ms << " ms (knowledge loaded in " << service.startup_ms() << " ms, version "
+    std::cerr << "airetd: ready on " << (server.tls() ? "https" : "http") << "://"
+              << config.server.host << ':' << server.port() << " in " << ready_ms
+              << " ms (knowledge loaded in " << service.startup_ms() << " ms, version "
               << service.version() << ", journal " << service.journal().string() << ")\n"
               << std::flush;
     server.run();
