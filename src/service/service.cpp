@@ -2,9 +2,11 @@
 #include "airet/service/service.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "airet/inference/io.hpp"
 #include "airet/knowledge/knowledge.hpp"
@@ -34,7 +36,22 @@ struct Reader {
   std::shared_ptr<const Published> at;
   kn::KnowledgeBase kb;
   std::unique_ptr<reasoner::Reasoner> reasoner;
+  // The answer documents written at this version (elapsed_us 0), by query: building and
+  // writing the JSON was 70 % of a cached query's instructions (callgrind), the reasoner's
+  // cached answer itself is cheap. Cleared with the knowledge base.
+  std::unordered_map<std::string, std::string> answers;
 };
+
+// A cached answer document with this request's elapsed_us, which to_json writes last.
+std::string with_elapsed(const std::string& cached, double elapsed_us) {
+  constexpr std::string_view key = "\"elapsed_us\":";
+  const auto at = cached.rfind(key);
+  if (at == std::string::npos) return cached;
+  std::string out = cached.substr(0, at + key.size());
+  out += json(std::round(elapsed_us * 10.0) / 10.0).dump();
+  out += '}';
+  return out;
+}
 
 std::string value_text(const kn::KnowledgeBase& kb, kn::TermId id) {
   const auto& t = kb.term(id);
@@ -97,6 +114,7 @@ struct Service::State {
     auto now = published.load();
     if (r->at != now) {
       r->reasoner.reset();  // it refers to the knowledge base replaced next
+      r->answers.clear();
       r->kb = kn::KnowledgeBase::from_snapshot(now->snapshot);
       r->reasoner = std::make_unique<reasoner::Reasoner>(r->kb);
       r->at = std::move(now);
@@ -234,7 +252,20 @@ Reply Service::reason(std::string_view body) {
   state_->remember(query);
   Reply r;
   r.version = reader->at->version;
-  r.body = json_text(reasoner::to_json(answer));
+  {
+    auto& cached = reader->answers[query_key(query)];
+    if (cached.empty()) {
+      if (reader->answers.size() > 4096) {  // many distinct queries: start again
+        reader->answers.clear();
+        reader->answers[query_key(query)];
+      }
+      auto& fresh = reader->answers[query_key(query)];
+      fresh = json_text(reasoner::to_json(answer, false));
+      r.body = with_elapsed(fresh, answer.elapsed_us);
+    } else {
+      r.body = with_elapsed(cached, answer.elapsed_us);
+    }
+  }
   // The decision the caller is told: the most likely feasible action, else staying idle.
   const reasoner::Action* best = nullptr;
   for (const auto& a : answer.actions)

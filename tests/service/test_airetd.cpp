@@ -52,6 +52,13 @@ TEST(Airetd, ThesisCasesOverHttp) {
   // Case 2: Tiago2 picks the cereal box with its vacuum gripper, E = 0.876826.
   const auto case2 = reason(*c, "Tiago2", "CerealBox1");
   EXPECT_TRUE(action(case2, "PickVacBoxTiago2Left")["feasible"].get<bool>());
+  // Asked again, the answer (written once per knowledge version) is the same document but for
+  // its own elapsed_us.
+  auto again_doc = reason(*c, "Tiago2", "CerealBox1"), first_doc = case2;
+  ASSERT_TRUE(again_doc.contains("elapsed_us"));
+  again_doc.erase("elapsed_us");
+  first_doc.erase("elapsed_us");
+  EXPECT_EQ(again_doc, first_doc);
   EXPECT_NEAR(action(case2, "PickVacBoxTiago2Left")["prior"].get<double>(), 0.876826, 5e-7);
   // Case 4: the fault report changes the cached left pick of Tiago1, and the answer says so.
   const auto before = reason(*c, "Tiago1", "TomatoBox1");
