@@ -9,6 +9,8 @@ info:
     document of the `airet` command line.
 servers:
   - url: http://127.0.0.1:8787
+  - url: https://127.0.0.1:8787
+    description: "With tls (certificate, key) configured, or --tls-cert and --tls-key."
 security:
   - bearer: []
 components:
@@ -189,7 +191,87 @@ components:
               q_pi: {type: array, items: {type: number}}
               action: {type: array, items: {type: integer}}
               action_taken: {type: array, items: {type: integer}}
+    MissionRequest:
+      type: object
+      additionalProperties: false
+      required: [tree]
+      properties:
+        tree: {type: string, example: pick.xml, description: "A tree under the served trees folder (no '..')."}
+        world: {type: string, default: airlab/world.yaml, description: A world file under the served worlds folder.}
+        robot: {type: string, default: Tiago1}
+        seed: {type: integer, default: 1}
+        mode: {type: string, enum: [airet, baseline], default: airet}
+        object: {type: string, description: Set on the root blackboard.}
+        target: {type: string}
+        location: {type: string}
+        time_budget_s: {type: number, default: 300, description: Simulated seconds.}
+        tick_ms: {type: integer, default: 0, maximum: 1000, description: Wall-clock pause between ticks, to watch a mission.}
+    Mission:
+      type: object
+      properties:
+        id: {type: string, example: m1}
+        state: {type: string, enum: [running, SUCCESS, FAILURE, TIMEOUT, stopped, error]}
+        running: {type: boolean}
+        knowledge_version: {type: integer, description: The knowledge version the mission started from.}
+        ticks: {type: integer}
+        sim_time: {type: number}
+        request: {$ref: "#/components/schemas/MissionRequest"}
+        result: {type: object, description: "The harness's mission result (status, actions, damaged, ...), once ended."}
+        error: {type: string}
 paths:
+  /v1/missions:
+    get:
+      summary: Every mission remembered (the running ones and the last finished ones).
+      responses:
+        "200":
+          description: The missions.
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  missions: {type: array, items: {$ref: "#/components/schemas/Mission"}}
+        default: {$ref: "#/components/responses/Error"}
+    post:
+      summary: Start a tree on the simulator from the current knowledge version (write token).
+      description: >
+        The tree and world are loaded and checked first (a bad one is a 422 with FILE:LINE); the
+        trial then runs on a thread of its own. At most 2 missions run at once (429 beyond).
+        Progress goes to /v1/events as `mission` events. The mission's own knowledge updates stay
+        in the mission; the service's knowledge and journal are untouched.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/MissionRequest"}
+      responses:
+        "201":
+          description: Started.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Mission"}
+        default: {$ref: "#/components/responses/Error"}
+  /v1/missions/{id}:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string, example: m1}}
+    get:
+      summary: A mission's status.
+      responses:
+        "200":
+          description: Its status.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Mission"}
+        default: {$ref: "#/components/responses/Error"}
+    delete:
+      summary: Stop a mission (write token); answers once it has stopped.
+      responses:
+        "200":
+          description: Its final status (state "stopped" when it was still running).
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Mission"}
+        default: {$ref: "#/components/responses/Error"}
   /v1/aif/step:
     post:
       summary: The active-inference engine on a model, as `airet aif --json` (stateless).
