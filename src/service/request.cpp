@@ -127,10 +127,13 @@ AifStepRequest decode_aif_step(std::string_view body) {
     throw RequestError(400, "model",
                        std::string("field 'model' must be an object (the model document), not ") +
                            model->type_name());
-  r.model_yaml = model->dump();  // JSON is YAML: the engine's reader takes it as is
+  r.model_json = json_text(*model);
   if (const auto obs = doc.find("observations"); obs != doc.end()) {
     if (!obs->is_array())
       throw RequestError(400, "observations", "field 'observations' must be an array of arrays");
+    if (obs->size() > kMaxAifSteps)
+      throw RequestError(400, "observations",
+                         "at most " + std::to_string(kMaxAifSteps) + " steps per request");
     for (const auto& step : *obs) {
       if (!step.is_array())
         throw RequestError(400, "observations",
@@ -144,8 +147,6 @@ AifStepRequest decode_aif_step(std::string_view body) {
       }
       r.observations.push_back(std::move(outcomes));
     }
-    if (r.observations.size() > 10'000)
-      throw RequestError(400, "observations", "at most 10000 steps per request");
   }
   return r;
 }

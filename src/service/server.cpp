@@ -3,6 +3,7 @@
 
 #include <csignal>
 #include <functional>
+#include <iostream>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -12,6 +13,7 @@
 #include <boost/asio/co_spawn.hpp>
 #include <boost/asio/detached.hpp>
 #include <boost/asio/redirect_error.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/asio/use_awaitable.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -94,8 +96,12 @@ struct Server::Impl {
   asio::signal_set signals;
   asio::steady_timer drain_deadline;
   asio::thread_pool writer{1};  // updates are serialised anyway; they fsync off the io threads
+  // Long computations (the engine's runs) stay off the io threads too, one at a time, so a
+  // big model slows only the other engine runs, never the queries.
+  asio::thread_pool compute{1};
   std::atomic<bool> draining{false};
   std::atomic<std::size_t> connections{0}, streams{0};
+  std::unique_ptr<asio::ssl::context> tls;  // set when a certificate is configured
   std::mutex registry_mutex;
   std::set<std::shared_ptr<Connection>> registry;
 
@@ -112,10 +118,10 @@ struct Server::Impl {
   // Runs `work` on the writer thread and resumes the calling coroutine on its strand with the
   // reply. Not a coroutine itself, and called with a named function: GCC 12 destroys twice a
   // temporary holding a string that lives across a co_await.
-  auto on_writer(const std::function<Reply()>& work) {
+  auto on_pool(asio::thread_pool& pool, const std::function<Reply()>& work) {
     return asio::async_initiate<const asio::use_awaitable_t<>&, void(Reply)>(
-        [this, work](auto handler) {
-          asio::post(writer, [work, h = std::move(handler)]() mutable {
+        [&pool, work](auto handler) {
+          asio::post(pool, [work, h = std::move(handler)]() mutable {
             Reply reply = work();
             auto resume_on = asio::get_associated_executor(h);
             asio::post(resume_on, [h = std::move(h), reply = std::move(reply)]() mutable {
@@ -173,7 +179,46 @@ struct Server::Impl {
         if (!authorised(req, true)) co_return unauthorised();
         if (auto bad = json_body()) co_return *bad;
         const std::function<Reply()> work = [this, body, repair] { return guarded(body, repair); };
-        Reply reply = co_await on_writer(work);
+        Reply reply = co_await on_pool(writer, work);
+        co_return reply;
+      }
+      if (path == "/v1/aif/step") {
+        if (!need(http::verb::post, Route::AifStep)) co_return wrong_method("POST");
+        if (!authorised(req, false)) co_return unauthorised();
+        if (auto bad = json_body()) co_return *bad;
+        const std::function<Reply()> work = [this, body] { return guarded_aif(body); };
+        Reply reply = co_await on_pool(compute, work);
+        co_return reply;
+      }
+      if (path == "/v1/missions") {
+        route = Route::Missions;
+        if (method == http::verb::get) {
+          if (!authorised(req, false)) co_return unauthorised();
+          co_return service.mission_list();
+        }
+        if (method != http::verb::post) co_return wrong_method("GET or POST");
+        if (!authorised(req, true)) co_return unauthorised();
+        if (auto bad = json_body()) co_return *bad;
+        const std::function<Reply()> work = [this, body] {
+          return guarded_call([&] { return service.mission_start(body); }, false);
+        };
+        Reply reply = co_await on_pool(compute, work);
+        co_return reply;
+      }
+      constexpr std::string_view missions = "/v1/missions/";
+      if (path.substr(0, missions.size()) == missions) {
+        route = Route::Missions;
+        const std::string id(path.substr(missions.size()));
+        if (method == http::verb::get) {
+          if (!authorised(req, false)) co_return unauthorised();
+          co_return service.mission_status(id);
+        }
+        if (method != http::verb::delete_) co_return wrong_method("GET or DELETE");
+        if (!authorised(req, true)) co_return unauthorised();
+        const std::function<Reply()> work = [this, id] {
+          return guarded_call([&] { return service.mission_stop(id); }, false);
+        };
+        Reply reply = co_await on_pool(compute, work);
         co_return reply;
       }
       constexpr std::string_view knowledge = "/v1/knowledge/";
@@ -192,7 +237,7 @@ struct Server::Impl {
         const std::function<Reply()> work = [this, individual, property, body] {
           return guarded_put(individual, property, body);
         };
-        Reply reply = co_await on_writer(work);
+        Reply reply = co_await on_pool(writer, work);
         co_return reply;
       }
       route = Route::Other;
@@ -202,7 +247,21 @@ struct Server::Impl {
     }
   }
 
-  Reply classify(const std::exception& e, bool names_in_path) const {
+  // The answer to a failed request, and never an exception itself: a request must not end its
+  // connection's coroutine (the client would wait until the idle timeout for nothing).
+  Reply classify(const std::exception& e, bool names_in_path) const noexcept {
+    try {
+      return classify_or_throw(e, names_in_path);
+    } catch (...) {
+      Reply r;
+      r.status = 500;
+      r.body =
+          R"({"error":{"kind":"internal","message":"the error could not be described","file":null,"line":null,"column":null}})";
+      return r;
+    }
+  }
+
+  Reply classify_or_throw(const std::exception& e, bool names_in_path) const {
     if (const auto* r = dynamic_cast<const RequestError*>(&e)) return service.error(r->status(), e);
     if (names_in_path && dynamic_cast<const knowledge::UnknownNameError*>(&e) != nullptr)
       return service.error(404, e);
@@ -212,6 +271,20 @@ struct Server::Impl {
   Reply guarded(const std::string& body, bool repair) {
     try {
       return service.report(body, repair);
+    } catch (const std::exception& e) {
+      return classify(e, false);
+    }
+  }
+  Reply guarded_call(const std::function<Reply()>& work, bool names_in_path) {
+    try {
+      return work();
+    } catch (const std::exception& e) {
+      return classify(e, names_in_path);
+    }
+  }
+  Reply guarded_aif(const std::string& body) {
+    try {
+      return service.aif_step(body);
     } catch (const std::exception& e) {
       return classify(e, false);
     }
@@ -227,7 +300,8 @@ struct Server::Impl {
 
   // GET /v1/events: Server-Sent Events until the client goes or the server drains. Resumes after
   // Last-Event-ID (or ?after=N); without either, starts with the next event.
-  awaitable<void> stream_events(std::shared_ptr<Connection> c,
+  template <typename Stream>
+  awaitable<void> stream_events(std::shared_ptr<Connection> c, Stream& io,
                                 const http::request<http::string_body>& req) {
     std::uint64_t last = service.events().last_id();
     if (const auto it = req.find("Last-Event-ID"); it != req.end()) {
@@ -240,8 +314,7 @@ struct Server::Impl {
         "HTTP/1.1 200 OK\r\nServer: airetd\r\nContent-Type: text/event-stream\r\n"
         "Cache-Control: no-cache\r\nConnection: close\r\n\r\nretry: 1000\n\n";
     c->stream.expires_after(options.request_timeout);
-    co_await asio::async_write(c->stream, asio::buffer(head),
-                               asio::redirect_error(use_awaitable, ec));
+    co_await asio::async_write(io, asio::buffer(head), asio::redirect_error(use_awaitable, ec));
     if (ec) co_return;
     streams.fetch_add(1);
     std::weak_ptr<Connection> weak = c;
@@ -262,8 +335,7 @@ struct Server::Impl {
       }
       if (!text.empty()) {
         c->stream.expires_after(options.request_timeout);
-        co_await asio::async_write(c->stream, asio::buffer(text),
-                                   asio::redirect_error(use_awaitable, ec));
+        co_await asio::async_write(io, asio::buffer(text), asio::redirect_error(use_awaitable, ec));
         if (ec) break;
         continue;  // more may have come meanwhile
       }
@@ -272,7 +344,7 @@ struct Server::Impl {
       co_await c->timer.async_wait(asio::redirect_error(use_awaitable, ec));
       if (!ec) {  // quiet for 15 s: a comment keeps proxies from closing the stream
         c->stream.expires_after(options.request_timeout);
-        co_await asio::async_write(c->stream, asio::buffer(std::string_view(": keep-alive\n\n")),
+        co_await asio::async_write(io, asio::buffer(std::string_view(": keep-alive\n\n")),
                                    asio::redirect_error(use_awaitable, ec));
         if (ec) break;
       }
@@ -288,6 +360,40 @@ struct Server::Impl {
       registry.insert(c);
     }
     connections.fetch_add(1);
+    // Leaves the registry however the coroutine ends (an exception included).
+    struct Unregister {
+      Impl& impl;
+      std::shared_ptr<Connection> c;
+      ~Unregister() {
+        beast::error_code ignored;
+        c->stream.socket().shutdown(tcp::socket::shutdown_send, ignored);
+        {
+          std::lock_guard lock(impl.registry_mutex);
+          impl.registry.erase(c);
+        }
+        if (impl.connections.fetch_sub(1) == 1 && impl.draining.load())
+          asio::post(impl.ioc, [&i = impl] { i.drain_deadline.cancel(); });
+      }
+    } unregister{*this, c};
+    if (tls) {
+      // TLS: the handshake within the request time limit, then the same HTTP on top of it.
+      asio::ssl::stream<beast::tcp_stream&> secure(c->stream, *tls);
+      beast::error_code ec;
+      c->stream.expires_after(options.request_timeout);
+      co_await secure.async_handshake(asio::ssl::stream_base::server,
+                                      asio::redirect_error(use_awaitable, ec));
+      if (ec) co_return;
+      co_await serve(c, secure);
+      c->stream.expires_after(std::chrono::seconds(1));
+      co_await secure.async_shutdown(asio::redirect_error(use_awaitable, ec));
+    } else {
+      co_await serve(c, c->stream);
+    }
+  }
+
+  // The requests of one connection, over `io` (the TCP stream itself, or TLS on top of it).
+  template <typename Stream>
+  awaitable<void> serve(std::shared_ptr<Connection> c, Stream& io) {
     beast::flat_buffer buffer;
     for (;;) {
       c->busy = false;
@@ -297,14 +403,12 @@ struct Server::Impl {
       parser.body_limit(options.body_limit);
       beast::error_code ec;
       c->stream.expires_after(options.idle_timeout);
-      co_await http::async_read_header(c->stream, buffer, parser,
-                                       asio::redirect_error(use_awaitable, ec));
+      co_await http::async_read_header(io, buffer, parser, asio::redirect_error(use_awaitable, ec));
       c->busy = true;
       const auto started = std::chrono::steady_clock::now();
       if (!ec && !parser.is_done()) {
         c->stream.expires_after(options.request_timeout);
-        co_await http::async_read(c->stream, buffer, parser,
-                                  asio::redirect_error(use_awaitable, ec));
+        co_await http::async_read(io, buffer, parser, asio::redirect_error(use_awaitable, ec));
       }
       if (ec == http::error::end_of_stream || ec == asio::error::operation_aborted ||
           ec == beast::error::timeout || ec == asio::error::connection_reset ||
@@ -328,13 +432,13 @@ struct Server::Impl {
         res.body() = std::move(r.body);
         res.prepare_payload();
         c->stream.expires_after(options.request_timeout);
-        co_await http::async_write(c->stream, res, asio::redirect_error(use_awaitable, ec));
+        co_await http::async_write(io, res, asio::redirect_error(use_awaitable, ec));
         break;
       }
       auto req = parser.release();
       if (path_of(sv(req.target())) == "/v1/events" && req.method() == http::verb::get) {
         if (authorised(req, false)) {
-          co_await stream_events(c, req);
+          co_await stream_events(c, io, req);
           service.metrics().observe(Route::Events, 200, 0);
           break;
         }
@@ -358,20 +462,12 @@ struct Server::Impl {
       res.body() = std::move(r.body);
       res.prepare_payload();
       c->stream.expires_after(options.request_timeout);
-      co_await http::async_write(c->stream, res, asio::redirect_error(use_awaitable, ec));
+      co_await http::async_write(io, res, asio::redirect_error(use_awaitable, ec));
       service.metrics().observe(
           route, r.status,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       if (ec || !res.keep_alive()) break;
     }
-    beast::error_code ignored;
-    c->stream.socket().shutdown(tcp::socket::shutdown_send, ignored);
-    {
-      std::lock_guard lock(registry_mutex);
-      registry.erase(c);
-    }
-    if (connections.fetch_sub(1) == 1 && draining.load())
-      asio::post(ioc, [this] { drain_deadline.cancel(); });
   }
 
   awaitable<void> accept_loop() {
@@ -389,7 +485,16 @@ struct Server::Impl {
       }
       if (connections.load() >= options.max_connections) continue;  // the socket closes here
       auto executor = socket.get_executor();
-      asio::co_spawn(executor, session(std::move(socket)), asio::detached);
+      asio::co_spawn(executor, session(std::move(socket)), [](const std::exception_ptr& e) {
+        if (!e) return;
+        try {
+          std::rethrow_exception(e);
+        } catch (const std::exception& x) {
+          std::cerr << "airetd: a connection ended on an exception: " << x.what() << '\n';
+        } catch (...) {
+          std::cerr << "airetd: a connection ended on an unknown exception\n";
+        }
+      });
     }
   }
 
@@ -422,6 +527,28 @@ struct Server::Impl {
 
 Server::Server(Service& service, ServerOptions options)
     : impl_(std::make_unique<Impl>(service, std::move(options))) {
+  auto& o = impl_->options;
+  if (!o.tls_certificate.empty() || !o.tls_key.empty()) {
+    if (o.tls_certificate.empty() || o.tls_key.empty())
+      throw airet::Error("TLS needs both a certificate and a key (tls: {certificate, key})",
+                         "config");
+    auto ctx = std::make_unique<asio::ssl::context>(asio::ssl::context::tls_server);
+    ctx->set_options(asio::ssl::context::default_workarounds | asio::ssl::context::no_sslv2 |
+                     asio::ssl::context::no_sslv3 | asio::ssl::context::no_tlsv1 |
+                     asio::ssl::context::no_tlsv1_1);
+    beast::error_code tls_ec;
+    ctx->use_certificate_chain_file(o.tls_certificate.string(), tls_ec);
+    if (tls_ec)
+      throw airet::Error(o.tls_certificate.string() +
+                             ": cannot use it as the TLS certificate: " + tls_ec.message(),
+                         "config");
+    ctx->use_private_key_file(o.tls_key.string(), asio::ssl::context::pem, tls_ec);
+    if (tls_ec)
+      throw airet::Error(
+          o.tls_key.string() + ": cannot use it as the TLS private key: " + tls_ec.message(),
+          "config");
+    impl_->tls = std::move(ctx);
+  }
   auto& a = impl_->acceptor;
   beast::error_code ec;
   const auto address = asio::ip::make_address(impl_->options.host, ec);
@@ -441,6 +568,10 @@ Server::Server(Service& service, ServerOptions options)
 
 Server::~Server() = default;
 
+bool Server::tls() const {
+  return impl_->tls != nullptr;
+}
+
 std::uint16_t Server::port() const {
   return impl_->acceptor.local_endpoint().port();
 }
@@ -457,6 +588,7 @@ void Server::run() {
   i.ioc.run();
   for (auto& t : threads) t.join();
   i.writer.join();
+  i.compute.join();
 }
 
 void Server::stop() {

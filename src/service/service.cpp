@@ -2,10 +2,13 @@
 #include "airet/service/service.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
+#include "airet/inference/io.hpp"
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/knowledge/update_text.hpp"
 #include "airet/reasoner/model_check.hpp"
@@ -33,7 +36,22 @@ struct Reader {
   std::shared_ptr<const Published> at;
   kn::KnowledgeBase kb;
   std::unique_ptr<reasoner::Reasoner> reasoner;
+  // The answer documents written at this version (elapsed_us 0), by query: building and
+  // writing the JSON was 70 % of a cached query's instructions (callgrind), the reasoner's
+  // cached answer itself is cheap. Cleared with the knowledge base.
+  std::unordered_map<std::string, std::string> answers;
 };
+
+// A cached answer document with this request's elapsed_us, which to_json writes last.
+std::string with_elapsed(const std::string& cached, double elapsed_us) {
+  constexpr std::string_view key = "\"elapsed_us\":";
+  const auto at = cached.rfind(key);
+  if (at == std::string::npos) return cached;
+  std::string out = cached.substr(0, at + key.size());
+  out += json(std::round(elapsed_us * 10.0) / 10.0).dump();
+  out += '}';
+  return out;
+}
 
 std::string value_text(const kn::KnowledgeBase& kb, kn::TermId id) {
   const auto& t = kb.term(id);
@@ -96,6 +114,7 @@ struct Service::State {
     auto now = published.load();
     if (r->at != now) {
       r->reasoner.reset();  // it refers to the knowledge base replaced next
+      r->answers.clear();
       r->kb = kn::KnowledgeBase::from_snapshot(now->snapshot);
       r->reasoner = std::make_unique<reasoner::Reasoner>(r->kb);
       r->at = std::move(now);
@@ -176,6 +195,16 @@ Service::Service(ServiceOptions options) : state_(std::make_unique<State>()) {
   s.master.open_journal(s.journal);
   s.writer_reasoner = std::make_unique<reasoner::Reasoner>(s.master);
   s.publish();
+  missions_ = std::make_unique<Missions>(
+      state_->options.missions,
+      [this](std::uint64_t& version) {
+        auto now = state_->published.load();
+        version = now->version;
+        return std::shared_ptr<const kn::Snapshot>(now, &now->snapshot);
+      },
+      [this](std::string type, const nlohmann::json& data) {
+        events_.publish(std::move(type), data);
+      });
   startup_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -192,15 +221,15 @@ const fs::path& Service::journal() const {
 Reply Service::error(int status, const std::exception& e) const {
   Reply r;
   r.status = status;
-  r.body = state_->options.error_document ? state_->options.error_document(e).dump()
-                                          : ojson{{"error", {{"message", e.what()}}}}.dump();
+  r.body = state_->options.error_document ? json_text(state_->options.error_document(e))
+                                          : json_text(ojson{{"error", {{"message", e.what()}}}});
   return r;
 }
 
 Reply Service::health() const {
   Reply r;
   r.version = version();
-  r.body = ojson{{"live", true}, {"ready", true}, {"knowledge_version", r.version}}.dump();
+  r.body = json_text(ojson{{"live", true}, {"ready", true}, {"knowledge_version", r.version}});
   return r;
 }
 
@@ -223,7 +252,20 @@ Reply Service::reason(std::string_view body) {
   state_->remember(query);
   Reply r;
   r.version = reader->at->version;
-  r.body = reasoner::to_json(answer).dump();
+  {
+    auto& cached = reader->answers[query_key(query)];
+    if (cached.empty()) {
+      if (reader->answers.size() > 4096) {  // many distinct queries: start again
+        reader->answers.clear();
+        reader->answers[query_key(query)];
+      }
+      auto& fresh = reader->answers[query_key(query)];
+      fresh = json_text(reasoner::to_json(answer, false));
+      r.body = with_elapsed(fresh, answer.elapsed_us);
+    } else {
+      r.body = with_elapsed(cached, answer.elapsed_us);
+    }
+  }
   // The decision the caller is told: the most likely feasible action, else staying idle.
   const reasoner::Action* best = nullptr;
   for (const auto& a : answer.actions)
@@ -272,7 +314,7 @@ Reply Service::report(std::string_view body, bool repair) {
                                                   {"changed_actions", doc["changed_actions"]}});
   Reply r;
   r.version = s.master.version();
-  r.body = doc.dump();
+  r.body = json_text(doc);
   return r;
 }
 
@@ -310,7 +352,7 @@ Reply Service::knowledge_get(std::string_view individual) {
   }
   Reply r;
   r.version = reader->at->version;
-  r.body = doc.dump();
+  r.body = json_text(doc);
   return r;
 }
 
@@ -346,7 +388,7 @@ Reply Service::knowledge_put(std::string_view individual, std::string_view prope
     auto doc = ojson::parse(r.body);
     doc["error"]["diagnostics"] = ojson::array();
     for (const auto& d : refused) doc["error"]["diagnostics"].push_back(d.to_string());
-    r.body = doc.dump();
+    r.body = json_text(doc);
     return r;
   }
   const auto before = s.outcomes();
@@ -378,7 +420,52 @@ Reply Service::knowledge_put(std::string_view individual, std::string_view prope
                                   {"knowledge_version", s.master.version()}});
   Reply r;
   r.version = s.master.version();
-  r.body = doc.dump();
+  r.body = json_text(doc);
+  return r;
+}
+
+Reply Service::aif_step(std::string_view body) {
+  const auto request = decode_aif_step(body);
+  auto doc = json::parse(request.model_json);
+  if (!request.observations.empty()) doc["obs"] = request.observations;
+  inference::ModelFile file;
+  try {
+    file = inference::parse_model(doc);
+  } catch (const json::exception& e) {
+    // A member of the wrong JSON type deep in the model: the reader's own words, as a 422.
+    throw RequestError(422, "model", std::string("the model is not valid: ") + e.what());
+  }
+  if (file.obs.size() > kMaxAifSteps)
+    throw RequestError(422, "model",
+                       "the model's obs has " + std::to_string(file.obs.size()) +
+                           " steps; at most " + std::to_string(kMaxAifSteps) + " per request");
+  const auto result = inference::run(file);
+  Reply r;
+  r.body = json_text(inference::to_json(result));
+  return r;
+}
+
+Reply Service::mission_start(std::string_view body) {
+  Reply r;
+  r.status = 201;
+  const auto doc = missions_->start(body);
+  r.version = doc["knowledge_version"].get<std::uint64_t>();
+  r.body = json_text(doc);
+  return r;
+}
+Reply Service::mission_list() const {
+  Reply r;
+  r.body = json_text(missions_->list());
+  return r;
+}
+Reply Service::mission_status(std::string_view id) const {
+  Reply r;
+  r.body = json_text(missions_->status(decode_path_segment(id, "mission")));
+  return r;
+}
+Reply Service::mission_stop(std::string_view id) {
+  Reply r;
+  r.body = json_text(missions_->stop(decode_path_segment(id, "mission")));
   return r;
 }
 

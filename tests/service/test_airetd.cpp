@@ -3,12 +3,16 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <mutex>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "airet/harness/mission.hpp"
+#include "airet/inference/io.hpp"
 #include "daemon.hpp"
 
 namespace airet::testing {
@@ -48,6 +52,13 @@ TEST(Airetd, ThesisCasesOverHttp) {
   // Case 2: Tiago2 picks the cereal box with its vacuum gripper, E = 0.876826.
   const auto case2 = reason(*c, "Tiago2", "CerealBox1");
   EXPECT_TRUE(action(case2, "PickVacBoxTiago2Left")["feasible"].get<bool>());
+  // Asked again, the answer (written once per knowledge version) is the same document but for
+  // its own elapsed_us.
+  auto again_doc = reason(*c, "Tiago2", "CerealBox1"), first_doc = case2;
+  ASSERT_TRUE(again_doc.contains("elapsed_us"));
+  again_doc.erase("elapsed_us");
+  first_doc.erase("elapsed_us");
+  EXPECT_EQ(again_doc, first_doc);
   EXPECT_NEAR(action(case2, "PickVacBoxTiago2Left")["prior"].get<double>(), 0.876826, 5e-7);
   // Case 4: the fault report changes the cached left pick of Tiago1, and the answer says so.
   const auto before = reason(*c, "Tiago1", "TomatoBox1");
@@ -111,6 +122,10 @@ TEST(Airetd, BadRequestsAreNamed4xx) {
       {"POST", "/v1/repairs", R"({"component": "ServomotorLeftTiago1", "out_of_service": true})",
        400, "request", "unknown field 'out_of_service'"},
       {"GET", "/v1/knowledge/NoSuchThing", "", 404, "unknown_name", "NoSuchThing"},
+      // Not UTF-8 once decoded: still a 404 naming it (it used to end the connection unanswered).
+      {"GET", "/v1/knowledge/No%FFThing", "", 404, "unknown_name", "No"},
+      {"PUT", "/v1/knowledge/CerealBox1/airet:w%C3%28", R"({"value": "1"})", 404, "unknown_name",
+       "airet:w"},
       {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "nan"})", 422, "knowledge",
        "not a finite number"},
       {"PUT", "/v1/knowledge/CerealBox1/airet:width", R"({"value": "wide"})", 422, "knowledge",
@@ -302,6 +317,316 @@ TEST(Airetd, SigtermDrainsAndExitsZero) {
   auto c = d.client();
   (void)reason(*c, "Tiago2", "CerealBox1");  // an idle keep-alive connection stays open
   EXPECT_EQ(d.stop(SIGTERM), 0) << d.log();
+}
+
+// POST /v1/aif/step: the engine on a model gives the document of `airet aif --json` (the same
+// reader and run, in process here); observations in the request replace the model's own; a bad
+// model is a 4xx naming the JSON path at fault.
+TEST(Airetd, AifStepIsTheEngineOnTheModel) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  const std::string path = std::string(AIRET_SOURCE_DIR) + "/examples/models/pick_or_idle.json";
+  const auto model = json::parse(read_text(path));
+  const auto r = c->post("/v1/aif/step", json{{"model", model}}.dump());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto expected = inference::to_json(inference::run(inference::load_model_file(path)));
+  EXPECT_EQ(json::parse(r.body), json::parse(expected.dump()));
+  EXPECT_EQ(json::parse(r.body)["steps"].size(), model["obs"].size());
+  // Two steps of our own: the answer has two steps, the first as the model's first.
+  auto file = inference::parse_model(model);
+  file.obs = {{1}, {1}};
+  const auto mine =
+      c->post("/v1/aif/step", json{{"model", model}, {"observations", file.obs}}.dump());
+  ASSERT_EQ(mine.status, 200) << mine.body;
+  EXPECT_EQ(json::parse(mine.body), json::parse(inference::to_json(inference::run(file)).dump()));
+  // Bad models and observations.
+  auto bad = model;
+  bad["A"][0][0][0] = 0.5;  // the column no longer sums to 1
+  const auto r1 = c->post("/v1/aif/step", json{{"model", bad}}.dump());
+  EXPECT_EQ(r1.status, 422) << r1.body;
+  EXPECT_NE(r1.body.find("A["), std::string::npos) << r1.body;
+  const auto r2 = c->post("/v1/aif/step", json{{"model", model}, {"observations", {{7}}}}.dump());
+  EXPECT_EQ(r2.status, 422) << r2.body;
+  EXPECT_NE(r2.body.find("obs[0][0]"), std::string::npos) << r2.body;
+  const auto r3 = c->post("/v1/aif/step", R"({"model": "pick_or_idle.json"})");
+  EXPECT_EQ(r3.status, 400) << r3.body;
+  auto wrong_type = model;
+  wrong_type["A"] = "not an array";
+  const auto r4 = c->post("/v1/aif/step", json{{"model", wrong_type}}.dump());
+  EXPECT_EQ(r4.status / 100, 4) << r4.body;
+  EXPECT_EQ(d.client(false)->post("/v1/aif/step", json{{"model", model}}.dump()).status, 401);
+}
+
+// Missions: a tree on the simulator started over HTTP runs as the harness runs it in process
+// (same seed, same outcome), can be read and stopped, is bounded in number, reports progress on
+// the event stream, and bad requests are 4xx.
+TEST(Airetd, MissionsStartReadStopAndStream) {
+  Scratch s;
+  Daemon d(s, args(s));
+  auto c = d.client();
+  const json pick = {{"tree", "pick.xml"},
+                     {"world", "airlab/world.yaml"},
+                     {"robot", "Tiago2"},
+                     {"object", "CerealBox1"},
+                     {"seed", 3}};
+  const auto started = c->post("/v1/missions", pick.dump());
+  ASSERT_EQ(started.status, 201) << started.body;
+  const auto id = json::parse(started.body)["id"].get<std::string>();
+  json status;
+  for (int i = 0; i < 2000; ++i) {  // until it ends (bounded: at most 20 s of polling)
+    status = json::parse(c->get("/v1/missions/" + id).body);
+    if (!status["running"].get<bool>()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_FALSE(status["running"].get<bool>()) << status.dump();
+  // The same mission in process: the harness with the same tree, world, knowledge and seed.
+  harness::MissionConfig config;
+  config.tree = std::string(AIRET_SOURCE_DIR) + "/trees/pick.xml";
+  config.world = std::string(AIRET_SOURCE_DIR) + "/worlds/airlab/world.yaml";
+  config.knowledge = {std::string(AIRET_SOURCE_DIR) + "/ontology",
+                      std::string(AIRET_SOURCE_DIR) + "/worlds/airlab"};
+  config.robot = "Tiago2";
+  config.blackboard["object"] = "CerealBox1";
+  const auto local = harness::Mission(config).run(3, {}, false);
+  EXPECT_EQ(status["state"], local.status) << status.dump();
+  EXPECT_EQ(status["result"]["status"], local.status);
+  EXPECT_EQ(status["result"]["ticks"].get<std::size_t>(), local.ticks) << status.dump();
+  EXPECT_NEAR(status["result"]["sim_time"].get<double>(), local.sim_time, 1e-9);
+  // Progress went to the event stream: from the start, "mission" events naming it, the last
+  // one its final state.
+  const auto events = read_events(d.port(), 3, "0");
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front().second, "mission");
+  // Bounded: two slow missions run (a pause of 1 s between ticks), a third is refused.
+  json slow = pick;
+  slow["tick_ms"] = 1000;
+  const auto a = c->post("/v1/missions", slow.dump());
+  const auto b = c->post("/v1/missions", slow.dump());
+  ASSERT_EQ(a.status, 201) << a.body;
+  ASSERT_EQ(b.status, 201) << b.body;
+  const auto third = c->post("/v1/missions", slow.dump());
+  EXPECT_EQ(third.status, 429) << third.body;
+  // Stopped on request: the answer says so, and it is no longer running.
+  for (const auto* r : {&a, &b}) {
+    const auto mid = json::parse(r->body)["id"].get<std::string>();
+    const auto stopped = c->request("DELETE", "/v1/missions/" + mid);
+    ASSERT_EQ(stopped.status, 200) << stopped.body;
+    const auto doc = json::parse(stopped.body);
+    EXPECT_EQ(doc["state"], "stopped") << stopped.body;
+    EXPECT_FALSE(doc["running"].get<bool>());
+  }
+  EXPECT_EQ(json::parse(c->get("/v1/missions").body)["missions"].size(), 3u);
+  // Bad requests.
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "../CMakeLists.txt"})").status, 422);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "/etc/passwd"})").status, 422);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "no-such.xml"})").status, 422);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "pick.xml", "speed": 2})").status, 400);
+  EXPECT_EQ(c->post("/v1/missions", R"({"tree": "pick.xml", "robot": "Tiago9"})").status / 100, 4);
+  EXPECT_EQ(c->get("/v1/missions/m99").status, 404);
+  EXPECT_EQ(d.client(false)->post("/v1/missions", pick.dump()).status, 401);
+  EXPECT_EQ(c->get("/v1/health").status, 200);
+}
+
+// TLS: with a certificate configured (a throwaway self-signed one made here with the openssl
+// command), airetd serves HTTPS on loopback; the client checks the certificate against it, a
+// client trusting another CA is refused, and plain HTTP to the TLS port gets no answer.
+TEST(Airetd, ServesHttpsWithAConfiguredCertificate) {
+  Scratch s;
+  const auto cert = s.dir / "cert.pem", key = s.dir / "key.pem";
+  const std::string make =
+      "openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 "
+      "-subj /CN=127.0.0.1 -addext subjectAltName=IP:127.0.0.1 -keyout " +
+      key.string() + " -out " + cert.string() + " > " + (s.dir / "openssl.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(make.c_str()), 0) << read_text(s.dir / "openssl.log");
+  const auto config = s.dir / "tls.yaml";
+  std::ofstream(config) << "tls:\n  certificate: cert.pem\n  key: key.pem\n";
+  Daemon d(s, args(s, {"--config", config.string()}), true, cert.string());
+  EXPECT_NE(d.log().find("ready on https://"), std::string::npos) << d.log();
+  auto c = d.client();
+  const auto case2 = reason(*c, "Tiago2", "CerealBox1");
+  EXPECT_NEAR(action(case2, "PickVacBoxTiago2Left")["prior"].get<double>(), 0.876826, 5e-7);
+  const auto fault = c->post("/v1/faults", R"({"component": "ServomotorLeftTiago1"})");
+  EXPECT_EQ(fault.status, 200) << fault.body;
+  EXPECT_EQ(d.client(false)->post("/v1/faults", R"({"component": "X"})").status, 401);
+  // Another self-signed certificate as the only trusted one: the handshake is refused.
+  const auto other = s.dir / "other.pem", other_key = s.dir / "other-key.pem";
+  const std::string make_other =
+      "openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 1 "
+      "-subj /CN=127.0.0.1 -addext subjectAltName=IP:127.0.0.1 -keyout " +
+      other_key.string() + " -out " + other.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(make_other.c_str()), 0);
+  service::Client distrustful(d.url(), kToken, other.string());
+  EXPECT_THROW((void)distrustful.get("/v1/health"), airet::Error);
+  // Plain HTTP on the TLS port is not answered as HTTP.
+  service::Client plain("http://127.0.0.1:" + std::to_string(d.port()));
+  bool answered = false;
+  try {
+    answered = plain.get("/v1/health").status == 200;
+  } catch (const std::exception&) {
+  }
+  EXPECT_FALSE(answered);
+  // A key without a certificate is a configuration error naming both.
+  std::ofstream(config, std::ios::trunc) << "tls:\n  key: key.pem\n";
+  Daemon half(s, args(s, {"--config", config.string()}), false);
+  EXPECT_EQ(half.wait_exit(), 1);
+  EXPECT_NE(half.log().find("both a certificate and a key"), std::string::npos) << half.log();
+}
+
+// Several clients writing (knowledge updates on two subjects, fault/repair toggles) while others
+// read, at a small fixed scale: no acknowledged update is lost or reordered, and every answer is
+// the one its knowledge version implies (the fault state and the comments of the latest
+// acknowledged writes at or before that version), before and after a restart.
+TEST(Airetd, ConcurrentWritersAndReadersSeeOneVersionAndLoseNothing) {
+  Scratch s;
+  Daemon d(s, args(s));
+  const std::vector<std::string> subjects{"Tiago1", "Tiago2"};
+  struct Ack {
+    std::uint64_t version;
+    std::string subject, value;  // subject "" for a fault (value "fault") or repair
+  };
+  struct Read {
+    std::uint64_t version;
+    std::string what;  // "left=<prior>" for a reason answer, "<subject>=<comment>" for a GET
+  };
+  const auto comments = [&](Daemon& daemon) {
+    std::map<std::string, std::string> out;
+    for (const auto& subject : subjects) {
+      const auto doc = json::parse(daemon.client()->get("/v1/knowledge/" + subject).body);
+      for (const auto& f : doc["facts"])
+        if (f["property"] == "rdfs:comment") out[subject] = f["value"];
+    }
+    return out;
+  };
+  const auto initial = comments(d);  // the store's own comments, before any update
+  std::mutex m;
+  std::vector<Ack> acks;
+  std::vector<Read> reads;
+  std::atomic<int> writers_left{5};
+  std::atomic<std::size_t> reordered{0}, failed{0};
+  std::vector<std::thread> threads;
+  // Four knowledge writers, two per subject, 25 updates each, each on its own connection.
+  for (int w = 0; w < 4; ++w)
+    threads.emplace_back([&, w] {
+      auto c = d.client();
+      const auto& subject = subjects[static_cast<std::size_t>(w % 2)];
+      std::uint64_t previous = 0;
+      for (int n = 0; n < 25; ++n) {
+        const std::string value = "w" + std::to_string(w) + "-" + std::to_string(n);
+        const auto r = c->request("PUT", "/v1/knowledge/" + subject + "/rdfs:comment",
+                                  json{{"value", value}}.dump());
+        if (r.status != 200) {
+          ++failed;
+          continue;
+        }
+        if (r.knowledge_version <= previous) ++reordered;
+        previous = r.knowledge_version;
+        std::lock_guard lock(m);
+        acks.push_back({r.knowledge_version, subject, value});
+      }
+      --writers_left;
+    });
+  // One fault reporter toggling the left servomotor of Tiago1: every report changes the state.
+  threads.emplace_back([&] {
+    auto c = d.client();
+    std::uint64_t previous = 0;
+    for (int n = 0; n < 20; ++n) {
+      const bool fault = n % 2 == 0;
+      const auto r =
+          c->post(fault ? "/v1/faults" : "/v1/repairs", R"({"component": "ServomotorLeftTiago1"})");
+      if (r.status != 200 || !json::parse(r.body)["changed"].get<bool>()) {
+        ++failed;
+        continue;
+      }
+      if (r.knowledge_version <= previous) ++reordered;
+      previous = r.knowledge_version;
+      std::lock_guard lock(m);
+      acks.push_back({r.knowledge_version, "", fault ? "fault" : "repair"});
+    }
+    --writers_left;
+  });
+  // Four readers: the left pick of Tiago1 and the comments, until the writers are done.
+  for (int rd = 0; rd < 4; ++rd)
+    threads.emplace_back([&, rd] {
+      auto c = d.client();
+      for (int n = 0; writers_left.load() > 0 || n < 10; ++n) {
+        if ((n + rd) % 3 != 0) {
+          const auto r =
+              c->post("/v1/reason", R"({"robot":"Tiago1","task":"pick","object":"TomatoBox1"})");
+          if (r.status != 200) {
+            ++failed;
+            continue;
+          }
+          const auto doc = json::parse(r.body);
+          double left = -1;
+          for (const auto& a : doc["actions"])
+            if (a["id"] == "PickServoBoxTiago1Left") left = a["prior"].get<double>();
+          std::lock_guard lock(m);
+          reads.push_back({r.knowledge_version, "left=" + std::to_string(left)});
+        } else {
+          const auto& subject = subjects[static_cast<std::size_t>(n % 2)];
+          const auto r = c->get("/v1/knowledge/" + subject);
+          if (r.status != 200) {
+            ++failed;
+            continue;
+          }
+          const auto doc = json::parse(r.body);
+          std::string comment;
+          for (const auto& f : doc["facts"])
+            if (f["property"] == "rdfs:comment") comment = f["value"];
+          std::lock_guard lock(m);
+          reads.push_back({r.knowledge_version, subject + "=" + comment});
+        }
+      }
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(failed.load(), 0u);
+  EXPECT_EQ(reordered.load(), 0u);  // each client's acknowledgements in increasing versions
+  ASSERT_EQ(acks.size(), 4u * 25 + 20);
+  std::sort(acks.begin(), acks.end(),
+            [](const Ack& a, const Ack& b) { return a.version < b.version; });
+  for (std::size_t i = 1; i < acks.size(); ++i)
+    EXPECT_LT(acks[i - 1].version, acks[i].version) << "two updates acknowledged one version";
+  // The state each version implies: the latest acknowledged write at or before it.
+  const auto implied = [&](std::uint64_t version, const std::string& what) {
+    const bool is_reason = what.rfind("left=", 0) == 0;
+    const std::string subject = is_reason ? "" : what.substr(0, what.find('='));
+    std::string fault_state = "repair", comment = is_reason ? "" : initial.at(subject);
+    for (const auto& a : acks) {
+      if (a.version > version) break;
+      if (a.subject.empty())
+        fault_state = a.value;
+      else if (a.subject == subject)
+        comment = a.value;
+    }
+    if (is_reason) return fault_state;
+    return subject + "=" + comment;
+  };
+  std::size_t checked = 0;
+  for (const auto& r : reads) {
+    const auto expected = implied(r.version, r.what);
+    if (r.what.rfind("left=", 0) == 0) {
+      const double left = std::stod(r.what.substr(5));
+      const double want = expected == "fault" ? 0.0259 : 0.8589;
+      EXPECT_NEAR(left, want, 2e-4) << "a reason answer at version " << r.version;
+    } else {
+      EXPECT_EQ(r.what, expected) << "a knowledge read at version " << r.version;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 40u);
+  // Nothing acknowledged is lost: now and after kill -9 and a restart (journal replay), each
+  // subject holds the comment of its last acknowledged write.
+  auto last = initial;
+  for (const auto& a : acks)
+    if (!a.subject.empty()) last[a.subject] = a.value;
+  EXPECT_EQ(comments(d), last);
+  d.stop(SIGKILL);
+  Daemon again(s, args(s));
+  EXPECT_EQ(comments(again), last);
+  // The fault state survived too (20 toggles: repaired last).
+  const auto doc = reason(*again.client(), "Tiago1", "TomatoBox1");
+  EXPECT_NEAR(action(doc, "PickServoBoxTiago1Left")["prior"].get<double>(), 0.8589, 2e-4);
 }
 
 // kill -9 at any moment, with writers running: every update that was answered 200 is there

@@ -27,6 +27,14 @@ class RequestError : public airet::Error {
   std::string field_;
 };
 
+// A JSON document as text; bytes that are not UTF-8 (a name from a percent-escaped path such as
+// %FF) are written as U+FFFD instead of throwing nlohmann's type_error 316, so an answer about a
+// hostile name is still a 4xx, never a dead connection.
+template <typename Json>
+std::string json_text(const Json& doc) {
+  return doc.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 // Names longer than this are refused before any lookup.
 inline constexpr std::size_t kMaxNameBytes = 1024;
 
@@ -55,13 +63,14 @@ struct ValueRequest {
 };
 ValueRequest decode_value(std::string_view body);
 
-// POST /v1/aif/step: {"model": "file.yaml" | {...}, "observations": [[int ...] ...]?, "steps"?}
-// (the engine's model in the format `airet aif` reads; observations one list of modality
-// outcomes per step).
+// POST /v1/aif/step: {"model": {...}, "observations": [[int ...] ...]?} — the model document
+// `airet aif --model` reads (docs/inference.md, pymdp 0.0.7.1 conventions) and, when given, the
+// observations (one list of modality outcomes per step) that replace the model's own "obs".
 struct AifStepRequest {
-  std::string model_yaml;  // the model as YAML/JSON text
+  std::string model_json;  // the model document as JSON text (checked by the engine's reader)
   std::vector<std::vector<int>> observations;
 };
+inline constexpr std::size_t kMaxAifSteps = 1000;
 AifStepRequest decode_aif_step(std::string_view body);
 
 // One path segment decoded (%XX), refused when it is empty, too long or holds '/' or NUL.
