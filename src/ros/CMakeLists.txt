@@ -17,8 +17,8 @@ if(NOT AIRET_ROS_DEPS_FOUND OR NOT AIRET_ROS_PYTHON OR NOT EXISTS /usr/lib/gencp
   message(STATUS "airet: ROS 1 not found (roscpp, actionlib, genmsg/gencpp/genpy): room ros skipped")
   return()
 endif()
-if(NOT TARGET airet_reasoner)
-  message(STATUS "airet: room ros needs the reasoner room: skipped")
+if(NOT TARGET airet_reasoner OR NOT TARGET airet_agent OR NOT TARGET airet_sim)
+  message(STATUS "airet: room ros needs the reasoner, agent and sim rooms: skipped")
   return()
 endif()
 find_program(AIRET_ROSMASTER rosmaster)
@@ -47,7 +47,7 @@ add_library(airet_ros_core STATIC core.cpp)
 target_include_directories(airet_ros_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(airet_ros_core PUBLIC airet::reasoner nlohmann_json::nlohmann_json
-                                     PRIVATE airet_build_flags)
+                                     PRIVATE airet::agent airet_build_flags)
 
 add_library(airet_rosbridge STATIC backend.cpp conversions.cpp node.cpp parameters.cpp)
 set_target_properties(airet_rosbridge PROPERTIES CXX_STANDARD 17)
@@ -59,6 +59,17 @@ target_link_libraries(airet_rosbridge PUBLIC airet_ros_core airet::skills airet_
 add_executable(airet_ros main.cpp)
 set_target_properties(airet_ros PROPERTIES CXX_STANDARD 17)
 target_link_libraries(airet_ros PRIVATE airet_rosbridge CLI11::CLI11 airet_build_flags)
+
+# The simulated ROS robot: the sim room's simulator behind the interfaces RosBackend drives. The
+# simulator's header is C++17-clean, so no core split is needed here.
+add_library(airet_rossim STATIC sim_robot.cpp)
+set_target_properties(airet_rossim PROPERTIES CXX_STANDARD 17)
+target_link_libraries(airet_rossim PUBLIC airet::sim airet_msgs_cpp PkgConfig::AIRET_ROS_DEPS
+                                   PRIVATE airet_build_flags)
+add_executable(airet_ros_sim sim_main.cpp)
+set_target_properties(airet_ros_sim PROPERTIES CXX_STANDARD 17)
+target_link_libraries(airet_ros_sim PRIVATE airet_rossim CLI11::CLI11 airet_build_flags)
+file(CREATE_LINK ${AIRET_ROS_BIN_DIR}/airet_ros_sim ${_pkg}/airet_ros_sim SYMBOLIC)
 
 
 # Reason round trip and start-up to ready, measured from a client (docs/ros.md).

@@ -4,15 +4,17 @@
 #include "airet/error.hpp"
 
 #include <actionlib/client/simple_action_client.h>
-#include <airet_msgs/Observation.h>
+#include <airet_msgs/Perception.h>
 #include <airet_msgs/SkillAction.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -49,6 +51,7 @@ BackendOptions read_backend_parameters(::ros::NodeHandle& nh, BackendOptions o) 
   (void)nh.getParam("perception_topic", o.perception_topic);
   (void)nh.getParam("frame_id", o.frame_id);
   (void)nh.getParam("server_wait_s", o.server_wait_s);
+  (void)nh.getParam("sync_timeout_s", o.sync_timeout_s);
   XmlRpc::XmlRpcValue skills;
   if (nh.getParam("skills", skills) && skills.getType() == XmlRpc::XmlRpcValue::TypeStruct)
     for (auto& [name, v] : skills) {
@@ -79,36 +82,55 @@ BackendOptions read_backend_parameters(::ros::NodeHandle& nh, BackendOptions o) 
 
 struct RosBackend::Impl {
   struct Running {
-    std::string client;  // key into the client maps
+    std::string client;  // key into the client maps; empty: idle (the backend's own)
     bool move = false;
     skills::SkillStatus status;
+    // The goal ended (done callback); its result's stamp (0: none) and when it was seen (wall).
+    bool ended = false;
+    double result_stamp = 0;
+    std::chrono::steady_clock::time_point ended_seen;
   };
 
-  explicit Impl(BackendOptions o)
-      : options(std::move(o)), started(std::chrono::steady_clock::now()) {
+  explicit Impl(BackendOptions o) : options(std::move(o)) {
     nh.setCallbackQueue(&queue);
     faults = nh.subscribe<std_msgs::String>(
         options.fault_topic, 100, [this](const std_msgs::String::ConstPtr& m) {
           std::lock_guard lock(mutex);
           fault_signals.push_back({m->data, "failed", 1.0, now()});
+          ++faults_received;
+          wake_locked();
         });
-    perception = nh.subscribe<airet_msgs::Observation>(
-        options.perception_topic, 100, [this](const airet_msgs::Observation::ConstPtr& m) {
+    perception = nh.subscribe<airet_msgs::Perception>(
+        options.perception_topic, 100, [this](const airet_msgs::Perception::ConstPtr& m) {
           std::lock_guard lock(mutex);
-          observations[m->predicate + '\n' + m->subject + '\n' + m->argument] = {m->value != 0,
-                                                                                 m->confidence};
+          for (const auto& seen : m->observations)
+            observations[seen.predicate + '\n' + seen.subject + '\n' + seen.argument] = {
+                seen.value != 0, seen.confidence};
+          perception_stamp = std::max(perception_stamp, m->stamp.toSec());
+          faults_counted = std::max(faults_counted, m->faults_published);
+          if (held > 0) wake_locked();
         });
     spinner = std::make_unique<::ros::AsyncSpinner>(1, &queue);
     spinner->start();
+    epoch = ros_time();
   }
 
-  double now() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  static double ros_time() { return ::ros::Time::now().toSec(); }
+  double now() const { return ros_time() - epoch; }
+
+  void wake_locked() {
+    woken = true;
+    wake.notify_all();
+  }
+
+  // Has perception caught up with a result stamped `stamp` (robot time)? Under `mutex`.
+  bool caught_up(double stamp) const {
+    return perception_stamp >= stamp && faults_received >= faults_counted;
   }
 
   SkillBinding binding(const std::string& skill) const {
     if (const auto it = options.skills.find(skill); it != options.skills.end()) return it->second;
-    if (skill == "move") return {"/move_base", kMoveBase};
+    if (skill == "move" || skill == "move_base") return {"/move_base", kMoveBase};
     return {options.skill_namespace + "/" + skill, kSkill};
   }
 
@@ -116,8 +138,15 @@ struct RosBackend::Impl {
   template <typename Client>
   Client* client(std::map<std::string, std::unique_ptr<Client>>& clients, const std::string& name) {
     auto& c = clients[name];
-    if (!c) c = std::make_unique<Client>(name, true);
+    if (!c) c = std::make_unique<Client>(nh, name, false);
     return c->waitForServer(::ros::Duration(options.server_wait_s)) ? c.get() : nullptr;
+  }
+
+  // The done callback of skill `id`: runs on the spinner thread.
+  void on_done(skills::SkillId id, double stamp) {
+    std::lock_guard lock(mutex);
+    done[id] = stamp;
+    wake_locked();
   }
 
   move_base_msgs::MoveBaseGoal move_goal(const skills::SkillRequest& request) const {
@@ -143,7 +172,7 @@ struct RosBackend::Impl {
   }
 
   BackendOptions options;
-  std::chrono::steady_clock::time_point started;
+  std::atomic<double> epoch{0};
   ::ros::NodeHandle nh;
   ::ros::CallbackQueue queue;
   std::unique_ptr<::ros::AsyncSpinner> spinner;
@@ -154,9 +183,16 @@ struct RosBackend::Impl {
   mutable std::map<skills::SkillId, Running> running;
   mutable std::set<std::string> other_causes;
   skills::SkillId next_id = 1;
-  std::mutex mutex;  // guards what the subscription callbacks write
+  mutable std::mutex mutex;  // guards what the callbacks write (below)
+  std::condition_variable wake;
+  bool woken = false;
   std::vector<skills::FaultSignal> fault_signals;
   std::map<std::string, skills::Observation> observations;
+  std::map<skills::SkillId, double> done;  // skills whose goal ended → the result's stamp
+  double perception_stamp = -1;            // the latest Perception message's stamp
+  std::uint32_t faults_counted = 0;        // faults_published in the latest Perception
+  std::uint32_t faults_received = 0;       // messages received on the fault topic
+  mutable int held = 0;                    // ended skills waiting for perception
 };
 
 RosBackend::RosBackend(BackendOptions options)
@@ -177,6 +213,19 @@ skills::SkillId RosBackend::start(const skills::SkillRequest& request) {
     im.running[id] = r;
     return id;
   };
+  if (request.skill == "idle") {  // waiting is the backend's own skill
+    double duration = 1.0;
+    if (const auto d = request.parameter("duration")) {
+      try {
+        duration = std::stod(std::string(*d));
+      } catch (const std::exception&) {
+        return fail(skills::cause::invalid_request);
+      }
+    }
+    r.status.finishes_at = r.status.started_at + std::max(0.0, duration);
+    im.running[id] = r;
+    return id;
+  }
   const auto b = im.binding(request.skill);
   r.client = b.action;
   r.move = b.type == kMoveBase;
@@ -186,7 +235,10 @@ skills::SkillId RosBackend::start(const skills::SkillRequest& request) {
   if (r.move) {
     auto* c = im.client(im.move_clients, b.action);
     if (!c) return fail(skills::cause::invalid_request);
-    c->sendGoal(im.move_goal(request));
+    c->sendGoal(im.move_goal(request),
+                [&im, id](const GoalState&, const move_base_msgs::MoveBaseResultConstPtr&) {
+                  im.on_done(id, 0.0);  // move_base's result has no stamp
+                });
   } else {
     auto* c = im.client(im.skill_clients, b.action);
     if (!c) return fail(skills::cause::invalid_request);
@@ -196,7 +248,9 @@ skills::SkillId RosBackend::start(const skills::SkillRequest& request) {
       goal.keys.push_back(k);
       goal.values.push_back(v);
     }
-    c->sendGoal(goal);
+    c->sendGoal(goal, [&im, id](const GoalState&, const airet_msgs::SkillResultConstPtr& result) {
+      im.on_done(id, result ? result->stamp.toSec() : 0.0);
+    });
   }
   im.running[id] = r;
   im.busy[b.action] = id;
@@ -207,13 +261,30 @@ skills::SkillStatus RosBackend::status(skills::SkillId id) const {
   auto& im = *impl_;
   auto& r = im.running.at(id);
   if (skills::is_terminal(r.status.state)) return r.status;
+  if (r.client.empty()) {  // idle
+    if (im.now() >= r.status.finishes_at) r.status.state = skills::SkillState::succeeded;
+    return r.status;
+  }
   if (im.busy.at(r.client) != id) return r.status;  // superseded: cannot happen (busy check)
+  {
+    std::lock_guard lock(im.mutex);
+    const auto d = im.done.find(id);
+    if (d == im.done.end()) return r.status;  // the goal still runs
+    if (!r.ended) {
+      r.ended = true;
+      r.result_stamp = d->second;
+      r.ended_seen = std::chrono::steady_clock::now();
+      ++im.held;
+    }
+    const bool timed_out = std::chrono::steady_clock::now() - r.ended_seen >
+                           std::chrono::duration<double>(im.options.sync_timeout_s);
+    if (r.result_stamp > 0 && !im.caught_up(r.result_stamp) && !timed_out) return r.status;
+    im.done.erase(d);
+    --im.held;
+  }
   const GoalState state =
       r.move ? im.move_clients.at(r.client)->getState() : im.skill_clients.at(r.client)->getState();
   switch (state.state_) {
-    case GoalState::PENDING:
-    case GoalState::ACTIVE:
-      return r.status;
     case GoalState::SUCCEEDED:
       r.status.state = skills::SkillState::succeeded;
       break;
@@ -222,7 +293,7 @@ skills::SkillStatus RosBackend::status(skills::SkillId id) const {
       r.status.state = skills::SkillState::cancelled;
       r.status.cause = skills::cause::cancelled;
       break;
-    default: {  // ABORTED, REJECTED, LOST
+    default: {  // ABORTED, REJECTED, LOST (PENDING and ACTIVE cannot follow the done callback)
       r.status.state = skills::SkillState::failed;
       std::string cause = r.move ? "base_does_not_move" : "";
       if (!r.move)
@@ -238,10 +309,17 @@ bool RosBackend::cancel(skills::SkillId id) {
   auto& im = *impl_;
   if (skills::is_terminal(status(id).state)) return false;
   auto& r = im.running.at(id);
-  if (r.move)
+  if (r.client.empty()) {
+  } else if (r.move) {
     im.move_clients.at(r.client)->cancelGoal();
-  else
+  } else {
     im.skill_clients.at(r.client)->cancelGoal();
+  }
+  {
+    std::lock_guard lock(im.mutex);
+    if (r.ended) --im.held;
+    im.done.erase(id);
+  }
   r.status.state = skills::SkillState::cancelled;
   r.status.cause = skills::cause::cancelled;
   r.status.finishes_at = im.now();
@@ -266,7 +344,30 @@ double RosBackend::now() const {
 }
 
 void RosBackend::wait(double seconds) {
-  if (seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  if (seconds > 0) wait_until(now() + seconds);
+}
+
+void RosBackend::wait_until(double time) {
+  auto& im = *impl_;
+  std::unique_lock lock(im.mutex);
+  im.woken = false;
+  // Polls ROS time (it may be /clock's) every 2 ms of wall time; a skill ending, a fault report
+  // or (while an ended skill waits for it) perception wakes it earlier.
+  while (!im.woken && im.now() < time && ::ros::ok())
+    im.wake.wait_for(lock, std::chrono::milliseconds(2));
+}
+
+std::optional<double> RosBackend::next_skill_end() const {
+  std::optional<double> next;
+  for (const auto& [id, r] : impl_->running)
+    if (r.client.empty() && !skills::is_terminal(r.status.state) &&
+        r.status.finishes_at > impl_->now() && (!next || r.status.finishes_at < *next))
+      next = r.status.finishes_at;
+  return next;
+}
+
+void RosBackend::reset_clock() {
+  impl_->epoch = Impl::ros_time();
 }
 
 }  // namespace airet::ros

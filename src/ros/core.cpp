@@ -2,11 +2,17 @@
 #include "airet/ros/core.hpp"
 
 #include <filesystem>
+#include <mutex>
 #include <optional>
 
+#include "airet/agent/agent.hpp"
+#include "airet/agent/port_check.hpp"
+#include "airet/agent/strategy.hpp"
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/knowledge/update_text.hpp"
+#include "airet/reasoner/model_check.hpp"
 #include "airet/reasoner/reasoner.hpp"
+#include "airet/skills/backend.hpp"
 
 namespace airet::ros {
 
@@ -59,12 +65,26 @@ struct Core::Impl {
     for (const auto& [kind, t] : change.asserted)
       (kind == kn::ChangeKind::Added ? u.added : u.removed)
           .push_back(kb.display(t.predicate) + ' ' + kb.display(t.object));
+    u.cause = cause;
     if (!u.added.empty() || !u.removed.empty()) callback(u);  // else only entailed facts changed
   }
 
+  // What `kb check` reports now, computed again only after the knowledge changed.
+  const std::vector<kn::Diagnostic>& checks_now() {
+    if (!checks || checks_version != kb.version()) {
+      checks = reasoner::check_store(kb);
+      checks_version = kb.version();
+    }
+    return *checks;
+  }
+
+  std::mutex mutex;  // one caller at a time (core.hpp)
   kn::KnowledgeBase kb;
   reasoner::Reasoner reasoner;
   std::function<void(const KnowledgeUpdate&)> callback;
+  std::string cause;  // of the update in progress
+  std::optional<std::vector<kn::Diagnostic>> checks;
+  std::uint64_t checks_version = 0;
   kn::Subscription subscription;  // after kb: released first
 };
 
@@ -75,6 +95,7 @@ Core::Core(const CoreOptions& options) : impl_(std::make_unique<Impl>(options)) 
 Core::~Core() = default;
 
 nlohmann::ordered_json Core::reason(const ReasonQuery& q) {
+  std::lock_guard lock(impl_->mutex);
   const auto task = reasoner::parse_task(q.task);
   if (!task)
     throw reasoner::QueryError("task '" + q.task + "' is not pick, place or move", q.task,
@@ -94,7 +115,10 @@ nlohmann::ordered_json Core::reason(const ReasonQuery& q) {
   return doc;
 }
 
-std::uint64_t Core::report_fault(const std::string& component, bool out_of_service) {
+std::uint64_t Core::report_fault(const std::string& component, bool out_of_service,
+                                 const std::string& cause) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->cause = cause;
   if (out_of_service)
     impl_->reasoner.report_out_of_service(component);
   else
@@ -103,31 +127,52 @@ std::uint64_t Core::report_fault(const std::string& component, bool out_of_servi
 }
 
 std::uint64_t Core::report_repair(const std::string& component) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->cause = "report_repair";
   impl_->reasoner.report_repair(component);
   return impl_->kb.version();
 }
 
 bool Core::set(const std::string& subject, const std::string& property, const std::string& value,
                bool add, bool remove) {
-  auto& kb = impl_->kb;
+  std::lock_guard lock(impl_->mutex);
+  auto& master = impl_->kb;
   if (add && remove) throw airet::Error("add and remove are exclusive", "query");
-  const auto s = kb.require(subject);
-  const auto p = kb.require(property);
-  const auto v = kn::parse_value(kb, p, value);
-  const auto before = kb.version();
-  if (remove) {
-    if (!kb.remove(s, p, v))
-      throw kn::KnowledgeError(kb.display(s) + ' ' + kb.display(p) + ' ' + value +
-                               " is not an asserted fact");
-  } else if (add) {
-    kb.add(s, p, v);
-  } else {
-    kb.set(s, p, v);
+  const auto apply = [&](kn::KnowledgeBase& kb) {
+    const auto s = kb.require(subject);
+    const auto p = kb.require(property);
+    const auto v = kn::parse_value(kb, p, value);
+    if (remove) {
+      if (!kb.remove(s, p, v))
+        throw kn::KnowledgeError(kb.display(s) + ' ' + kb.display(p) + ' ' + value +
+                                 " is not an asserted fact");
+    } else if (add) {
+      kb.add(s, p, v);
+    } else {
+      kb.set(s, p, v);
+    }
+  };
+  // `kb set`'s validation (as airetd's PUT /v1/knowledge): tried on a copy first, refused when
+  // `kb check` would then report an error it does not report now; nothing is journalled then.
+  const auto& before = impl_->checks_now();
+  auto trial = master.copy();
+  apply(trial);
+  const auto refused = kn::new_errors(before, reasoner::check_store(trial));
+  if (!refused.empty()) {
+    std::string text = refused.front().to_string();
+    if (refused.size() > 1) text += " (and " + std::to_string(refused.size() - 1) + " more)";
+    throw kn::KnowledgeError(text +
+                             " (the update would make `airet kb check` fail; nothing was "
+                             "written)");
   }
-  return kb.version() != before;
+  const auto from = master.version();
+  impl_->cause = "set_knowledge";
+  apply(master);
+  return master.version() != from;
 }
 
 std::vector<FactText> Core::facts(const std::string& subject, const std::string& property) const {
+  std::lock_guard lock(impl_->mutex);
   const auto& kb = impl_->kb;
   const auto s = kb.require(subject);
   const auto p = property.empty() ? kn::kNoTerm : kb.require(property);
@@ -141,16 +186,95 @@ std::vector<FactText> Core::facts(const std::string& subject, const std::string&
 }
 
 std::uint64_t Core::version() const {
+  std::lock_guard lock(impl_->mutex);
   return impl_->kb.version();
 }
 
 std::string Core::journal() const {
+  std::lock_guard lock(impl_->mutex);
   const auto j = impl_->kb.journal_path();
   return j ? j->string() : "";
 }
 
 void Core::on_update(std::function<void(const KnowledgeUpdate&)> callback) {
+  std::lock_guard lock(impl_->mutex);
   impl_->callback = std::move(callback);
+}
+
+namespace {
+
+std::string action_line(const agent::ExecutedAction& a) {
+  std::string line = a.task + ' ' + (a.side.empty() ? "-" : a.side) + ' ' + a.outcome + ' ' +
+                     (a.action_id.empty() ? "-" : a.action_id);
+  return line;
+}
+
+}  // namespace
+
+MissionReport Core::run_mission(const MissionRequest& request, skills::RobotBackend& backend,
+                                const std::function<bool(const MissionProgress&)>& progress) {
+  auto& im = *impl_;
+  std::unique_lock lock(im.mutex);
+  if (request.robot.empty()) throw airet::Error("a mission needs a robot", "mission");
+  (void)im.kb.require(request.robot);  // names the closest robots
+  auto values = request.blackboard;
+  values.emplace("robot", request.robot);
+  agent::require_valid_ports(request.tree, &im.kb, values);  // names the file and line
+  agent::AiretStrategy strategy(im.reasoner);
+  agent::AgentOptions options;
+  options.tree = request.tree;
+  options.robot = request.robot;
+  options.blackboard = request.blackboard;
+  options.time_budget_s = request.time_budget_s;
+  options.tick_period_s = request.tick_period_s;
+  const double started = backend.now();
+  agent::Agent agent(backend, strategy, options);
+  im.cause = "mission";
+  lock.unlock();
+
+  MissionReport report;
+  bt::NodeStatus status = bt::NodeStatus::RUNNING;
+  bool cancelled = false;
+  for (;;) {
+    lock.lock();
+    im.cause = "mission";
+    status = agent.tick();
+    lock.unlock();
+    MissionProgress p;
+    p.status = bt::toStr(status);
+    p.ticks = static_cast<std::uint32_t>(agent.ticks());
+    p.elapsed_s = backend.now() - started;
+    if (!agent.log().actions().empty()) p.last_action = action_line(agent.log().actions().back());
+    if (progress && !progress(p)) {
+      cancelled = true;
+      break;
+    }
+    if (status != bt::NodeStatus::RUNNING || !agent.wait()) break;
+  }
+  lock.lock();
+  im.cause = "mission";
+  if (status == bt::NodeStatus::RUNNING) agent.halt();  // cancels its skills
+  report.status = cancelled                           ? "CANCELLED"
+                  : status == bt::NodeStatus::SUCCESS ? "SUCCESS"
+                  : status == bt::NodeStatus::RUNNING ? "TIMEOUT"
+                                                      : "FAILURE";
+  report.ticks = static_cast<std::uint32_t>(agent.ticks());
+  report.elapsed_s = backend.now() - started;
+  nlohmann::ordered_json actions = nlohmann::ordered_json::array();
+  for (const auto& a : agent.log().actions()) {
+    report.actions.push_back(action_line(a));
+    actions.push_back(agent::to_json(a));
+  }
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const auto& e : agent.log().events())
+    events.push_back(
+        {{"time", e.time}, {"kind", e.kind}, {"message", e.message}, {"data", e.data}});
+  report.report = {{"status", report.status},
+                   {"ticks", report.ticks},
+                   {"elapsed_s", report.elapsed_s},
+                   {"actions", std::move(actions)},
+                   {"events", std::move(events)}};
+  return report;
 }
 
 }  // namespace airet::ros

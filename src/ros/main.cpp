@@ -2,6 +2,7 @@
 //   airet_ros --kb ontology --kb worlds/airlab [_journal:=FILE] [__name:=airet]
 // ROS arguments (remappings, _param:=value, __name) are taken by ros::init; the rest are ours.
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -13,7 +14,8 @@
 
 int main(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
-  ros::init(argc, argv, "airet");  // removes the ROS arguments from argv
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a log file sees each line as it is written
+  ros::init(argc, argv, "airet");            // removes the ROS arguments from argv
 
   CLI::App app("airet_ros: Airet's reasoner, fault reports and knowledge over ROS 1");
   std::vector<std::string> kb;

@@ -4,15 +4,18 @@
 #include "airet/ros/node.hpp"
 
 #include <exception>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include <actionlib/server/simple_action_server.h>
 #include <airet_msgs/Decision.h>
 #include <airet_msgs/GetKnowledge.h>
 #include <airet_msgs/KnowledgeChange.h>
 #include <airet_msgs/Reason.h>
 #include <airet_msgs/ReportFault.h>
 #include <airet_msgs/ReportRepair.h>
+#include <airet_msgs/RunMissionAction.h>
 #include <airet_msgs/SetKnowledge.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -45,7 +48,10 @@ bool answer(Response& response, Body body, std::string* kind = nullptr) {
 }  // namespace
 
 struct AiretNode::Impl {
-  Impl(::ros::NodeHandle nh_, const NodeOptions& options) : nh(std::move(nh_)), core(options.core) {
+  using MissionServer = actionlib::SimpleActionServer<airet_msgs::RunMissionAction>;
+
+  Impl(::ros::NodeHandle nh_, const NodeOptions& options_)
+      : nh(std::move(nh_)), options(options_), core(options.core) {
     decisions = nh.advertise<airet_msgs::Decision>(options.decision_topic, options.queue_size);
     changes =
         nh.advertise<airet_msgs::KnowledgeChange>(options.knowledge_topic, options.queue_size);
@@ -55,6 +61,10 @@ struct AiretNode::Impl {
     services.push_back(nh.advertiseService("report_repair", &Impl::on_report_repair, this));
     services.push_back(nh.advertiseService("get_knowledge", &Impl::on_get_knowledge, this));
     services.push_back(nh.advertiseService("set_knowledge", &Impl::on_set_knowledge, this));
+    // Missions run on the action server's own thread; the core takes turns with the services.
+    missions = std::make_unique<MissionServer>(
+        nh, "run_mission", [this](const auto& goal) { run_mission(goal); }, false);
+    missions->start();
     // Last: clients wait for ~reason to know that the node is ready.
     services.push_back(nh.advertiseService("reason", &Impl::on_reason, this));
   }
@@ -75,18 +85,12 @@ struct AiretNode::Impl {
 
   bool on_report_fault(airet_msgs::ReportFault::Request& req,
                        airet_msgs::ReportFault::Response& res) {
-    return answer(res, [&] {
-      cause = "report_fault";
-      res.version = core.report_fault(req.component, req.out_of_service);
-    });
+    return answer(res, [&] { res.version = core.report_fault(req.component, req.out_of_service); });
   }
 
   bool on_report_repair(airet_msgs::ReportRepair::Request& req,
                         airet_msgs::ReportRepair::Response& res) {
-    return answer(res, [&] {
-      cause = "report_repair";
-      res.version = core.report_repair(req.component);
-    });
+    return answer(res, [&] { res.version = core.report_repair(req.component); });
   }
 
   bool on_get_knowledge(airet_msgs::GetKnowledge::Request& req,
@@ -107,7 +111,6 @@ struct AiretNode::Impl {
   bool on_set_knowledge(airet_msgs::SetKnowledge::Request& req,
                         airet_msgs::SetKnowledge::Response& res) {
     return answer(res, [&] {
-      cause = "set_knowledge";
       res.changed = core.set(req.subject, req.property, req.value, req.add, req.remove);
       res.version = core.version();
     });
@@ -116,8 +119,7 @@ struct AiretNode::Impl {
   // Fault detection publishes the name of a failed component (thesis §5): a journalled update.
   void on_fault(const std_msgs::String::ConstPtr& msg) {
     try {
-      cause = "fault_topic";
-      const auto version = core.report_fault(msg->data);
+      const auto version = core.report_fault(msg->data, false, "fault_topic");
       ROS_INFO_STREAM("airet: fault reported: " << msg->data << " (knowledge version " << version
                                                 << ")");
     } catch (const std::exception& e) {
@@ -132,8 +134,59 @@ struct AiretNode::Impl {
     m.subject = u.subject;
     m.added = u.added;
     m.removed = u.removed;
-    m.cause = cause;
+    m.cause = u.cause;
     changes.publish(m);
+  }
+
+  // RunMission: the agent on the ROS robot backend, with this node's reasoner.
+  void run_mission(const airet_msgs::RunMissionGoalConstPtr& goal) {
+    airet_msgs::RunMissionResult result;
+    try {
+      MissionRequest request;
+      request.tree = goal->tree;
+      request.robot = goal->robot;
+      request.time_budget_s = goal->timeout_s > 0 ? goal->timeout_s : 300.0;
+      request.tick_period_s = options.tick_period_s;
+      for (const auto& entry : goal->blackboard) {
+        const auto eq = entry.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw airet::Error("blackboard entry '" + entry + "' is not key=value", "mission");
+        request.blackboard[entry.substr(0, eq)] = entry.substr(eq + 1);
+      }
+      if (!backend) backend = std::make_unique<RosBackend>(options.robot);
+      backend->reset_clock();
+      ROS_INFO_STREAM("airet: mission " << request.tree << " for " << request.robot);
+      const auto report = core.run_mission(request, *backend, [&](const MissionProgress& p) {
+        airet_msgs::RunMissionFeedback f;
+        f.status.stamp = ::ros::Time::now();
+        f.status.tree = request.tree;
+        f.status.status = p.status;
+        f.status.ticks = p.ticks;
+        f.status.elapsed_s = p.elapsed_s;
+        f.status.last_action = p.last_action;
+        missions->publishFeedback(f);
+        return !missions->isPreemptRequested() && ::ros::ok();
+      });
+      result.ok = true;
+      result.status = report.status;
+      result.ticks = report.ticks;
+      result.elapsed_s = report.elapsed_s;
+      result.actions = report.actions;
+      result.report_json = report.report.dump();
+      ROS_INFO_STREAM("airet: mission " << report.status << " after " << report.ticks << " ticks, "
+                                        << report.elapsed_s << " s");
+    } catch (const std::exception& e) {
+      result.ok = false;
+      result.error = e.what();
+      result.status = "FAILURE";
+      ROS_WARN_STREAM("airet: mission refused: " << e.what());
+      missions->setAborted(result, result.error);
+      return;
+    }
+    if (result.status == "CANCELLED")
+      missions->setPreempted(result);
+    else
+      missions->setSucceeded(result);
   }
 
   void publish_decision(const nlohmann::ordered_json& doc,
@@ -157,12 +210,14 @@ struct AiretNode::Impl {
   }
 
   ::ros::NodeHandle nh;
+  NodeOptions options;
   Core core;
-  std::string cause;  // what caused the update in progress, for KnowledgeChange.cause
   ::ros::Publisher decisions;
   ::ros::Publisher changes;
   ::ros::Subscriber faults;
   std::vector<::ros::ServiceServer> services;
+  std::unique_ptr<RosBackend> backend;      // made for the first mission, kept for the next ones
+  std::unique_ptr<MissionServer> missions;  // last: stopped first
 };
 
 AiretNode::AiretNode(::ros::NodeHandle private_nh, const NodeOptions& options)

@@ -45,11 +45,16 @@ NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
   read(nh, "decision_topic", o.decision_topic);
   read(nh, "knowledge_topic", o.knowledge_topic);
   read(nh, "queue_size", o.queue_size);
+  read(nh, "tick_period_s", o.tick_period_s);
+  ::ros::NodeHandle robot_nh(nh, "robot");
+  o.robot = read_backend_parameters(robot_nh, o.robot);
   require_in_unit_interval(nh, "infeasible_prior", o.core.infeasible_prior, false);
   require_in_unit_interval(nh, "idle_prior", o.core.idle_prior, false);
   require_in_unit_interval(nh, "default_failed_prior", o.core.default_failed_prior, true);
   if (!(o.core.learning_strength > 0))
     throw airet::Error(nh.resolveName("learning_strength") + ": must be > 0", "parameter");
+  if (!(o.tick_period_s > 0))
+    throw airet::Error(nh.resolveName("tick_period_s") + ": must be > 0", "parameter");
   if (o.queue_size < 1)
     throw airet::Error(nh.resolveName("queue_size") + ": must be >= 1", "parameter");
   return o;

@@ -153,6 +153,10 @@ class RosGraph {
                                   "__name:=" + name,
                                   "_journal:=" + (dir_ / "updates.journal").string()};
     argv.insert(argv.end(), extra.begin(), extra.end());
+    return start_process(name, argv);
+  }
+  // Starts any program of the graph (its output in <dir>/<name>.log); stopped at the end.
+  ChildProcess& start_process(const std::string& name, const std::vector<std::string>& argv) {
     nodes_.push_back(std::make_unique<ChildProcess>(argv, dir_ / (name + ".log")));
     return *nodes_.back();
   }

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <actionlib/server/simple_action_server.h>
-#include <airet_msgs/Observation.h>
+#include <airet_msgs/Perception.h>
 #include <airet_msgs/SkillAction.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <std_msgs/String.h>
@@ -67,6 +67,10 @@ class StandInRobot {
       while (!pick_.isPreemptRequested() && ros::ok())
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
       pick_.setPreempted();
+    } else if (object == "Stamped") {  // ended at robot time 1000 s
+      result.success = true;
+      result.stamp = ros::Time(1000.0);
+      pick_.setSucceeded(result);
     } else if (object == "Heavy") {
       result.cause = "grip_failed";
       pick_.setAborted(result);
@@ -101,6 +105,7 @@ class RosBackendTest : public ::testing::Test {
     o.fault_topic = "/test_robot/faults";
     o.perception_topic = "/test_robot/perception";
     o.server_wait_s = 0.5;
+    o.sync_timeout_s = 30;  // the sync test publishes perception itself, however slowly
     return o;
   }
   void SetUp() override { ASSERT_NE(airet::testing::ros_graph(), nullptr); }
@@ -152,7 +157,7 @@ TEST_F(RosBackendTest, CancelAndBusyAndNoServer) {
 TEST_F(RosBackendTest, PerceptionAndFaultsFromTopics) {
   ros::NodeHandle nh;
   auto faults = nh.advertise<std_msgs::String>("/test_robot/faults", 1);
-  auto seen = nh.advertise<airet_msgs::Observation>("/test_robot/perception", 1);
+  auto seen = nh.advertise<airet_msgs::Perception>("/test_robot/perception", 1);
   ASSERT_TRUE(
       eventually([&] { return faults.getNumSubscribers() > 0 && seen.getNumSubscribers() > 0; }));
   const sk::PerceptionQuery holding{sk::Predicate::is_holding, "CerealBox1", "LeftArmTiago1"};
@@ -164,7 +169,9 @@ TEST_F(RosBackendTest, PerceptionAndFaultsFromTopics) {
   o.argument = "LeftArmTiago1";
   o.value = true;
   o.confidence = 0.9;
-  seen.publish(o);
+  airet_msgs::Perception batch;
+  batch.observations.push_back(o);
+  seen.publish(batch);
   std_msgs::String fault;
   fault.data = "ServomotorLeftTiago1";
   faults.publish(fault);
@@ -183,6 +190,48 @@ TEST_F(RosBackendTest, PerceptionAndFaultsFromTopics) {
   const double t0 = backend.now();
   backend.wait(0.05);
   EXPECT_GE(backend.now() - t0, 0.05);  // the wall clock
+}
+
+// An ended skill is held until perception has caught up with its end: a Perception message
+// stamped at or after the result, with every fault report it counts received.
+TEST_F(RosBackendTest, EndedSkillWaitsForPerceptionToCatchUp) {
+  ros::NodeHandle nh;
+  auto faults = nh.advertise<std_msgs::String>("/test_robot/faults", 1);
+  auto seen = nh.advertise<airet_msgs::Perception>("/test_robot/perception", 10);
+  ASSERT_TRUE(
+      eventually([&] { return faults.getNumSubscribers() > 0 && seen.getNumSubscribers() > 0; }));
+  const auto id = backend.start(sk::SkillRequest("pick").with("object", "Stamped"));
+  ASSERT_TRUE(eventually([&] { return robot.picks().size() == 1; }));
+  airet_msgs::Perception batch;
+  batch.stamp = ros::Time(999.0);  // older than the result
+  seen.publish(batch);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(backend.status(id).state, sk::SkillState::running);
+  batch.stamp = ros::Time(1000.0);
+  batch.faults_published = 1;  // a fault report not received yet
+  seen.publish(batch);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(backend.status(id).state, sk::SkillState::running);
+  std_msgs::String fault;
+  fault.data = "ServomotorLeftTiago1";
+  faults.publish(fault);
+  EXPECT_EQ(finish(id).state, sk::SkillState::succeeded);
+  EXPECT_EQ(backend.poll_fault_signals().size(), 1u);  // seen with the outcome, not after it
+}
+
+// The backend robot's own skill "idle" waits without any server; move_base goes to /move_base.
+TEST_F(RosBackendTest, IdleIsTheBackendsOwnAndEndsOnTime) {
+  backend.reset_clock();
+  const auto id = backend.start(sk::SkillRequest("idle").with("duration", "0.2"));
+  EXPECT_EQ(backend.status(id).state, sk::SkillState::running);
+  ASSERT_TRUE(backend.next_skill_end().has_value());
+  EXPECT_NEAR(*backend.next_skill_end(), 0.2, 0.1);
+  backend.wait_until(*backend.next_skill_end());
+  EXPECT_EQ(backend.status(id).state, sk::SkillState::succeeded);
+  EXPECT_GE(backend.now(), 0.2);
+  EXPECT_FALSE(backend.next_skill_end().has_value());
+  const auto bad = backend.status(backend.start(sk::SkillRequest("idle").with("duration", "x")));
+  EXPECT_EQ(bad.cause, sk::cause::invalid_request);
 }
 
 }  // namespace

@@ -214,6 +214,41 @@ TEST_F(RosNode, KnowledgeServicesReadAndWrite) {
   EXPECT_FALSE(set.response.ok);
 }
 
+// As `airet kb set` and airetd's PUT /v1/knowledge: an update that would make `airet kb check`
+// fail is refused, nothing is written, and the refusal names the check.
+TEST_F(RosNode, SetKnowledgeRefusesWhatKbCheckWouldReject) {
+  airet_msgs::GetKnowledge get;
+  get.request.subject = "E_ServomotorLeftTiago2";
+  get.request.property = "airet:valuePriorPlan";
+  ASSERT_TRUE(ros::service::call("/airet/get_knowledge", get));
+  ASSERT_TRUE(get.response.ok) << get.response.error;
+  ASSERT_EQ(get.response.facts.size(), 1u);
+  const auto before = get.response.facts[0].value;
+
+  airet_msgs::SetKnowledge set;
+  set.request.subject = "E_ServomotorLeftTiago2";
+  set.request.property = "airet:valuePriorPlan";
+  set.request.value = "1.5";  // a prior outside [0, 1]
+  ASSERT_TRUE(ros::service::call("/airet/set_knowledge", set));
+  EXPECT_FALSE(set.response.ok);
+  EXPECT_NE(set.response.error.find("kb check"), std::string::npos) << set.response.error;
+  EXPECT_NE(set.response.error.find("nothing was written"), std::string::npos);
+  EXPECT_FALSE(set.response.changed);
+
+  ASSERT_TRUE(ros::service::call("/airet/get_knowledge", get));
+  ASSERT_EQ(get.response.facts.size(), 1u);
+  EXPECT_EQ(get.response.facts[0].value, before);  // unchanged
+
+  set.request.value = "0.5";  // in range: accepted
+  ASSERT_TRUE(ros::service::call("/airet/set_knowledge", set));
+  ASSERT_TRUE(set.response.ok) << set.response.error;
+  EXPECT_TRUE(set.response.changed);
+  // Back as it was (the fact is shown as a Turtle literal, "0.996"^^xsd:double, or a number).
+  set.request.value = before.substr(before[0] == '"' ? 1 : 0, before.find('"', 1) - 1);
+  ASSERT_TRUE(ros::service::call("/airet/set_knowledge", set));
+  ASSERT_TRUE(set.response.ok) << set.response.error;
+}
+
 TEST_F(RosNode, BadParameterStopsTheNodeWithStatus1) {
   auto& node = graph->start_node("airet_bad", {"_idle_prior:=2.0"});
   const auto status = node.wait_exit(std::chrono::seconds(20));

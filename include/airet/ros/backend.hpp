@@ -1,12 +1,20 @@
 #pragma once
 // A skills::RobotBackend over ROS 1: the Airet agent drives a ROS robot unchanged (docs/ros.md).
 //   skills      one action client per skill name: move_base_msgs/MoveBaseAction for navigation,
-//               airet_msgs/SkillAction for the rest (names and types configurable per robot)
-//   perception  the latest airet_msgs/Observation per (predicate, subject, argument) on a topic
+//               airet_msgs/SkillAction for the rest (names and types configurable per robot);
+//               "idle" is the backend's own (it waits)
+//   perception  the latest airet_msgs/Observation per (predicate, subject, argument), from the
+//               airet_msgs/Perception messages on a topic
 //   faults      std_msgs/String component names on the fault topic
-//   time        the wall clock; wait() sleeps while the callbacks run on the backend's own thread
+//   time        ROS time (the wall clock, or /clock when /use_sim_time is set); wait() sleeps
+//               while the callbacks run on the backend's own thread, and returns early when a
+//               skill ends or a fault arrives
+// A skill that ended is reported as ended only once perception has caught up with its end (a
+// Perception message stamped at or after the result's stamp, and every fault report that message
+// counts received), or after sync_timeout_s without one: so the agent never decides on
+// perception or fault reports older than the outcome it reacts to (docs/ros.md).
 // C++17 (see core.hpp). One skill at a time per action client: a second one started while the
-// first runs fails with cause busy.
+// first runs fails with cause busy. Not thread-safe: one thread (the agent's) calls it.
 #include <array>
 #include <map>
 #include <memory>
@@ -35,12 +43,13 @@ struct BackendOptions {
   // move targets by name: x, y (m), yaw (rad) in frame_id. A name not listed is sent as the pose
   // (0, 0, 0) in the frame of that name (a robot that keeps named goals as frames).
   std::map<std::string, std::array<double, 3>> locations;
-  double server_wait_s = 5.0;  // how long start() waits for an action server to appear
+  double server_wait_s = 5.0;   // how long start() waits for an action server to appear
+  double sync_timeout_s = 1.0;  // wall seconds an ended skill waits for perception to catch up
 };
 
 // Options with the parameters under `nh` (e.g. ~robot) over `defaults`: skills/<name>/action,
 // skills/<name>/type, skill_namespace, fault_topic, perception_topic, frame_id,
-// locations/<name> ([x, y, yaw]), server_wait_s.
+// locations/<name> ([x, y, yaw]), server_wait_s, sync_timeout_s.
 BackendOptions read_backend_parameters(::ros::NodeHandle& nh, BackendOptions defaults);
 
 class RosBackend : public skills::RobotBackend {
@@ -56,8 +65,13 @@ class RosBackend : public skills::RobotBackend {
   // Unseen observations are {false, 0.5}: no information either way.
   skills::Observation observe(const skills::PerceptionQuery& query) override;
   std::vector<skills::FaultSignal> poll_fault_signals() override;
-  double now() const override;
+  double now() const override;  // seconds since construction or reset_clock()
   void wait(double seconds) override;
+  void wait_until(double time) override;
+  std::optional<double> next_skill_end() const override;  // the idle skill's end, if one runs
+
+  // Time 0 is now (a mission starts at time 0, as the agent's time budget expects).
+  void reset_clock();
 
  private:
   struct Impl;

@@ -5,9 +5,11 @@
 // C++20 removed: the translation units that include ROS headers are compiled as C++17 and reach
 // the C++20 core only through this header (docs/ros.md, "Build").
 //
-// Thread safety: none; one thread (the node's spinner) calls it.
+// Thread safety: every member function may be called from any thread; they take turns (one
+// mutex). A mission holds it only while its tree ticks, so services answer between ticks.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +17,10 @@
 #include <nlohmann/json.hpp>
 
 #include "airet/error.hpp"
+
+namespace airet::skills {
+class RobotBackend;
+}
 
 namespace airet::ros {
 
@@ -53,6 +59,34 @@ struct KnowledgeUpdate {
   std::string subject;               // local name
   std::vector<std::string> added;    // "property value"
   std::vector<std::string> removed;  // "property value"
+  std::string cause;  // fault_topic | report_fault | report_repair | set_knowledge | mission
+};
+
+// A behaviour tree for the Airet agent (agent room), run with this core's knowledge and reasoner
+// on a robot backend.
+struct MissionRequest {
+  std::string tree;  // BehaviorTree.CPP v4 XML file
+  std::string robot;
+  std::map<std::string, std::string> blackboard;  // the root blackboard (robot is added)
+  double time_budget_s = 300;                     // backend seconds
+  double tick_period_s = 0.5;                     // as the harness: the perception period
+};
+
+struct MissionProgress {
+  std::string status;  // RUNNING | SUCCESS | FAILURE
+  std::uint32_t ticks = 0;
+  double elapsed_s = 0;     // backend time since the mission started
+  std::string last_action;  // the last skill executed, "pick left fail PickServo…"; "" none yet
+};
+
+struct MissionReport {
+  std::string status;  // SUCCESS | FAILURE | TIMEOUT | CANCELLED
+  std::uint32_t ticks = 0;
+  double elapsed_s = 0;
+  std::vector<std::string> actions;  // "task side outcome action_id", in order
+  // {"status","ticks","elapsed_s","actions":[...],"events":[...]}: each action as `airet run
+  // --json` writes it, each event as a line of `airet run --trace` (without "trial").
+  nlohmann::ordered_json report;
 };
 
 class Core {
@@ -68,18 +102,31 @@ class Core {
   // too. Throws airet::Error (kind "query") for an unknown name or task.
   nlohmann::ordered_json reason(const ReasonQuery& query);
   // Journalled updates; each returns the knowledge version after it. Throw airet::Error.
-  std::uint64_t report_fault(const std::string& component, bool out_of_service = false);
+  // `cause` is told to on_update's callback.
+  std::uint64_t report_fault(const std::string& component, bool out_of_service = false,
+                             const std::string& cause = "report_fault");
   std::uint64_t report_repair(const std::string& component);
   // As `airet kb set` (add: keep the other values; remove: remove this value). Returns whether
-  // anything changed.
+  // anything changed. Refused (airet::Error kind "knowledge", nothing written) when the update
+  // would make `airet kb check` report an error it does not report now, as `kb set` and
+  // airetd's PUT /v1/knowledge refuse it (reasoner::check_store, knowledge::new_errors).
   bool set(const std::string& subject, const std::string& property, const std::string& value,
            bool add, bool remove);
   std::vector<FactText> facts(const std::string& subject, const std::string& property) const;
   std::uint64_t version() const;
   std::string journal() const;  // "" when none
 
-  // Called after every update with the asserted facts it added and removed.
+  // Called after every update with the asserted facts it added and removed (on the thread that
+  // made the update, with the core's turn held: do not call the core from it).
   void on_update(std::function<void(const KnowledgeUpdate&)> callback);
+
+  // Runs the mission to its end in the calling thread: the agent ticks the tree with this core's
+  // reasoner (fault signals from the backend and the outcomes of picks and places become
+  // journalled updates, cause "mission") and waits on the backend between ticks. `progress`
+  // is called after every tick; returning false halts the tree (status CANCELLED). Throws
+  // airet::Error for a tree that does not load or whose ports do not fit the knowledge.
+  MissionReport run_mission(const MissionRequest& request, skills::RobotBackend& backend,
+                            const std::function<bool(const MissionProgress&)>& progress);
 
  private:
   struct Impl;

@@ -3,6 +3,8 @@
 //   services  ~reason ~report_fault ~report_repair ~get_knowledge ~set_knowledge (airet_msgs)
 //   topic in  ~faults (std_msgs/String: a component name, as fault detection publishes it)
 //   topics out ~decisions (airet_msgs/Decision), ~knowledge_changes (airet_msgs/KnowledgeChange)
+//   action    ~run_mission (airet_msgs/RunMissionAction): a tree run by the Airet agent with this
+//             node's reasoner on the ROS robot backend (parameters ~robot/..., backend.hpp)
 // Every knowledge update is journalled, so a restarted node starts where the last one stopped.
 // Callbacks run on the thread that spins the node handle's queue. C++17 (see core.hpp).
 #include <memory>
@@ -10,6 +12,7 @@
 
 #include <ros/node_handle.h>
 
+#include "airet/ros/backend.hpp"
 #include "airet/ros/core.hpp"
 
 namespace airet::ros {
@@ -20,11 +23,14 @@ struct NodeOptions {
   std::string decision_topic = "decisions";
   std::string knowledge_topic = "knowledge_changes";
   int queue_size = 10;
+  BackendOptions robot;        // the robot missions drive (parameters ~robot/...)
+  double tick_period_s = 0.5;  // of a mission when no skill ends sooner
 };
 
 // The options with every parameter found in the node's private namespace put over `defaults`;
-// writes the values in force back, so that `rosparam get /airet` shows them. Throws airet::Error
-// (kind "parameter") naming a parameter of the wrong type or out of range.
+// writes the values in force back, so that `rosparam get /airet` shows them (the ~robot/...
+// backend parameters are read, not written back). Throws airet::Error (kind "parameter") naming
+// a parameter of the wrong type or out of range.
 NodeOptions read_parameters(::ros::NodeHandle& private_nh, NodeOptions defaults);
 
 class AiretNode {
