@@ -2,6 +2,7 @@
 #include "airet/ros/backend.hpp"
 
 #include "airet/error.hpp"
+#include "parameters.hpp"
 
 #include <actionlib/client/simple_action_client.h>
 #include <airet_msgs/Perception.h>
@@ -45,39 +46,52 @@ std::string_view known_cause(const std::string& text, std::set<std::string>& oth
 
 }  // namespace
 
-BackendOptions read_backend_parameters(::ros::NodeHandle& nh, BackendOptions o) {
-  (void)nh.getParam("skill_namespace", o.skill_namespace);
-  (void)nh.getParam("fault_topic", o.fault_topic);
-  (void)nh.getParam("perception_topic", o.perception_topic);
-  (void)nh.getParam("frame_id", o.frame_id);
-  (void)nh.getParam("server_wait_s", o.server_wait_s);
-  (void)nh.getParam("sync_timeout_s", o.sync_timeout_s);
-  XmlRpc::XmlRpcValue skills;
-  if (nh.getParam("skills", skills) && skills.getType() == XmlRpc::XmlRpcValue::TypeStruct)
-    for (auto& [name, v] : skills) {
+BackendOptions backend_options_from(XmlRpc::XmlRpcValue& tree, const std::string& where,
+                                    BackendOptions o) {
+  using XmlRpc::XmlRpcValue;
+  if (tree.getType() != XmlRpcValue::TypeStruct) return o;
+  const auto get = [&](const char* name, auto& value) {
+    (void)take(tree, name, where + "/" + name, value);
+  };
+  get("skill_namespace", o.skill_namespace);
+  get("fault_topic", o.fault_topic);
+  get("perception_topic", o.perception_topic);
+  get("frame_id", o.frame_id);
+  get("server_wait_s", o.server_wait_s);
+  get("sync_timeout_s", o.sync_timeout_s);
+  if (tree.hasMember("skills") && tree["skills"].getType() == XmlRpcValue::TypeStruct)
+    for (auto& [name, v] : tree["skills"]) {
+      const std::string at = where + "/skills/" + name;
       SkillBinding b = o.skills.count(name) ? o.skills[name] : SkillBinding{};
-      if (v.hasMember("action")) b.action = static_cast<std::string>(v["action"]);
-      if (v.hasMember("type")) b.type = static_cast<std::string>(v["type"]);
+      (void)take(v, "action", at + "/action", b.action);
+      (void)take(v, "type", at + "/type", b.type);
       if (b.type != kMoveBase && b.type != kSkill)
-        throw airet::Error(nh.resolveName("skills/" + name + "/type") + ": '" + b.type +
-                               "' is not " + kMoveBase + " or " + kSkill,
+        throw airet::Error(at + "/type: '" + b.type + "' is not " + kMoveBase + " or " + kSkill,
                            "parameter");
       o.skills[name] = b;
     }
-  XmlRpc::XmlRpcValue locations;
-  if (nh.getParam("locations", locations) && locations.getType() == XmlRpc::XmlRpcValue::TypeStruct)
-    for (auto& [name, v] : locations) {
-      if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3)
-        throw airet::Error(nh.resolveName("locations/" + name) + ": expected [x, y, yaw]",
-                           "parameter");
+  if (tree.hasMember("locations") && tree["locations"].getType() == XmlRpcValue::TypeStruct)
+    for (auto& [name, v] : tree["locations"]) {
+      const std::string at = where + "/locations/" + name;
+      if (v.getType() != XmlRpcValue::TypeArray || v.size() != 3)
+        throw airet::Error(at + ": expected [x, y, yaw]", "parameter");
       std::array<double, 3> pose{};
-      for (int i = 0; i < 3; ++i)
-        pose[static_cast<std::size_t>(i)] = v[i].getType() == XmlRpc::XmlRpcValue::TypeInt
-                                                ? static_cast<int>(v[i])
-                                                : static_cast<double>(v[i]);
+      for (int i = 0; i < 3; ++i) {
+        if (v[i].getType() == XmlRpcValue::TypeInt)
+          pose[static_cast<std::size_t>(i)] = static_cast<int>(v[i]);
+        else if (v[i].getType() == XmlRpcValue::TypeDouble)
+          pose[static_cast<std::size_t>(i)] = static_cast<double>(v[i]);
+        else
+          throw airet::Error(at + ": expected [x, y, yaw] numbers", "parameter");
+      }
       o.locations[name] = pose;
     }
   return o;
+}
+
+BackendOptions read_backend_parameters(::ros::NodeHandle& nh, BackendOptions o) {
+  auto tree = parameter_tree(nh);  // one call to the parameter server
+  return backend_options_from(tree, nh.getNamespace(), std::move(o));
 }
 
 struct RosBackend::Impl {

@@ -2,6 +2,7 @@
 #include "airet/ros/core.hpp"
 
 #include <filesystem>
+#include <future>
 #include <mutex>
 #include <optional>
 
@@ -22,17 +23,15 @@ namespace fs = std::filesystem;
 namespace kn = knowledge;
 
 // The --kb paths plus the journals beside them, as `airet reason` loads them (the knowledge
-// room's load_with_journals), then the journal the node appends to.
-kn::KnowledgeBase load(const CoreOptions& options) {
+// room's load_with_journals), except the journal the node appends to (opened after).
+kn::KnowledgeBase load_files(const CoreOptions& options) {
   if (options.kb.empty())
     throw airet::Error("no knowledge: give --kb PATH (or the parameter ~kb)", "parameter");
   const std::vector<fs::path> paths(options.kb.begin(), options.kb.end());
   const fs::path write_journal = update_journal(options);
-  auto kb = kn::load_with_journals(
+  return kn::load_with_journals(
       paths, {}, {}, false,
       write_journal.empty() ? std::nullopt : std::optional<fs::path>(write_journal), false);
-  if (!write_journal.empty()) kb.open_journal(write_journal);
-  return kb;
 }
 
 reasoner::Options reasoner_options(const CoreOptions& o) {
@@ -53,9 +52,48 @@ std::string update_journal(const CoreOptions& options) {
   return options.kb.empty() ? "" : kn::journal_beside(options.kb.back()).string();
 }
 
+// Loading is split so that the thread reads only: the journal the node appends to is opened
+// (and replayed) by the Core that takes the knowledge, once the parameters have confirmed it.
+class Preloaded {
+ public:
+  explicit Preloaded(const CoreOptions& options)
+      : kb_paths(options.kb),
+        journal(update_journal(options)),
+        loading(std::async(std::launch::async, [options] { return load_files(options); })) {}
+
+  // The knowledge when it was loaded for these options (rethrows a load error), else nullopt.
+  std::optional<kn::KnowledgeBase> take(const CoreOptions& options) {
+    if (options.kb != kb_paths || update_journal(options) != journal || !loading.valid())
+      return std::nullopt;
+    return loading.get();
+  }
+
+ private:
+  std::vector<std::string> kb_paths;
+  std::string journal;
+  std::future<kn::KnowledgeBase> loading;
+};
+
+std::shared_ptr<Preloaded> preload(const CoreOptions& options) {
+  if (options.kb.empty()) return nullptr;
+  return std::make_shared<Preloaded>(options);
+}
+
+namespace {
+
+kn::KnowledgeBase load_or_take(const CoreOptions& options, Preloaded* preloaded) {
+  std::optional<kn::KnowledgeBase> kb;
+  if (preloaded) kb = preloaded->take(options);
+  if (!kb) kb = load_files(options);
+  if (const auto j = update_journal(options); !j.empty()) kb->open_journal(j);
+  return std::move(*kb);
+}
+
+}  // namespace
+
 struct Core::Impl {
-  explicit Impl(const CoreOptions& options)
-      : kb(load(options)), reasoner(kb, reasoner_options(options)) {}
+  Impl(const CoreOptions& options, Preloaded* preloaded)
+      : kb(load_or_take(options, preloaded)), reasoner(kb, reasoner_options(options)) {}
 
   void notify(const kn::Change& change) {
     if (!callback) return;
@@ -88,7 +126,8 @@ struct Core::Impl {
   kn::Subscription subscription;  // after kb: released first
 };
 
-Core::Core(const CoreOptions& options) : impl_(std::make_unique<Impl>(options)) {
+Core::Core(const CoreOptions& options, std::shared_ptr<Preloaded> preloaded)
+    : impl_(std::make_unique<Impl>(options, preloaded.get())) {
   impl_->subscription =
       impl_->kb.subscribe_all([impl = impl_.get()](const kn::Change& c) { impl->notify(c); });
 }

@@ -3,6 +3,7 @@
 // call or a crash.
 #include "airet/ros/node.hpp"
 
+#include <chrono>
 #include <exception>
 #include <sstream>
 #include <string>
@@ -50,8 +51,12 @@ bool answer(Response& response, Body body, std::string* kind = nullptr) {
 struct AiretNode::Impl {
   using MissionServer = actionlib::SimpleActionServer<airet_msgs::RunMissionAction>;
 
-  Impl(::ros::NodeHandle nh_, const NodeOptions& options_)
-      : nh(std::move(nh_)), options(options_), core(options.core) {
+  Impl(::ros::NodeHandle nh_, const NodeOptions& options_, std::shared_ptr<Preloaded> preloaded)
+      : nh(std::move(nh_)),
+        options(options_),
+        started(std::chrono::steady_clock::now()),
+        core(options.core, std::move(preloaded)),
+        loaded(std::chrono::steady_clock::now()) {
     decisions = nh.advertise<airet_msgs::Decision>(options.decision_topic, options.queue_size);
     changes =
         nh.advertise<airet_msgs::KnowledgeChange>(options.knowledge_topic, options.queue_size);
@@ -67,6 +72,7 @@ struct AiretNode::Impl {
     missions->start();
     // Last: clients wait for ~reason to know that the node is ready.
     services.push_back(nh.advertiseService("reason", &Impl::on_reason, this));
+    advertised = std::chrono::steady_clock::now();
   }
 
   bool on_reason(airet_msgs::Reason::Request& req, airet_msgs::Reason::Response& res) {
@@ -211,7 +217,9 @@ struct AiretNode::Impl {
 
   ::ros::NodeHandle nh;
   NodeOptions options;
+  std::chrono::steady_clock::time_point started;
   Core core;
+  std::chrono::steady_clock::time_point loaded, advertised;
   ::ros::Publisher decisions;
   ::ros::Publisher changes;
   ::ros::Subscriber faults;
@@ -220,12 +228,21 @@ struct AiretNode::Impl {
   std::unique_ptr<MissionServer> missions;  // last: stopped first
 };
 
-AiretNode::AiretNode(::ros::NodeHandle private_nh, const NodeOptions& options)
-    : impl_(std::make_unique<Impl>(std::move(private_nh), options)) {}
+AiretNode::AiretNode(::ros::NodeHandle private_nh, const NodeOptions& options,
+                     std::shared_ptr<Preloaded> preloaded)
+    : impl_(std::make_unique<Impl>(std::move(private_nh), options, std::move(preloaded))) {}
 AiretNode::~AiretNode() = default;
 
 Core& AiretNode::core() {
   return impl_->core;
+}
+
+double AiretNode::load_ms() const {
+  return std::chrono::duration<double, std::milli>(impl_->loaded - impl_->started).count();
+}
+
+double AiretNode::advertise_ms() const {
+  return std::chrono::duration<double, std::milli>(impl_->advertised - impl_->loaded).count();
 }
 
 }  // namespace airet::ros

@@ -1,22 +1,91 @@
 // The node's parameters (private namespace), their defaults and checks. docs/ros.md lists them.
+// Read with one call to the parameter server and written back with one (each call is an XML-RPC
+// round trip to the master: a parameter at a time cost tens of milliseconds of start-up).
 #include <string>
 #include <vector>
 
+#include <ros/ros.h>
+
 #include "airet/ros/node.hpp"
+#include "parameters.hpp"
 
 namespace airet::ros {
 
 namespace {
 
-// Takes the parameter when it is set, else publishes the default.
-template <typename T>
-void read(::ros::NodeHandle& nh, const std::string& name, T& value) {
-  if (!nh.hasParam(name)) {
-    nh.setParam(name, value);
-    return;
+using XmlRpc::XmlRpcValue;
+
+[[noreturn]] void wrong_type(const std::string& where) {
+  throw airet::Error(where + ": wrong type", "parameter");
+}
+
+}  // namespace
+
+XmlRpcValue parameter_tree(::ros::NodeHandle& nh) {
+  XmlRpcValue all;
+  if (!nh.getParam(nh.getNamespace(), all) || all.getType() != XmlRpcValue::TypeStruct)
+    return XmlRpcValue();  // becomes a struct when written to
+  return all;
+}
+
+bool take(XmlRpcValue& tree, const std::string& name, const std::string& where,
+          std::string& value) {
+  if (tree.getType() != XmlRpcValue::TypeStruct || !tree.hasMember(name)) return false;
+  auto& v = tree[name];
+  if (v.getType() != XmlRpcValue::TypeString) wrong_type(where);
+  value = static_cast<std::string>(v);
+  return true;
+}
+
+bool take(XmlRpcValue& tree, const std::string& name, const std::string& where, double& value) {
+  if (tree.getType() != XmlRpcValue::TypeStruct || !tree.hasMember(name)) return false;
+  auto& v = tree[name];
+  if (v.getType() == XmlRpcValue::TypeInt)
+    value = static_cast<int>(v);
+  else if (v.getType() == XmlRpcValue::TypeDouble)
+    value = static_cast<double>(v);
+  else
+    wrong_type(where);
+  return true;
+}
+
+bool take(XmlRpcValue& tree, const std::string& name, const std::string& where, int& value) {
+  if (tree.getType() != XmlRpcValue::TypeStruct || !tree.hasMember(name)) return false;
+  auto& v = tree[name];
+  if (v.getType() != XmlRpcValue::TypeInt) wrong_type(where);
+  value = static_cast<int>(v);
+  return true;
+}
+
+bool take(XmlRpcValue& tree, const std::string& name, const std::string& where, bool& value) {
+  if (tree.getType() != XmlRpcValue::TypeStruct || !tree.hasMember(name)) return false;
+  auto& v = tree[name];
+  if (v.getType() != XmlRpcValue::TypeBoolean) wrong_type(where);
+  value = static_cast<bool>(v);
+  return true;
+}
+
+bool take(XmlRpcValue& tree, const std::string& name, const std::string& where,
+          std::vector<std::string>& value) {
+  if (tree.getType() != XmlRpcValue::TypeStruct || !tree.hasMember(name)) return false;
+  auto& v = tree[name];
+  if (v.getType() != XmlRpcValue::TypeArray) wrong_type(where);
+  std::vector<std::string> out;
+  for (int i = 0; i < v.size(); ++i) {
+    if (v[i].getType() != XmlRpcValue::TypeString) wrong_type(where);
+    out.push_back(static_cast<std::string>(v[i]));
   }
-  if (!nh.getParam(name, value))
-    throw airet::Error(nh.resolveName(name) + ": wrong type", "parameter");
+  value = std::move(out);
+  return true;
+}
+
+namespace {
+
+XmlRpcValue to_xmlrpc(const std::vector<std::string>& v) {
+  XmlRpcValue out;
+  out.setSize(static_cast<int>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i) out[static_cast<int>(i)] = v[i];
+  return out;
 }
 
 void require_in_unit_interval(::ros::NodeHandle& nh, const std::string& name, double value,
@@ -30,33 +99,49 @@ void require_in_unit_interval(::ros::NodeHandle& nh, const std::string& name, do
 }  // namespace
 
 NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
-  if (o.core.kb.empty()) (void)nh.getParam("kb", o.core.kb);
-  nh.setParam("kb", o.core.kb);
-  if (nh.hasParam("journal")) read(nh, "journal", o.core.journal);
-  const auto journal = update_journal(o.core);
-  nh.setParam("journal", journal.empty() ? std::string("none") : journal);
-
-  read(nh, "infeasible_prior", o.core.infeasible_prior);
-  read(nh, "idle_prior", o.core.idle_prior);
-  read(nh, "default_failed_prior", o.core.default_failed_prior);
-  read(nh, "learning", o.core.learning);
-  read(nh, "learning_strength", o.core.learning_strength);
-  read(nh, "fault_topic", o.fault_topic);
-  read(nh, "decision_topic", o.decision_topic);
-  read(nh, "knowledge_topic", o.knowledge_topic);
-  read(nh, "queue_size", o.queue_size);
-  read(nh, "tick_period_s", o.tick_period_s);
-  ::ros::NodeHandle robot_nh(nh, "robot");
-  o.robot = read_backend_parameters(robot_nh, o.robot);
+  auto tree = parameter_tree(nh);
+  const auto get = [&](const char* name, auto& value) {
+    (void)take(tree, name, nh.resolveName(name), value);
+  };
+  if (o.core.kb.empty()) get("kb", o.core.kb);
+  get("journal", o.core.journal);
+  get("infeasible_prior", o.core.infeasible_prior);
+  get("idle_prior", o.core.idle_prior);
+  get("default_failed_prior", o.core.default_failed_prior);
+  get("learning", o.core.learning);
+  get("learning_strength", o.core.learning_strength);
+  get("fault_topic", o.fault_topic);
+  get("decision_topic", o.decision_topic);
+  get("knowledge_topic", o.knowledge_topic);
+  get("queue_size", o.queue_size);
+  get("tick_period_s", o.tick_period_s);
+  if (tree.getType() == XmlRpcValue::TypeStruct && tree.hasMember("robot"))
+    o.robot = backend_options_from(tree["robot"], nh.resolveName("robot"), o.robot);
   require_in_unit_interval(nh, "infeasible_prior", o.core.infeasible_prior, false);
   require_in_unit_interval(nh, "idle_prior", o.core.idle_prior, false);
   require_in_unit_interval(nh, "default_failed_prior", o.core.default_failed_prior, true);
   if (!(o.core.learning_strength > 0))
     throw airet::Error(nh.resolveName("learning_strength") + ": must be > 0", "parameter");
-  if (!(o.tick_period_s > 0))
-    throw airet::Error(nh.resolveName("tick_period_s") + ": must be > 0", "parameter");
   if (o.queue_size < 1)
     throw airet::Error(nh.resolveName("queue_size") + ": must be >= 1", "parameter");
+  if (!(o.tick_period_s > 0))
+    throw airet::Error(nh.resolveName("tick_period_s") + ": must be > 0", "parameter");
+
+  // The values in force, written back in one call (the ~robot/... tree as it was given).
+  const auto journal = update_journal(o.core);
+  tree["kb"] = to_xmlrpc(o.core.kb);
+  tree["journal"] = journal.empty() ? std::string("none") : journal;
+  tree["infeasible_prior"] = o.core.infeasible_prior;
+  tree["idle_prior"] = o.core.idle_prior;
+  tree["default_failed_prior"] = o.core.default_failed_prior;
+  tree["learning"] = o.core.learning;
+  tree["learning_strength"] = o.core.learning_strength;
+  tree["fault_topic"] = o.fault_topic;
+  tree["decision_topic"] = o.decision_topic;
+  tree["knowledge_topic"] = o.knowledge_topic;
+  tree["queue_size"] = o.queue_size;
+  tree["tick_period_s"] = o.tick_period_s;
+  nh.setParam(nh.getNamespace(), tree);
   return o;
 }
 

@@ -89,11 +89,17 @@ struct MissionReport {
   nlohmann::ordered_json report;
 };
 
+// Knowledge being loaded on a thread of its own (start-up: loading overlaps registering with
+// the ROS master). A Core made with options naming the same kb paths and journal takes it.
+class Preloaded;
+std::shared_ptr<Preloaded> preload(const CoreOptions& options);
+
 class Core {
  public:
-  // Loads the knowledge, replays the journals beside the kb paths and opens the update journal.
-  // Throws airet::Error naming file and line for knowledge that does not load.
-  explicit Core(const CoreOptions& options);
+  // Loads the knowledge, replays the journals beside the kb paths and opens the update journal
+  // (or takes `preloaded` when it was started with the same kb paths and journal). Throws
+  // airet::Error naming file and line for knowledge that does not load.
+  explicit Core(const CoreOptions& options, std::shared_ptr<Preloaded> preloaded = nullptr);
   ~Core();
   Core(const Core&) = delete;
   Core& operator=(const Core&) = delete;

@@ -37,12 +37,17 @@ class AiretNode {
  public:
   // Loads the knowledge and advertises everything on `private_nh` ("~"). Throws airet::Error
   // for knowledge that does not load (naming file and line).
-  AiretNode(::ros::NodeHandle private_nh, const NodeOptions& options);
+  AiretNode(::ros::NodeHandle private_nh, const NodeOptions& options,
+            std::shared_ptr<Preloaded> preloaded = nullptr);
   ~AiretNode();
   AiretNode(const AiretNode&) = delete;
   AiretNode& operator=(const AiretNode&) = delete;
 
   Core& core();
+  // Milliseconds the constructor spent loading the knowledge (and building the reasoner), and
+  // advertising the services, topics and the action.
+  double load_ms() const;
+  double advertise_ms() const;
 
  private:
   struct Impl;
