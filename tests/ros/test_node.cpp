@@ -300,4 +300,22 @@ TEST(RosLaunch, LaunchFileDeclaresTheNodeAndItsDefaults) {
   EXPECT_NE(text.find("/airet/fault_topic: faults"), std::string::npos) << text;
 }
 
+// The simulated robot's launch file: simulated time, the simulator and the node (includes
+// airet.launch).
+TEST(RosLaunch, SimLaunchFileRunsTheNodeOnTheSimulatedRobot) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("airet-roslaunch-sim-" + std::to_string(::getpid()) + ".out");
+  const std::string command = "bash -c 'source " + std::string(AIRET_ROS_SETUP) +
+                              " && roslaunch --dump-params airet_ros sim.launch' >" + out.string() +
+                              " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(out);
+  ASSERT_EQ(status, 0) << text;
+  EXPECT_NE(text.find("/use_sim_time: true"), std::string::npos) << text;
+  EXPECT_NE(text.find("/sim/rate: 10.0"), std::string::npos) << text;
+  EXPECT_NE(text.find("/airet/journal: none"), std::string::npos) << text;
+}
+
 }  // namespace

@@ -6,7 +6,9 @@
   <arg name="world" default="airlab"/>
   <arg name="journal" default="$(arg data)/worlds/$(arg world)/airet-updates.journal"/>
   <node pkg="airet_ros" type="airet_ros" name="airet" output="screen" required="true"
-        args="--kb $(arg data)/ontology --kb $(arg data)/worlds/$(arg world)">
+        args="--kb $(arg data)/ontology/airet.ttl --kb $(arg data)/ontology/airet-constraints.ttl --kb $(arg data)/worlds/$(arg world)">
+    <!-- The ontology's two Turtle files rather than the folder: the folder also holds airet.rdf
+         (the same triples as RDF/XML), which costs start-up time to read and compare. -->
     <!-- The defaults, written out: change them here or with rosparam before the node starts. -->
     <param name="journal" value="$(arg journal)"/>
     <param name="infeasible_prior" type="double" value="1.0e-16"/>
@@ -18,5 +20,6 @@
     <param name="decision_topic" value="decisions"/>
     <param name="knowledge_topic" value="knowledge_changes"/>
     <param name="queue_size" value="10"/>
+    <param name="tick_period_s" type="double" value="0.5"/>
   </node>
 </launch>
