@@ -3,9 +3,11 @@
 # It is an adapter beside the core: the `airet` command line and the installed package do not
 # link it; its node is its own program, build/bin/airet_ros.
 option(AIRET_ROS "Build the ROS 1 bridge (room ros) when ROS is installed" ON)
-# The sanitizer build (make sanitize) leaves it out unless asked: the ROS libraries it links
-# (roscpp, log4cxx, boost) are not instrumented, and the room has not been run under ASan yet.
-option(AIRET_ROS_SANITIZE "Build the ros room in the sanitizer build too" OFF)
+# The sanitizer build (make sanitize) builds it too: the ROS libraries it links (roscpp,
+# log4cxx, boost) are not instrumented, which ASan allows (their code is just not checked); the
+# node, the simulated robot and their tests ran clean under ASan+UBSan with leak detection
+# (docs/ros.md, "Sanitizers"). -DAIRET_ROS_SANITIZE=OFF leaves the room out of it.
+option(AIRET_ROS_SANITIZE "Build the ros room in the sanitizer build too" ON)
 if(NOT AIRET_ROS OR (AIRET_SANITIZE AND NOT AIRET_ROS_SANITIZE))
   return()
 endif()
