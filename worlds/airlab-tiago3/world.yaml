@@ -1,7 +1,7 @@
 # Tiago3's additions to the AIR-lab store as they truly are (the simulator's truth); the robot's
-# beliefs are the Turtle beside this file. The worked example of docs/ontology.md. Each section
-# given here replaces the AIR-lab world's whole section (docs/world.md), so places and products
-# restate the AIR-lab ones before adding ShelfD and PeanutButter1; the robots are Tiago3 alone.
+# beliefs are the Turtle beside this file. The worked example of docs/ontology.md. It extends the
+# AIR-lab world item by item (docs/world.md): ShelfD and PeanutButter1 are added to its places and
+# products; the robots, given as a list, replace its robots whole, so Tiago3 is the only one.
 # Check that both sides agree: airet sim check worlds/airlab-tiago3/world.yaml --kb ontology
 #   --kb worlds/airlab-tiago3
 airet_world: 1
@@ -9,80 +9,21 @@ extends: ../airlab/world.yaml
 name: airlab-tiago3
 
 places:
-  - name: ShelfA
-    type: shelf
-    position: [3.0, 1.0]
-    width: 1.0
-    height: 0.35
-    depth: 0.40
-    slots:
-      - {name: ShelfA1, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
-      - {name: ShelfA2, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
-      - {name: ShelfA3, width: 0.25, height: 0.35, depth: 0.40, elevation: 1.20}
-  - name: ShelfB
-    type: shelf
-    position: [3.0, -1.0]
-    width: 1.0
-    height: 0.35
-    depth: 0.40
-    slots:
-      - {name: ShelfB1, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
-      - {name: ShelfB2, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
-      - {name: ShelfB3, width: 0.25, height: 0.35, depth: 0.40, elevation: 1.20}
-  - name: ShelfC
-    type: shelf
-    position: [5.0, 1.0]
-    width: 1.0
-    height: 0.35
-    depth: 0.40
-    slots:
-      - {name: ShelfC1, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
-      - {name: ShelfC2, width: 0.25, height: 0.35, depth: 0.40, elevation: 0.80}
-      - {name: ShelfC3, width: 0.25, height: 0.35, depth: 0.40, elevation: 1.20}
-  - name: Table1
-    type: table
-    position: [1.0, 2.0]
-    width: 1.2
-    height: 0.60
-    depth: 0.60
-    slots:
-      - {name: Table1Spot1, width: 0.30, height: 0.60, depth: 0.40, elevation: 0.75}
-      - {name: Table1Spot2, width: 0.30, height: 0.60, depth: 0.40, elevation: 0.75}
-      - {name: Table1Spot3, width: 0.30, height: 0.60, depth: 0.40, elevation: 0.75}
-  - name: Basket1
-    type: basket
-    position: [1.0, -2.0]
-    width: 0.45
-    height: 0.25
-    depth: 0.35
-    slots:
-      - {name: Basket1Spot1, width: 0.22, height: 0.25, depth: 0.35, elevation: 0.60}
-      - {name: Basket1Spot2, width: 0.22, height: 0.25, depth: 0.35, elevation: 0.60}
-  - name: ShelfD
-    type: shelf
-    position: [2.0, 0.5]
-    width: 0.50
-    height: 0.30
-    depth: 0.40
-    slots:
-      - {name: ShelfD1, width: 0.25, height: 0.30, depth: 0.40, elevation: 0.50}
-      - {name: ShelfD2, width: 0.25, height: 0.30, depth: 0.40, elevation: 0.50}
+  merge:
+    - name: ShelfD
+      type: shelf
+      position: [2.0, 0.5]
+      width: 0.50
+      height: 0.30
+      depth: 0.40
+      slots:
+        - {name: ShelfD1, width: 0.25, height: 0.30, depth: 0.40, elevation: 0.50}
+        - {name: ShelfD2, width: 0.25, height: 0.30, depth: 0.40, elevation: 0.50}
 
 products:
-  - {name: CerealBox1, shape: box, width: 0.20, depth: 0.07, height: 0.30, mass: 0.50,
-     material: cardboard, slot: ShelfA1}
-  - {name: TomatoBox1, shape: box, width: 0.10, depth: 0.06, height: 0.15, mass: 0.40,
-     material: cardboard, slot: ShelfB1}
-  - {name: YoghurtBottle1, shape: cylinder, diameter: 0.07, height: 0.18, mass: 0.50,
-     material: plastic, slot: ShelfC1}
-  - {name: Hagelslag1, shape: box, width: 0.09, depth: 0.05, height: 0.16, mass: 0.40,
-     material: cardboard, slot: Table1Spot1}
-  - {name: TeaBox1, shape: box, width: 0.14, depth: 0.07, height: 0.08, mass: 0.10,
-     material: cardboard, slot: Table1Spot2}
-  - {name: Milk1, shape: box, width: 0.07, depth: 0.07, height: 0.20, mass: 1.05,
-     material: cardboard, slot: ShelfA2}
-  - {name: PeanutButter1, shape: cylinder, diameter: 0.08, height: 0.11, mass: 0.55,
-     material: glass, slot: ShelfD1}
+  merge:
+    - {name: PeanutButter1, shape: cylinder, diameter: 0.08, height: 0.11, mass: 0.55,
+       material: glass, slot: ShelfD1}
 
 robots:
   # Servo-electric gripper on the left arm, vacuum on the right: Tiago2 mirrored.
