@@ -2,8 +2,8 @@
 """Docs that cannot rot: every command a checked page shows is run, and what the page says about
 it is checked.
 
-Which pages: those listed in tests/docs/pages.txt (one path per line, relative to the repository).
-A page joins by adding a line there.
+Which pages: those listed in tests/docs/pages.txt (one path per line, relative to the repository),
+which must list the README and every page of docs/.
 
 What is a command: every line of a fenced block marked `sh`, `shell`, `console` or `bash` (but
 comments), and in a block with no language (which also shows output and synopses) every line that
@@ -481,10 +481,17 @@ def main():
     with open(os.path.join(here, "pages.txt"), encoding="utf-8") as f:
         pages = [p.strip() for p in f if p.strip() and not p.lstrip().startswith("#")]
     not_run = load_not_run(os.path.join(here, "not-run.txt"))
+    failures = []
+    # Every page of the README and docs/ is checked: a new page cannot be left out by mistake.
+    shown = ["README.md"] + sorted(f"docs/{f}" for f in os.listdir(os.path.join(args.root, "docs"))
+                                   if f.endswith(".md"))
+    if not args.needs or "none" in args.needs:
+        failures += [f"{page}: not listed in tests/docs/pages.txt" for page in shown
+                     if page not in pages]
     available = {"airetd": bool(args.airetd),
                  "rosmaster": bool(args.rosmaster and args.airet_ros and args.ros_prefix)}
     helps = Help(args.airet, args.root, args.timeout)
-    failures, ran, listed, inline, checked, skipped = [], 0, 0, 0, 0, []
+    ran, listed, inline, checked, skipped = 0, 0, 0, 0, []
     for page in pages:
         path = os.path.join(args.root, page)
         if not os.path.exists(path):
