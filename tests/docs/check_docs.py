@@ -10,34 +10,40 @@ comments), and in a block with no language (which also shows output and synopses
 starts with `airet `, `build/bin/airet ` or `$ `. A backslash at the end continues a line; ` # …`
 after it is a comment. Other fenced blocks (turtle, yaml, cpp, json, python) are not commands.
 
+Where: the commands of a page run in order, through bash, in a scratch folder of their own that
+holds copies of ontology/, worlds/, scenarios/ and trees/ (so a journal or a token file a command
+writes lands there, never in the repository), links to the rest of the repository, and build/bin
+with the built programs (also first on PATH, so `airet` is the built binary) and build/ros. Lines
+that only assign variables, `export` or `source` keep their effect for the page's later commands.
+The page's commands share that folder: a `kb set` is seen by the `reason` below it.
+
 How it is checked:
   * A synopsis line (it shows placeholders: `PATH...`, `[--json]`, `a|b`, `FILE.xml`, `…`) is run
     as `airet SUBCOMMAND --help`, which must exit 0 and list every `--option` the line shows.
-  * Any other `airet` line is run from the repository root with `airet` replaced by the built
-    binary. It must exit with the status its comment states (`# exit 1`), else 0, and print (on
-    stdout or stderr) every text its comment quotes after `prints` (`# prints "E=0.0259"`).
-  * A command that is not `airet` (make, cmake, python3 ...) must be listed, with the reason it is
-    not run here, in tests/docs/not-run.txt as `PAGE: COMMAND-PREFIX  # reason`; so is an `airet`
-    command too slow for the test suite (checked elsewhere: the reason says where).
+  * Any other command must exit with the status its comment states (`# exit 1`), else 0, and
+    print (on stdout or stderr) every text its comment quotes after `prints`
+    (`# prints "E=0.0259"`).
+  * On a page without a directive (below) only `airet` commands run: any other (make, cmake,
+    python3 ...) must be listed, with the reason it is not run here, in tests/docs/not-run.txt as
+    `PAGE: COMMAND-PREFIX  # reason`; so is an `airet` command too slow for the test suite
+    (checked elsewhere: the reason says where).
 
-Pages whose commands need a running service (an HTML comment in the page, invisible when rendered):
+Pages whose commands need a running service (an HTML comment in the page, invisible when rendered;
+every command of such a page runs, not only `airet`, but for those listed in not-run.txt):
   * `<!-- check_docs: airetd HOST:PORT -->`: the page starts airetd itself (its line starting
     with `build/bin/airetd `); that line runs in the background on a free loopback port, which
     replaces HOST:PORT in every command of the page, and the next command runs once
     `GET /v1/health` answers 200. At the end of the page airetd gets SIGTERM and must exit 0.
+    curl fails on an HTTP status >= 400 (a .curlrc with `fail-with-body`), so an error answer is
+    an exit status the page must state.
   * `<!-- check_docs: rosmaster -->`: the page's `roscore &` (or `rosmaster --core &`) starts a
     private rosmaster on a free loopback port (ROS_MASTER_URI, ROS_IP=127.0.0.1, ROS_HOME in the
     scratch folder); its line starting with `build/bin/airet_ros ` runs in the background until
     the node's `/airet/reason` service is advertised, and is stopped with SIGINT at the end (exit
     0). Such a page is checked only when the ros room is built (--rosmaster and --ros-prefix).
-  Every command of such a page (not only `airet`) runs through bash in a scratch folder that
-  holds copies of ontology/, worlds/, scenarios/ and trees/ (so journals and token files are
-  written there, never in the repository), links to the rest of the repository, build/bin with
-  the built programs and build/ros. Lines that only assign variables, `export` or `source` keep
-  their effect for the page's later commands. curl fails on an HTTP status >= 400 (a .curlrc with
-  `fail-with-body`), so an error answer is an exit status the page must state. A command that
-  streams until stopped (`rostopic echo`, `curl -N`) must still be running, or have exited 0,
-  after a few seconds; it is then stopped.
+  A command that streams until stopped (`rostopic echo`, `curl -N`) must still be running, or
+  have exited 0, after a few seconds; it is then stopped. Any other line ending in `&` runs in the
+  background until the page ends.
 
 Commands written in prose: every inline `airet …` code span of a checked page names subcommands
 that `airet … --help` lists (alternatives `a|b` or `a/b` each), options that its `--help` lists
@@ -274,13 +280,6 @@ def check_inline(helps, root, span):
     return problems
 
 
-def check_run(airet, root, command, comment, timeout):
-    argv = shlex.split(command)
-    argv[0] = airet
-    status, text = run(argv, root, timeout)
-    return expectations(status, text, comment)
-
-
 def expectations(status, text, comment):
     """What the command's comment states (`exit N`, `prints "…"`) against what it did."""
     expected = 0
@@ -343,7 +342,7 @@ def wait_until(ready, process, seconds=READY_SECONDS):
 
 
 class ScratchPage:
-    """Runs the commands of a page with a directive (see the module's comment)."""
+    """Runs the commands of a page in a scratch folder (see the module's comment)."""
 
     def __init__(self, page, args, found, failures):
         self.page, self.args, self.found, self.failures = page, args, found, failures
@@ -511,33 +510,24 @@ def main():
             skipped.append(f"{page} (needs {', '.join(missing)})")
             continue
         checked += 1
-        scratch = ScratchPage(page, args, found, failures) if found else None
+        scratch = ScratchPage(page, args, found, failures)
         try:
             for line, command, comment in commands(path):
                 where = f"{page}:{line}"
                 if any(p == page and command.startswith(prefix) for p, prefix in not_run):
                     listed += 1
                     continue
-                if args.verbose:
-                    print(f"{where}: {command}", file=sys.stderr)
-                if scratch:
-                    ran += 1
-                    if not scratch.step(where, command, comment):
-                        break
-                    continue
-                if not is_airet(command):
+                if not found and not is_airet(command):
                     failures.append(f"{where}: `{command}` is not run here: list it with the reason "
                                     "in tests/docs/not-run.txt")
                     continue
+                if args.verbose:
+                    print(f"{where}: {command}", file=sys.stderr)
                 ran += 1
-                if PLACEHOLDER.search(command.split(" ", 1)[1]):
-                    problems = check_synopsis(args.airet, args.root, command, args.timeout)
-                else:
-                    problems = check_run(args.airet, args.root, command, comment, args.timeout)
-                failures += [f"{where}: `{command}`: {p}" for p in problems]
+                if not scratch.step(where, command, comment):
+                    break
         finally:
-            if scratch:
-                scratch.finish()
+            scratch.finish()
         for line, span in inline_commands(path):
             if any(p == page and prefix.startswith("inline ") and span.startswith(prefix[7:])
                    for p, prefix in not_run):
