@@ -52,6 +52,9 @@ that exist. Such spans are checked, not run: prose names a command or a part of 
 fenced blocks above show the commands that run. An inline span that names what does not exist yet
 is listed in not-run.txt as `PAGE: inline PREFIX  # reason`.
 
+Links: every Markdown link of a checked page that is not http(s) or mailto leads to a file inside
+the repository, and with `#anchor` into a Markdown file, to one of its headings.
+
 Exit status 0 when every check passed; otherwise each failure is printed as PAGE:LINE: what.
 """
 import argparse
@@ -144,6 +147,37 @@ def inline_commands(page_path):
         if re.match(r"(build/bin/)?airet\s", span):
             out.append((text.count("\n", 0, m.start()) + 1, span))
     return out
+
+
+def slug(heading):
+    """GitHub's anchor of a Markdown heading."""
+    text = re.sub(r"[^\w\- ]", "", heading.strip().lower().replace("`", ""))
+    return text.replace(" ", "-")
+
+
+def check_links(root, page, page_path):
+    """Every link in prose leads to a file in the repository (and to a heading there, with #)."""
+    text = prose(page_path)
+    problems = []
+    targets = [(m.start(), m.group(1)) for m in re.finditer(r"\]\(([^)\s]+)(?:\s+\"[^\"]*\")?\)", text)]
+    targets += [(m.start(), m.group(1)) for m in re.finditer(r"^\s*\[[^\]]+\]:\s*(\S+)", text, re.M)]
+    real_root = os.path.realpath(root)
+    for at, target in targets:
+        where = f"{page}:{text.count(chr(10), 0, at) + 1}"
+        if re.match(r"^(https?|mailto):", target):
+            continue
+        file, _, anchor = target.partition("#")
+        path = os.path.realpath(os.path.join(os.path.dirname(page_path), file)) if file else page_path
+        if not (path == real_root or path.startswith(real_root + os.sep)):
+            problems.append(f"{where}: the link {target} leads out of the repository")
+        elif not os.path.exists(path):
+            problems.append(f"{where}: the link {target} leads to no file")
+        elif anchor and path.endswith(".md"):
+            with open(path, encoding="utf-8") as f:
+                headings = [slug(h) for h in re.findall(r"^#+\s+(.*)$", prose(path), re.M)]
+            if anchor not in headings:
+                problems.append(f"{where}: the link {target}: {file or page} has no heading #{anchor}")
+    return problems
 
 
 def directives(page_path):
@@ -528,6 +562,7 @@ def main():
                     break
         finally:
             scratch.finish()
+        failures += check_links(args.root, page, path)
         for line, span in inline_commands(path):
             if any(p == page and prefix.startswith("inline ") and span.startswith(prefix[7:])
                    for p, prefix in not_run):
