@@ -22,7 +22,7 @@ How it is checked:
     as `airet SUBCOMMAND --help`, which must exit 0 and list every `--option` the line shows.
   * Any other command must exit with the status its comment states (`# exit 1`), else 0, and
     print (on stdout or stderr) every text its comment quotes after `prints`
-    (`# prints "E=0.0259"`).
+    (`# prints "E=0.0259"`), in the order given with `then` (`# prints "failed" then "fault"`).
   * On a page without a directive (below) only `airet` commands run: any other (make, cmake,
     python3 ...) must be listed, with the reason it is not run here, in tests/docs/not-run.txt as
     `PAGE: COMMAND-PREFIX  # reason`; so is an `airet` command too slow for the test suite
@@ -323,9 +323,16 @@ def expectations(status, text, comment):
     problems = []
     if status != expected:
         problems.append(f"exited {status}, the page says {expected}: {text.strip()[-400:]}")
-    for quoted in re.findall(r'prints "([^"]+)"', comment):
-        if quoted not in text:
-            problems.append(f'does not print "{quoted}"')
+    # `prints "A" then "B"`: both, B after A (the order of a narration).
+    for chain in re.findall(r'prints ("[^"]+"(?:\s+then\s+"[^"]+")*)', comment):
+        at = 0
+        for quoted in re.findall(r'"([^"]+)"', chain):
+            found = text.find(quoted, at)
+            if found < 0:
+                problems.append(f'does not print "{quoted}"' +
+                                (" after what comes before it" if quoted in text else ""))
+                break
+            at = found + len(quoted)
     return problems
 
 
