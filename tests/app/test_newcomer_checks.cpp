@@ -164,3 +164,37 @@ TEST(NewcomerChecks, AiretRunRefusesABadPortBeforeAnyTrial) {
             std::string::npos)
       << r.err;
 }
+
+// `reason` on a store `kb check` refuses: an action's prior node described nowhere is named as a
+// warning at its line, and the action is undecided rather than given a made-up E.
+TEST(NewcomerChecks, ReasonWarnsAboutAPriorNodeDescribedNowhere) {
+  TempDir dir;
+  const auto extra = dir.write("extra.ttl", std::string(kPrefixes) +
+                                                "lab:PickVacBoxTiago2Left airet:hasPriorOverPlans "
+                                                "lab:E_Missing .\n");
+  const auto r = run_cli({"reason", "--kb", source_path("ontology").string(), "--kb",
+                          source_path("worlds/airlab").string(), "--kb", extra.string(), "--robot",
+                          "Tiago2", "--task", "pick", "--object", "CerealBox1"});
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find(extra.string() + ":5: warning: lab:E_Missing (a prior node of "
+                                        "lab:PickVacBoxTiago2Left) is described nowhere"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("(`airet kb check` refuses this store)"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("not decidable: prior node lab:E_Missing has no sub-factors"),
+            std::string::npos)
+      << r.out;
+}
+
+// bt check with the knowledge names an unknown place as it names an unknown product.
+TEST(NewcomerChecks, BtCheckWithKnowledgeNamesAnUnknownPlace) {
+  TempDir dir;
+  const auto file =
+      dir.write("t.xml", tree("<IsPlacedAt object=\"CerealBox1\" target=\"Baskett1\"/>\n"));
+  const auto r = run_cli({"bt", "check", file.string(), "--kb", source_path("ontology").string(),
+                          "--kb", source_path("worlds/airlab").string()});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find(file.string() + ":4: error: IsPlacedAt: target=\"Baskett1\" names nothing"),
+            std::string::npos)
+      << r.err;
+}

@@ -101,3 +101,45 @@ TEST(WorkedExample, SimCheckListsAProductWiderInTheWorld) {
   EXPECT_NE(r.err.find("CerealBox1 name: knowledge a product, world (none)"), std::string::npos)
       << r.err;
 }
+
+// A mass and a gripper limit that disagree are listed too, each at the line of the knowledge.
+TEST(WorkedExample, SimCheckListsAMassAndAGripperLimitThatDisagree) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("airet-worked-example-limits-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto world = dir / "world.yaml";
+  std::ofstream(world)
+      << "airet_world: 1\nextends: " << source_path("worlds/airlab-tiago3/world.yaml").string()
+      << "\nproducts:\n  merge:\n"
+         "    - {name: PeanutButter1, shape: cylinder, diameter: 0.08, height: 0.11, mass: 0.65,\n"
+         "       material: glass, slot: ShelfD1}\n"
+         "robots:\n"
+         "  - name: Tiago3\n"
+         "    start: Home\n"
+         "    mobile_base: {name: MobileBaseTiago3, speed: 0.5}\n"
+         "    torso: {name: TorsoTiago3, reach_min: 0.40, reach_max: 1.50}\n"
+         "    arms:\n"
+         "      - name: RightArmTiago3\n"
+         "        side: right\n"
+         "        payload: 2.0\n"
+         "        gripper: {name: VacuumGripTiago3, type: vacuum, min_contact_width: 0.04,\n"
+         "                  payload: 1.0, holds_surfaces: [cardboard, plastic, glass]}\n"
+         "      - name: LeftArmTiago3\n"
+         "        side: left\n"
+         "        payload: 2.0\n"
+         "        gripper: {name: ServoGripLeftTiago3, type: servo_electric, max_opening: 0.20,\n"
+         "                  payload: 1.5}\n";
+  const auto r = run_cli(with_kb({"sim", "check", world.string()}));
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  const std::string store = source_path("worlds/airlab-tiago3/store.ttl").string();
+  const std::string robot = source_path("worlds/airlab-tiago3/robot.ttl").string();
+  EXPECT_NE(r.err.find(store + ":25: PeanutButter1 airet:mass: knowledge 0.55, world 0.65"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(
+      r.err.find(robot + ":95: ServoGripLeftTiago3 airet:gripMaxWidth: knowledge 0.15, world 0.2"),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("disagrees with the world in 2 place(s)"), std::string::npos) << r.out;
+}
