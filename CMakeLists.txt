@@ -61,6 +61,9 @@ foreach(room IN LISTS AIRET_ALL_ROOMS)
     endif()
   endif()
 endforeach()
+# The test kit (one timer, latency percentiles, generated stores): benchmarks, scale tests and the
+# `airet bench` subcommands share it; the rooms' libraries and the installed package do not.
+add_subdirectory(tests/testkit)
 add_subdirectory(src/app)
 include(cmake/AiretInstall.cmake)
 if(AIRET_BUILD_EXAMPLES AND "agent" IN_LIST AIRET_BUILT_ROOMS)

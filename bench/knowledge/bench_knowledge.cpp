@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "airet/knowledge/knowledge.hpp"
+#include "airet/testkit/synthetic.hpp"
 
 namespace kn = airet::knowledge;
 
@@ -32,7 +33,8 @@ void BM_LoadAirlabStore(benchmark::State& state) {
 BENCHMARK(BM_LoadAirlabStore)->Unit(benchmark::kMillisecond);
 
 void BM_LoadGeneratedStore(benchmark::State& state) {
-  const std::string text = kn::synthetic_store_turtle(static_cast<std::size_t>(state.range(0)));
+  const std::string text =
+      airet::testkit::synthetic_triples_turtle(static_cast<std::size_t>(state.range(0)));
   std::size_t inferred = 0;
   for (auto _ : state) {
     kn::KnowledgeBase kb;
@@ -49,7 +51,8 @@ struct Lookup {
   std::vector<kn::TermId> subjects;
   kn::TermId width = kn::kNoTerm, part = kn::kNoTerm;
   Lookup() {
-    kb.load_text(kn::synthetic_store_turtle(100000), kn::Syntax::Turtle, "generated.ttl");
+    kb.load_text(airet::testkit::synthetic_triples_turtle(100000), kn::Syntax::Turtle,
+                 "generated.ttl");
     width = kb.require("airet:width");
     part = kb.require("airet:hasPart");
     for (int i = 0; i < 4096; ++i) subjects.push_back(kb.require("lab:I" + std::to_string(i * 3)));

@@ -1,7 +1,7 @@
 # The `airet` command line. Each room contributes its subcommands in <room>_commands.cpp, which
 # defines airet::app::add_<room>_commands(CLI::App& app, CLI::App& bench); the registration list
 # is generated from the rooms that are built.
-set(_sources main.cpp bench_timing.cpp data_dir.cpp json_error.cpp)
+set(_sources main.cpp data_dir.cpp json_error.cpp)
 set(_decls "")
 set(_calls "")
 set(_rooms "")
@@ -28,7 +28,7 @@ add_executable(airet ${_sources} ${CMAKE_CURRENT_BINARY_DIR}/registered_commands
 target_include_directories(airet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The bundled data (scenarios/, trees/, worlds/, ontology/) is found at run time by
 # data_directory() (data_dir.cpp): no source path is compiled in.
-target_link_libraries(airet PRIVATE ${_rooms} CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
+target_link_libraries(airet PRIVATE ${_rooms} airet::testkit CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                                     airet_build_flags)
 # json_error.cpp names the errors of the rooms that are built; the other files call rooms beyond
 # their own when those are built.

@@ -20,12 +20,16 @@
 #include "airet/agent/port_check.hpp"
 #include "airet/knowledge/knowledge_base.hpp"
 #endif
-#include "bench_timing.hpp"
+#include "airet/testkit/latency.hpp"
 #include "command.hpp"
 #include "node_palette.hpp"
 
 namespace airet::app {
 namespace {
+
+using testkit::Latency;
+using testkit::measure;
+using testkit::print_latencies;
 
 using namespace airet::bt;
 

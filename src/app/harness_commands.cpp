@@ -19,7 +19,8 @@
 #include "airet/harness/mission.hpp"
 #include "airet/harness/scenario.hpp"
 #include "airet/harness/sweep.hpp"
-#include "bench_timing.hpp"
+#include "airet/testkit/latency.hpp"
+#include "airet/testkit/timer.hpp"
 #include "command.hpp"
 #include "data_dir.hpp"
 #include "kb_loading.hpp"
@@ -27,6 +28,11 @@
 
 namespace airet::app {
 namespace {
+
+using testkit::Latency;
+using testkit::measure;
+using testkit::print_latencies;
+using testkit::summarize;
 
 namespace fs = std::filesystem;
 
@@ -172,7 +178,6 @@ void run_sweep(const SweepArgs& args) {
 // a freshly started trial (its setup is not timed), so the reasoner's cache is cold, as it is the
 // first time a mission meets a task.
 std::vector<Latency> benchmark_decisions(const fs::path& root) {
-  using Clock = std::chrono::steady_clock;
   std::vector<Latency> results;
   for (const char* id : {"1-B", "2-A", "3-A"}) {
     const auto scenario = harness::load_scenario(root / "scenarios" / (std::string(id) + ".yaml"));
@@ -180,16 +185,14 @@ std::vector<Latency> benchmark_decisions(const fs::path& root) {
     std::vector<double> first_tick, warm_tick;
     for (int i = 0; i < 300; ++i) {
       auto trial = mission.start(scenario.seed, {}, false);
-      auto t0 = Clock::now();
+      testkit::Timer timer;
       trial->tick();
-      auto t1 = Clock::now();
-      first_tick.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      first_tick.push_back(timer.wall_us());
       // The next tick decides again with the reasoner's answer cached (a skill may be running).
       trial->advance();
-      t0 = Clock::now();
+      timer.restart();
       trial->tick();
-      t1 = Clock::now();
-      warm_tick.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      warm_tick.push_back(timer.wall_us());
     }
     results.push_back(
         summarize(fmt::format("decision {} first tick (cold reasoner)", id), first_tick));

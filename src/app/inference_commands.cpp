@@ -6,11 +6,15 @@
 
 #include "airet/inference/benchmarks.hpp"
 #include "airet/inference/io.hpp"
-#include "bench_timing.hpp"
+#include "airet/testkit/latency.hpp"
 #include "command.hpp"
 
 namespace airet::app {
 namespace {
+
+using testkit::Latency;
+using testkit::measure;
+using testkit::print_latencies;
 
 // A policy as its actions: one [u_f0,u_f1,...] per step, e.g. "[1]" or "[0,1] [1,1]".
 std::string policy_name(const inference::Policy& policy) {

@@ -30,7 +30,9 @@
 #ifdef AIRET_HAS_REASONER
 #include "airet/reasoner/model_check.hpp"
 #endif
-#include "bench_timing.hpp"
+#include "airet/testkit/latency.hpp"
+#include "airet/testkit/synthetic.hpp"
+#include "airet/testkit/timer.hpp"
 #include "command.hpp"
 #include "kb_loading.hpp"
 #include "remote.hpp"
@@ -41,6 +43,10 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace kn = airet::knowledge;
+using testkit::Latency;
+using testkit::machine_description;
+using testkit::measure;
+using testkit::print_latencies;
 
 struct KbArgs {
   std::vector<std::string> paths;
@@ -410,16 +416,6 @@ void add_stats(CLI::App& kb_cmd) {
 
 // ---- bench kb ---------------------------------------------------------------------------------
 
-double process_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
-}
-double wall_ms() {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 std::size_t heap_bytes() {
   const struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
@@ -462,21 +458,21 @@ ScaleRow measure_scale(std::size_t target, const std::string& tbox, const fs::pa
   row.target = target;
   const fs::path file = dir / fmt::format("store-{}.ttl", target);
   {
-    const std::string text = tbox.empty() ? kn::synthetic_store_turtle(target)
-                                          : kn::synthetic_airlab_store_turtle(target, tbox);
+    const std::string text = tbox.empty() ? testkit::synthetic_triples_turtle(target)
+                                          : testkit::synthetic_airlab_store_turtle(target, tbox);
     std::ofstream(file, std::ios::binary) << text;
   }
   const std::size_t heap0 = heap_bytes();
-  const double cpu0 = process_cpu_ms(), wall0 = wall_ms();
+  testkit::Timer timer;
   auto kb = std::make_unique<kn::KnowledgeBase>(kn::KnowledgeBase::load({file}));
-  row.cpu_ms = process_cpu_ms() - cpu0;
-  row.wall_ms = wall_ms() - wall0;
+  row.cpu_ms = timer.process_cpu_ms();
+  row.wall_ms = timer.wall_ms();
   row.bytes = heap_bytes() - heap0;
   row.asserted = kb->stats().asserted_triples;
   row.inferred = kb->stats().inferred_triples;
-  const double t0 = wall_ms();
+  timer.restart();
   kb.reset();
-  row.teardown_ms = wall_ms() - t0;
+  row.teardown_ms = timer.wall_ms();
   row.serdi_ms = serdi_cpu_ms(file);
   fs::remove(file);
   return row;
@@ -548,7 +544,7 @@ void add_bench(CLI::App& bench) {
     for (std::size_t n : *sizes) rows.push_back(measure_scale(n, tbox, dir));
     fs::remove_all(dir);
 
-    const std::string text = kn::synthetic_store_turtle(*triples);
+    const std::string text = testkit::synthetic_triples_turtle(*triples);
     kn::KnowledgeBase big;
     results.push_back(measure(
         fmt::format("kb: load generated {}-triple store", *triples),

@@ -12,8 +12,9 @@
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/reasoner/model_check.hpp"
 #include "airet/reasoner/reasoner.hpp"
-#include "airet/reasoner/synthetic_store.hpp"
-#include "bench_timing.hpp"
+#include "airet/testkit/latency.hpp"
+#include "airet/testkit/synthetic.hpp"
+#include "airet/testkit/timer.hpp"
 #include "command.hpp"
 #include "kb_loading.hpp"
 #include "remote.hpp"
@@ -21,6 +22,11 @@
 namespace airet::app {
 
 namespace {
+
+using testkit::Latency;
+using testkit::measure;
+using testkit::print_latencies;
+using testkit::summarize;
 
 struct ReasonArgs {
   std::vector<std::string> kb;
@@ -112,19 +118,6 @@ reasoner::Query pick_query(const std::string& robot, const std::string& object) 
   return q;
 }
 
-Latency latency_of(std::string name, std::vector<double> us) {
-  std::sort(us.begin(), us.end());
-  Latency l;
-  l.name = std::move(name);
-  l.samples = us.size();
-  if (us.empty()) return l;  // --samples 0: nothing measured
-  l.p50_us = us[us.size() / 2];
-  l.p99_us = us[std::min(us.size() - 1, us.size() * 99 / 100)];
-  l.min_us = us.front();
-  for (double v : us) l.mean_us += v / static_cast<double>(us.size());
-  return l;
-}
-
 void run_reasoner_bench(const ReasonerBenchArgs& args) {
   std::vector<std::filesystem::path> paths(args.kb.begin(), args.kb.end());
   if (paths.empty()) paths = default_airlab();
@@ -143,13 +136,13 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
       {"case 3 Tiago1 pick YoghurtBottle1", "Tiago1", "YoghurtBottle1", false},
       {"case 4 Tiago1 pick TomatoBox1, left servo failed", "Tiago1", "TomatoBox1", true}};
   {
-    const auto start = std::chrono::steady_clock::now();
+    const testkit::Timer timer;
     auto probe = knowledge::KnowledgeBase::load(paths);
-    const std::chrono::duration<double, std::micro> load = std::chrono::steady_clock::now() - start;
+    const double load_us = timer.wall_us();
     Latency l;
     l.name = "load AIR-lab store (once)";
     l.samples = 1;
-    l.p50_us = l.p99_us = l.mean_us = l.min_us = load.count();
+    l.p50_us = l.p99_us = l.mean_us = l.min_us = load_us;
     results.push_back(l);
   }
   for (const Case& c : cases) {
@@ -173,12 +166,12 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
     std::vector<double> us;
     for (std::size_t i = 0; i < n + 100; ++i) {
       kb.set(robot, comment, knowledge::Value::text(i % 2 ? "a" : "b"));
-      const auto start = std::chrono::steady_clock::now();
+      const testkit::Timer timer;
       (void)r.reason(q);
-      const std::chrono::duration<double, std::micro> e = std::chrono::steady_clock::now() - start;
-      if (i >= 100) us.push_back(e.count());
+      const double e_us = timer.wall_us();
+      if (i >= 100) us.push_back(e_us);
     }
-    results.push_back(latency_of(std::string(c.name) + " (every candidate re-evaluated)", us));
+    results.push_back(summarize(std::string(c.name) + " (every candidate re-evaluated)", us));
   }
   {
     // A fault report (through the knowledge room) then the query: only the left pick is redone.
@@ -197,12 +190,12 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
     std::vector<double> us;
     for (std::size_t i = 0; i < n + 100; ++i) {
       toggle();
-      const auto start = std::chrono::steady_clock::now();
+      const testkit::Timer timer;
       (void)r.reason(q);
-      const std::chrono::duration<double, std::micro> e = std::chrono::steady_clock::now() - start;
-      if (i >= 100) us.push_back(e.count());
+      const double e_us = timer.wall_us();
+      if (i >= 100) us.push_back(e_us);
     }
-    results.push_back(latency_of("query right after a fault update", us));
+    results.push_back(summarize("query right after a fault update", us));
     results.push_back(measure(
         "fault update + query",
         [&] {
@@ -240,15 +233,15 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
   }
   {
     auto kb = knowledge::KnowledgeBase::load({paths.front()});
-    const auto text = reasoner::synthetic_store_turtle(args.products, args.robots);
-    const auto start = std::chrono::steady_clock::now();
+    const auto text = testkit::synthetic_reasoner_store_turtle(args.products, args.robots);
+    const testkit::Timer timer;
     kb.load_text(text, knowledge::Syntax::Turtle, "generated.ttl");
-    const std::chrono::duration<double, std::micro> load = std::chrono::steady_clock::now() - start;
+    const double load_us = timer.wall_us();
     Latency l;
     l.name =
         fmt::format("load generated store ({} products, {} robots)", args.products, args.robots);
     l.samples = 1;
-    l.p50_us = l.p99_us = l.mean_us = l.min_us = load.count();
+    l.p50_us = l.p99_us = l.mean_us = l.min_us = load_us;
     results.push_back(l);
     reasoner::Reasoner r(kb);
     std::mt19937 rng(42);

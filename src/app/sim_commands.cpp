@@ -15,7 +15,8 @@
 #include "airet/harness/world_check.hpp"
 #include "airet/knowledge/knowledge_base.hpp"
 #endif
-#include "bench_timing.hpp"
+#include "airet/testkit/latency.hpp"
+#include "airet/testkit/timer.hpp"
 #include "command.hpp"
 
 namespace airet::app {
@@ -61,28 +62,19 @@ struct BenchResult {
   std::size_t executions = 0;
 };
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 template <class Body>
 BenchResult time_loop(const std::string& name, std::size_t executions_per_call, Body body,
                       double seconds) {
-  using clock = std::chrono::steady_clock;
   for (int i = 0; i < 1000; ++i) body();  // warm-up
   std::size_t calls = 0;
-  const double cpu_start = thread_cpu_seconds();
-  const auto start = clock::now();
-  auto now = start;
-  while (std::chrono::duration<double>(now - start).count() < seconds) {
+  const testkit::Timer timer;
+  double elapsed = 0;
+  while (elapsed < seconds) {
     for (int i = 0; i < 1000; ++i) body();
     calls += 1000;
-    now = clock::now();
+    elapsed = timer.wall_s();
   }
-  const double elapsed = std::chrono::duration<double>(now - start).count();
-  const double cpu = thread_cpu_seconds() - cpu_start;
+  const double cpu = timer.thread_cpu_s();
   BenchResult r;
   r.name = name;
   r.executions = calls * executions_per_call;
@@ -337,7 +329,7 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
           bench_seconds / 2));
     }
     if (bench_json) {
-      nlohmann::json out = {{"machine", machine_description()}, {"world", file}};
+      nlohmann::json out = {{"machine", testkit::machine_description()}, {"world", file}};
       for (const auto& r : results)
         out["results"].push_back({{"name", r.name},
                                   {"executions_per_second", r.executions_per_second},
@@ -346,7 +338,7 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
                                   {"executions", r.executions}});
       std::cout << out.dump(2) << '\n';
     } else {
-      std::cout << "machine: " << machine_description() << "\nworld: " << file
+      std::cout << "machine: " << testkit::machine_description() << "\nworld: " << file
                 << "\none execution = one skill run to completion + one noisy perception query\n";
       for (const auto& r : results)
         std::cout << fmt::format("{:<52} {:>11.0f} /s wall {:>8.1f} ns each {:>11.0f} /s cpu\n",

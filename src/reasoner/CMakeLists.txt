@@ -1,4 +1,4 @@
-airet_add_room(reasoner SOURCES terms.cpp constraints.cpp evaluate.cpp reasoner.cpp output.cpp synthetic_store.cpp
+airet_add_room(reasoner SOURCES terms.cpp constraints.cpp evaluate.cpp reasoner.cpp output.cpp
                model_check.cpp
                DEPS airet::knowledge airet::bayes nlohmann_json::nlohmann_json
                PRIVATE_DEPS fmt::fmt)

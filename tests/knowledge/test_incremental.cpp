@@ -5,6 +5,7 @@
 #include <random>
 #include <set>
 
+#include "airet/testkit/synthetic.hpp"
 #include "kb_test_support.hpp"
 
 using namespace airet::knowledge;
@@ -65,7 +66,7 @@ TEST(KnowledgeIncremental, RandomUpdatesMatchFullRecomputation) {
 
 TEST(KnowledgeIncremental, NumberUpdateOnALargeStoreIsLocal) {
   KnowledgeBase kb;
-  kb.load_text(synthetic_store_turtle(20000), Syntax::Turtle, "generated.ttl");
+  kb.load_text(airet::testkit::synthetic_triples_turtle(20000), Syntax::Turtle, "generated.ttl");
   const TermId item = kb.require("lab:I5"), width = kb.require("airet:width");
   const auto before = kb.stats().inferred_triples;
   std::vector<TermId> changed;

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "airet/testkit/synthetic.hpp"
 #include "kb_test_support.hpp"
 
 using namespace airet::knowledge;
@@ -230,7 +231,8 @@ TEST(FlatIndexes, AgreeWithTheFactsOnAGeneratedStoreThroughManyUpdates) {
   std::ifstream in(repo("ontology/airet.ttl"), std::ios::binary);
   const std::string tbox((std::istreambuf_iterator<char>(in)), {});
   KnowledgeBase kb;
-  kb.load_text(synthetic_airlab_store_turtle(5000, tbox), Syntax::Turtle, "generated.ttl");
+  kb.load_text(airet::testkit::synthetic_airlab_store_turtle(5000, tbox), Syntax::Turtle,
+               "generated.ttl");
   ASSERT_GT(kb.stats().asserted_triples, 4000u);
   expect_indexes_agree(kb);
 

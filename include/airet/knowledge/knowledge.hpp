@@ -3,5 +3,4 @@
 #include "airet/knowledge/diagnostic.hpp"
 #include "airet/knowledge/dl_check.hpp"
 #include "airet/knowledge/knowledge_base.hpp"
-#include "airet/knowledge/synthetic.hpp"
 #include "airet/knowledge/vocabulary.hpp"

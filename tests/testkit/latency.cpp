@@ -1,7 +1,6 @@
-#include "bench_timing.hpp"
+#include "airet/testkit/latency.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -9,19 +8,19 @@
 
 #include <fmt/format.h>
 
-namespace airet::app {
+#include "airet/testkit/timer.hpp"
+
+namespace airet::testkit {
 
 Latency measure(const std::string& name, const std::function<void()>& fn, std::size_t samples,
                 std::size_t warmup, std::size_t batch) {
-  using Clock = std::chrono::steady_clock;
   for (std::size_t i = 0; i < warmup; ++i) fn();
   std::vector<double> us;
   us.reserve(samples);
   for (std::size_t i = 0; i < samples; ++i) {
-    const auto start = Clock::now();
+    const Timer timer;
     for (std::size_t b = 0; b < batch; ++b) fn();
-    const std::chrono::duration<double, std::micro> elapsed = Clock::now() - start;
-    us.push_back(elapsed.count() / static_cast<double>(batch));
+    us.push_back(timer.wall_us() / static_cast<double>(batch));
   }
   return summarize(name, std::move(us));
 }
@@ -84,4 +83,4 @@ void print_latencies(const std::vector<Latency>& results, bool json) {
   }
 }
 
-}  // namespace airet::app
+}  // namespace airet::testkit

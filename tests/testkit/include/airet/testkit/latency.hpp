@@ -1,6 +1,7 @@
 #pragma once
-// Latency measurement for the `airet bench ...` subcommands: run a callable many times, report
-// percentiles, and name the machine so that figures can be compared.
+// Latency measurement for benchmarks (the `airet bench ...` subcommands): run a callable many
+// times, each call timed by testkit::Timer, report percentiles, and name the machine so that
+// figures can be compared.
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -8,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace airet::app {
+namespace airet::testkit {
 
 struct Latency {
   std::string name;
@@ -35,4 +36,4 @@ void print_latencies(const std::vector<Latency>& results, bool json);
 
 nlohmann::json to_json(const Latency& latency);
 
-}  // namespace airet::app
+}  // namespace airet::testkit

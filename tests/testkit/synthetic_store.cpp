@@ -1,12 +1,13 @@
-#include "airet/reasoner/synthetic_store.hpp"
+#include "airet/testkit/synthetic.hpp"
 
 #include <random>
 
 #include <fmt/format.h>
 
-namespace airet::reasoner {
+namespace airet::testkit {
 
-std::string synthetic_store_turtle(std::size_t products, std::size_t robots, std::uint32_t seed) {
+std::string synthetic_reasoner_store_turtle(std::size_t products, std::size_t robots,
+                                            std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> reliability(0.95, 0.999);
   std::string out = R"(@prefix airet: <http://purl.org/airet/ontology#> .
@@ -99,4 +100,4 @@ std::string synthetic_store_turtle(std::size_t products, std::size_t robots, std
   return out;
 }
 
-}  // namespace airet::reasoner
+}  // namespace airet::testkit

@@ -1,11 +1,11 @@
-#include "airet/knowledge/synthetic.hpp"
+#include "airet/testkit/synthetic.hpp"
 
 #include <algorithm>
 #include <string>
 
-namespace airet::knowledge {
+namespace airet::testkit {
 
-std::string synthetic_store_turtle(std::size_t triples) {
+std::string synthetic_triples_turtle(std::size_t triples) {
   std::string out =
       "@prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .\n"
       "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
@@ -48,9 +48,9 @@ std::string synthetic_store_turtle(std::size_t triples) {
   return out;
 }
 
-}  // namespace airet::knowledge
+}  // namespace airet::testkit
 
-namespace airet::knowledge {
+namespace airet::testkit {
 
 std::string synthetic_airlab_store_turtle(std::size_t triples, std::string_view tbox) {
   std::string out(tbox);
@@ -121,4 +121,4 @@ std::string synthetic_airlab_store_turtle(std::size_t triples, std::string_view 
   return out;
 }
 
-}  // namespace airet::knowledge
+}  // namespace airet::testkit
