@@ -173,8 +173,7 @@ def check_links(root, page, page_path):
         elif not os.path.exists(path):
             problems.append(f"{where}: the link {target} leads to no file")
         elif anchor and path.endswith(".md"):
-            with open(path, encoding="utf-8") as f:
-                headings = [slug(h) for h in re.findall(r"^#+\s+(.*)$", prose(path), re.M)]
+            headings = [slug(h) for h in re.findall(r"^#+\s+(.*)$", prose(path), re.M)]
             if anchor not in headings:
                 problems.append(f"{where}: the link {target}: {file or page} has no heading #{anchor}")
     return problems
