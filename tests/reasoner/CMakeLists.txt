@@ -3,4 +3,4 @@ airet_add_tests(reasoner
           test_learning.cpp test_output.cpp test_cli_reason.cpp test_refusals.cpp
           test_world_agreement.cpp test_randomised.cpp
           test_model_check.cpp
-  DEPS airet::reasoner airet::knowledge airet::bayes airet::sim)
+  DEPS airet::reasoner airet::knowledge airet::bayes airet::sim fmt::fmt)  # fmt: test_randomised
