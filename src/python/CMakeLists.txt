@@ -1,5 +1,5 @@
 # The `airet` Python package (docs/python.md): a pybind11 extension `airet._core` built from the
-# rooms' static libraries plus the pure-Python layer in python/airet (pymdp-compatible Agent,
+# rooms' libraries (static ones by default) plus the pure-Python layer in python/airet (pymdp-compatible Agent,
 # stubs). Importable from the build tree with PYTHONPATH=<build>/python.
 #
 # AIRET_PYTHON is ON by default when pybind11 and the Python headers are found, and OFF in
@@ -61,6 +61,16 @@ set(AIRET_PYTHON_INSTALL_DIR
     CACHE STRING "Where `cmake --install` puts the airet package (relative to the prefix)")
 install(TARGETS airet_python LIBRARY DESTINATION ${AIRET_PYTHON_INSTALL_DIR}/airet COMPONENT python)
 install(FILES ${_airet_python_files} DESTINATION ${AIRET_PYTHON_INSTALL_DIR}/airet COMPONENT python)
+# With BUILD_SHARED_LIBS the extension needs the rooms' shared libraries: the python component
+# installs them too (into the library folder, where the full install puts them) and the
+# extension finds them there, relative to itself.
+if(BUILD_SHARED_LIBS)
+  foreach(room IN LISTS _airet_python_rooms)
+    install(TARGETS airet_${room} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT python)
+  endforeach()
+  file(RELATIVE_PATH _airet_python_to_lib /${AIRET_PYTHON_INSTALL_DIR}/airet /${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(airet_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_airet_python_to_lib}")
+endif()
 
 if(AIRET_BUILD_TESTS)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${CMAKE_BINARY_DIR}/tests/python)
