@@ -173,11 +173,19 @@ struct Reasoner::Impl {
     // value, learning counts or health keeps it. Anything else (also a change known only as
     // "entailed facts changed") may touch what it read.
     bool shape_read = change.asserted.empty();
+    // The component phase reads types (a structural change), parts and dependencies (airet:hasPart,
+    // airet:dependsOn and their sub-properties) of its subjects, never a health, a prior value or
+    // a comment: a fault report, a repair or a learned count keeps it (the in-service and health
+    // checks run on every evaluation). Entailed parts that changed come as an empty `asserted`.
+    bool component_read = change.asserted.empty();
     for (const auto& [kind, triple] : change.asserted) {
       const TermId p = triple.predicate;
       const bool value_only = p == terms.value_prior_plan || p == terms.failed_prior_plan ||
                               p == terms.learned_successes || p == terms.learned_failures ||
                               p == terms.has_health;
+      if (triple.subject != change.subject || kb.is_subproperty_of(p, terms.has_part) ||
+          kb.is_subproperty_of(p, terms.depends_on))
+        component_read = true;
       if (triple.subject != change.subject || !value_only ||
           kb.is_subproperty_of(p, terms.has_prior_over_plans) ||
           kb.is_subproperty_of(p, terms.prior_of))
@@ -190,8 +198,8 @@ struct Reasoner::Impl {
       else
         ++it;
     }
-    // The component phases read types and parts of their subjects: any change to one forgets it.
-    for (auto it = components.begin(); it != components.end();) {
+    // The component phases read types and parts of their subjects: such a change forgets it.
+    for (auto it = components.begin(); component_read && it != components.end();) {
       if (std::binary_search(it->second.reads.begin(), it->second.reads.end(), change.subject))
         it = components.erase(it);
       else
