@@ -65,17 +65,32 @@ std::vector<TypeRule> read_type_rules(const knowledge::KnowledgeBase& kb, const 
   return out;
 }
 
+namespace {
+struct TypeChoice {
+  TermId type = kNoTerm;
+  bool annotated = false;
+};
+TypeChoice choose_type(const Context& c, const Candidate& cand);
+TermId gripper_type_of(const Context& c, TermId gripper);
+}  // namespace
+
 std::vector<Candidate> candidates(const Context& c, Task task, TermId robot, TermId object,
                                   TermId target) {
   std::vector<Candidate> out;
   if (task == Task::Move) {
     for (TermId base : sorted_by_name(c.kb, c.kb.objects(robot, c.terms.has_mobile_base)))
       out.push_back({task, robot, kNoTerm, kNoTerm, base, object, target});
-    return out;
+  } else {
+    for (TermId arm : sorted_by_name(c.kb, c.kb.objects(robot, c.terms.has_arm)))
+      for (TermId gripper : sorted_by_name(c.kb, c.kb.objects(arm, c.terms.has_gripper)))
+        out.push_back({task, robot, arm, gripper, kNoTerm, object, target});
   }
-  for (TermId arm : sorted_by_name(c.kb, c.kb.objects(robot, c.terms.has_arm)))
-    for (TermId gripper : sorted_by_name(c.kb, c.kb.objects(arm, c.terms.has_gripper)))
-      out.push_back({task, robot, arm, gripper, kNoTerm, object, target});
+  for (Candidate& cand : out) {
+    cand.gripper_type = gripper_type_of(c, cand.gripper);
+    const TypeChoice choice = choose_type(c, cand);
+    cand.chosen_type = choice.type;
+    cand.type_annotated = choice.annotated;
+  }
   return out;
 }
 
@@ -109,10 +124,13 @@ namespace {
 // Chooses the action type: the most specific subclass of the task's class whose
 // airet:forGripperType / airet:forProductShape annotations the gripper and the object satisfy.
 // `annotated` tells whether the task's classes use such annotations at all.
-struct TypeChoice {
-  TermId type = kNoTerm;
-  bool annotated = false;
-};
+TermId gripper_type_of(const Context& c, TermId gripper) {
+  if (gripper == kNoTerm) return kNoTerm;
+  const auto types = c.kb.most_specific_types(gripper);
+  for (TermId type : types)
+    if (c.kb.is_subclass_of(type, c.terms.gripper_class)) return type;
+  return types.empty() ? kNoTerm : types.front();
+}
 
 TypeChoice choose_type(const Context& c, const Candidate& cand) {
   const auto& kb = c.kb;
@@ -460,21 +478,12 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   a.arm = local(kb, cand.arm);
   a.gripper = local(kb, cand.gripper);
   if (cand.arm != kNoTerm) a.side = kb.text(cand.arm, t.side).value_or("");
-  if (cand.gripper != kNoTerm) {
-    for (TermId type : kb.most_specific_types(cand.gripper)) {
-      if (kb.is_subclass_of(type, t.gripper_class)) {
-        a.gripper_type = local(kb, type);
-        break;
-      }
-    }
-    if (a.gripper_type.empty() && !kb.most_specific_types(cand.gripper).empty())
-      a.gripper_type = local(kb, kb.most_specific_types(cand.gripper).front());
-  }
+  if (cand.gripper_type != kNoTerm) a.gripper_type = local(kb, cand.gripper_type);
   for (TermId d : {cand.robot, cand.arm, cand.gripper, cand.base, cand.object, cand.target})
     if (d != kNoTerm) ev.depends_on.push_back(d);
 
   // Action type and action individual.
-  const TypeChoice choice = choose_type(c, cand);
+  const TypeChoice choice{cand.chosen_type, cand.type_annotated};
   TermId type = choice.type;
   if (type != kNoTerm) {
     ev.individual = find_individual(c, cand, type);

@@ -67,6 +67,11 @@ struct Candidate {
   TermId base = knowledge::kNoTerm;
   TermId object = knowledge::kNoTerm;
   TermId target = knowledge::kNoTerm;
+  // Read from types and the type rules only (a change to either is structural: the candidates are
+  // made again), so candidates() reads them once instead of every evaluation.
+  TermId gripper_type = knowledge::kNoTerm;  // the gripper's most specific class under Gripper
+  TermId chosen_type = knowledge::kNoTerm;   // the action type that fits gripper and product
+  bool type_annotated = false;               // some type rule is for this task
 };
 
 // Hard evidence on prior nodes: the node's variable observed works / fails.

@@ -178,6 +178,8 @@ struct Reasoner::Impl {
     // a comment: a fault report, a repair or a learned count keeps it (the in-service and health
     // checks run on every evaluation). Entailed parts that changed come as an empty `asserted`.
     bool component_read = change.asserted.empty();
+    // The candidates read the robot's arms and base and the arms' grippers (and types: structural).
+    bool candidates_read = change.asserted.empty();
     for (const auto& [kind, triple] : change.asserted) {
       const TermId p = triple.predicate;
       const bool value_only = p == terms.value_prior_plan || p == terms.failed_prior_plan ||
@@ -186,6 +188,10 @@ struct Reasoner::Impl {
       if (triple.subject != change.subject || kb.is_subproperty_of(p, terms.has_part) ||
           kb.is_subproperty_of(p, terms.depends_on))
         component_read = true;
+      if (triple.subject != change.subject || kb.is_subproperty_of(p, terms.has_arm) ||
+          kb.is_subproperty_of(p, terms.has_gripper) ||
+          kb.is_subproperty_of(p, terms.has_mobile_base))
+        candidates_read = true;
       if (triple.subject != change.subject || !value_only ||
           kb.is_subproperty_of(p, terms.has_prior_over_plans) ||
           kb.is_subproperty_of(p, terms.prior_of))
@@ -207,7 +213,10 @@ struct Reasoner::Impl {
     }
     for (auto& [key, entry] : cache) {
       if (entry.dirty || entry.generation != generation) continue;
-      if (std::binary_search(entry.depends_on.begin(), entry.depends_on.end(), change.subject)) {
+      // Otherwise the evaluations that read the subject (the robot and the arm are participants of
+      // theirs) are made again below, the candidates kept.
+      if (candidates_read &&
+          std::binary_search(entry.depends_on.begin(), entry.depends_on.end(), change.subject)) {
         entry.dirty = true;
         continue;
       }

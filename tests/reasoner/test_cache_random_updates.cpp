@@ -352,8 +352,9 @@ Op random_op(const knowledge::KnowledgeBase& kb, const Store& s, const Vocabular
         h.removed.erase(h.removed.begin() + static_cast<std::ptrdiff_t>(i));
         return {Op::Kind::Add, t.s, t.p, value, {}};
       }
-      const std::vector<TermId>* pools[] = {&s.components, &s.products, &s.slots,
-                                            &s.nodes,      &s.arms,     &s.grippers};
+      // The robots too: their arms, base, parts or a comment (kept candidates, kept phases).
+      const std::vector<TermId>* pools[] = {&s.components, &s.products, &s.slots, &s.nodes,
+                                            &s.arms,       &s.grippers, &s.robots};
       const auto& pool = *pools[rng() % std::size(pools)];
       if (pool.empty()) break;
       std::vector<knowledge::Fact> facts;
