@@ -11,7 +11,7 @@
 
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/reasoner/reasoner.hpp"
-#include "airet/reasoner/synthetic_store.hpp"
+#include "airet/testkit/synthetic.hpp"
 
 namespace kn = airet::knowledge;
 namespace rs = airet::reasoner;
@@ -193,7 +193,8 @@ BENCHMARK(BM_NetworkWithEvidence)
 void BM_GeneratedStoreFull(benchmark::State& state) {
   const std::filesystem::path root = AIRET_SOURCE_DIR;
   auto kb = kn::KnowledgeBase::load({root / "ontology"});
-  kb.load_text(rs::synthetic_store_turtle(400, 50), kn::Syntax::Turtle, "generated.ttl");
+  kb.load_text(airet::testkit::synthetic_reasoner_store_turtle(400, 50), kn::Syntax::Turtle,
+               "generated.ttl");
   rs::Reasoner r(kb);
   std::vector<rs::Query> queries;
   for (std::size_t i = 0; i < 64; ++i)

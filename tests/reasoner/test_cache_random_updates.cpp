@@ -20,7 +20,7 @@
 
 #include <fmt/format.h>
 
-#include "airet/reasoner/synthetic_store.hpp"
+#include "airet/testkit/synthetic.hpp"
 #include "airlab.hpp"
 
 using namespace airet;
@@ -352,8 +352,9 @@ Op random_op(const knowledge::KnowledgeBase& kb, const Store& s, const Vocabular
         h.removed.erase(h.removed.begin() + static_cast<std::ptrdiff_t>(i));
         return {Op::Kind::Add, t.s, t.p, value, {}};
       }
-      const std::vector<TermId>* pools[] = {&s.components, &s.products, &s.slots,
-                                            &s.nodes,      &s.arms,     &s.grippers};
+      // The robots too: their arms, base, parts or a comment (kept candidates, kept phases).
+      const std::vector<TermId>* pools[] = {&s.components, &s.products, &s.slots, &s.nodes,
+                                            &s.arms,       &s.grippers, &s.robots};
       const auto& pool = *pools[rng() % std::size(pools)];
       if (pool.empty()) break;
       std::vector<knowledge::Fact> facts;
@@ -494,7 +495,7 @@ TEST(ReasonerCacheRandomUpdates, AirlabStoreCachedEqualsFresh) {
 TEST(ReasonerCacheRandomUpdates, GeneratedStoreCachedEqualsFresh) {
   const std::size_t n = update_count();
   auto kb = load_airlab();
-  kb.load_text(reasoner::synthetic_store_turtle(30, 4, 7), knowledge::Syntax::Turtle,
+  kb.load_text(testkit::synthetic_reasoner_store_turtle(30, 4, 7), knowledge::Syntax::Turtle,
                "generated.ttl");
   const Counts c = run(std::move(kb), 16, n);
   EXPECT_EQ(c.differences, 0u);
