@@ -126,29 +126,13 @@ void BM_FaultUpdateThenQuery(benchmark::State& state) {
 }
 BENCHMARK(BM_FaultUpdateThenQuery)->Unit(benchmark::kMicrosecond);
 
-// N extra nodes under the left arm of Tiago1, each with two sub-factors (a DAG: every node but the
-// first two is shared by two parents). Without evidence (linear noisy-AND) and with evidence on
-// the deepest node (exact variable elimination).
-std::string network_text(std::size_t nodes) {
-  std::string text =
-      "@prefix airet: <http://purl.org/airet/ontology#> .\n"
-      "@prefix lab: <http://purl.org/airet/airlab#> .\n"
-      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
-      "lab:E_LeftArmTiago1 airet:hasPriorOverPlans lab:E_Big0 .\n";
-  for (std::size_t i = 0; i < nodes; ++i) {
-    text += fmt::format(
-        "lab:E_Big{} a airet:PriorOverPlans ; airet:valuePriorPlan \"0.9999\"^^xsd:double", i);
-    if (i + 1 < nodes) text += fmt::format(" ; airet:hasPriorOverPlans lab:E_Big{}", i + 1);
-    if (i + 2 < nodes) text += fmt::format(" , lab:E_Big{}", i + 2);
-    text += " .\n";
-  }
-  return text;
-}
-
+// The prior in the size of one action's network: without evidence (the linear noisy-AND) and
+// with evidence on a servomotor (exact variable elimination).
 void network_bench(benchmark::State& state, bool with_evidence, bool from_scratch = false) {
   const auto nodes = static_cast<std::size_t>(state.range(0));
   auto kb = kn::KnowledgeBase::load(airlab_store());
-  kb.load_text(network_text(nodes), kn::Syntax::Turtle, "network.ttl");
+  kb.load_text(airet::testkit::synthetic_prior_network_turtle(nodes), kn::Syntax::Turtle,
+               "network.ttl");
   rs::Reasoner r(kb);
   auto q = pick("Tiago1", "TomatoBox1");
   if (with_evidence) q.evidence.push_back({"ServomotorLeftTiago1", true});

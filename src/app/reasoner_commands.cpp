@@ -208,19 +208,8 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
   // with two sub-factors (a DAG: every node but the first two is shared by two parents).
   for (std::size_t nodes : {std::size_t{10}, std::size_t{100}, std::size_t{1000}}) {
     auto kb = knowledge::KnowledgeBase::load(paths);
-    std::string text =
-        "@prefix airet: <http://purl.org/airet/ontology#> .\n"
-        "@prefix lab: <http://purl.org/airet/airlab#> .\n"
-        "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
-        "lab:E_LeftArmTiago1 airet:hasPriorOverPlans lab:E_Big0 .\n";
-    for (std::size_t i = 0; i < nodes; ++i) {
-      text += fmt::format(
-          "lab:E_Big{} a airet:PriorOverPlans ; airet:valuePriorPlan \"0.9999\"^^xsd:double", i);
-      if (i + 1 < nodes) text += fmt::format(" ; airet:hasPriorOverPlans lab:E_Big{}", i + 1);
-      if (i + 2 < nodes) text += fmt::format(" , lab:E_Big{}", i + 2);
-      text += " .\n";
-    }
-    kb.load_text(text, knowledge::Syntax::Turtle, "network.ttl");
+    kb.load_text(testkit::synthetic_prior_network_turtle(nodes), knowledge::Syntax::Turtle,
+                 "network.ttl");
     reasoner::Reasoner r(kb);
     const auto q = pick_query("Tiago1", "TomatoBox1");
     results.push_back(measure(

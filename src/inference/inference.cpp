@@ -8,7 +8,7 @@
 
 namespace airet::inference {
 
-Vector log_likelihood(const GenerativeModel& model, const std::vector<int>& obs) {
+Vector joint_likelihood(const GenerativeModel& model, const std::vector<int>& obs) {
   if (obs.size() != model.num_modalities())
     throw ModelError("obs: has " + std::to_string(obs.size()) + " observations, expected " +
                      std::to_string(model.num_modalities()) + " (one per modality)");
@@ -20,7 +20,11 @@ Vector log_likelihood(const GenerativeModel& model, const std::vector<int>& obs)
                        " outcomes)");
     lik.array() *= model.A[m].row(obs[m]).transpose().array();
   }
-  return spm_log(lik);
+  return lik;
+}
+
+Vector log_likelihood(const GenerativeModel& model, const std::vector<int>& obs) {
+  return spm_log(joint_likelihood(model, obs));
 }
 
 double free_energy(const std::vector<Vector>& qs, const std::vector<Vector>& log_prior,

@@ -20,21 +20,6 @@ std::vector<std::vector<Matrix>> mmp_backward_transitions(
   return out;
 }
 
-Vector joint_likelihood(const GenerativeModel& model, const std::vector<int>& obs) {
-  if (obs.size() != model.num_modalities())
-    throw ModelError("obs: has " + std::to_string(obs.size()) + " observations, expected " +
-                     std::to_string(model.num_modalities()) + " (one per modality)");
-  Vector lik = Vector::Ones(static_cast<Eigen::Index>(model.num_joint_states()));
-  for (std::size_t m = 0; m < obs.size(); ++m) {
-    if (obs[m] < 0 || obs[m] >= model.num_obs[m])
-      throw ModelError("obs[" + std::to_string(m) + "]: outcome " + std::to_string(obs[m]) +
-                       " out of range (modality has " + std::to_string(model.num_obs[m]) +
-                       " outcomes)");
-    lik.array() *= model.A[m].row(obs[m]).transpose().array();
-  }
-  return lik;
-}
-
 namespace {
 
 // pymdp's spm_dot(X, qs, [f]): sum over the joint states of X(s) prod_{g != f} q_g(s_g), per s_f.

@@ -100,4 +100,20 @@ std::string synthetic_reasoner_store_turtle(std::size_t products, std::size_t ro
   return out;
 }
 
+std::string synthetic_prior_network_turtle(std::size_t nodes) {
+  std::string text =
+      "@prefix airet: <http://purl.org/airet/ontology#> .\n"
+      "@prefix lab: <http://purl.org/airet/airlab#> .\n"
+      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+      "lab:E_LeftArmTiago1 airet:hasPriorOverPlans lab:E_Big0 .\n";
+  for (std::size_t i = 0; i < nodes; ++i) {
+    text += fmt::format(
+        "lab:E_Big{} a airet:PriorOverPlans ; airet:valuePriorPlan \"0.9999\"^^xsd:double", i);
+    if (i + 1 < nodes) text += fmt::format(" ; airet:hasPriorOverPlans lab:E_Big{}", i + 1);
+    if (i + 2 < nodes) text += fmt::format(" , lab:E_Big{}", i + 2);
+    text += " .\n";
+  }
+  return text;
+}
+
 }  // namespace airet::testkit

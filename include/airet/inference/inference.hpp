@@ -6,8 +6,12 @@
 
 namespace airet::inference {
 
-// ln(prod_m A[m][o_m, :] + 1e-16) over the joint states (pymdp's get_joint_likelihood + log).
-// Throws ModelError("obs[m]: ...") for a wrong count or an index out of range.
+// P(o | s) = prod_m A[m][o_m, :] over the joint states for one observation (an index per
+// modality): pymdp's get_joint_likelihood. Throws ModelError("obs[m]: ...") for a wrong count or
+// an index out of range.
+Vector joint_likelihood(const GenerativeModel& model, const std::vector<int>& obs);
+
+// ln(joint_likelihood + 1e-16), as pymdp's VANILLA inference takes it.
 Vector log_likelihood(const GenerativeModel& model, const std::vector<int>& obs);
 
 struct StateBelief {

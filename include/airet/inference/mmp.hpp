@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "airet/inference/inference.hpp"  // joint_likelihood, for the window's likelihoods
 #include "airet/inference/model.hpp"
 
 namespace airet::inference {
@@ -34,10 +35,6 @@ struct MmpResult {
 // normalised over v. The backward message of run_mmp; compute once per B.
 std::vector<std::vector<Matrix>> mmp_backward_transitions(
     const std::vector<std::vector<Matrix>>& B);
-
-// P(o | s) over the joint states for one observation (index per modality): prod_m A[m][o_m, :].
-// Throws ModelError("obs[m]: ...") as log_likelihood does.
-Vector joint_likelihood(const GenerativeModel& model, const std::vector<int>& obs);
 
 // run_mmp for one action sequence. Beliefs start uniform; each iteration sweeps the window
 // forwards and, within a step, the factors in order, each update seeing the ones before it

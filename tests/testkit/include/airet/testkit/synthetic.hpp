@@ -28,4 +28,9 @@ namespace airet::testkit {
 [[nodiscard]] std::string synthetic_reasoner_store_turtle(std::size_t products, std::size_t robots,
                                                           std::uint32_t seed = 1);
 
+// `nodes` extra prior nodes under the left arm of worlds/airlab's Tiago1 (lab:E_Big0 …), each with
+// two sub-factors: a DAG in which every node but the first two is shared by two parents. Loaded
+// over the AIR-lab store, it measures the prior's cost in the size of one action's network.
+[[nodiscard]] std::string synthetic_prior_network_turtle(std::size_t nodes);
+
 }  // namespace airet::testkit
