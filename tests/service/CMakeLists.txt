@@ -8,5 +8,10 @@ target_compile_definitions(test_service PRIVATE AIRET_SOURCE_DIR="${PROJECT_SOUR
                                                 AIRETD="$<TARGET_FILE:airetd>")
 target_include_directories(test_service PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(test_service airetd)
+# One test checks that airetd reads the journal `airet kb set` wrote (issue 17's one knowledge
+# state); it is skipped in a build without the command line.
+if(TARGET airet)
+  target_compile_definitions(test_service PRIVATE AIRET_CLI="$<TARGET_FILE:airet>")
+endif()
 gtest_discover_tests(test_service DISCOVERY_MODE PRE_TEST
                      PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1")

@@ -229,6 +229,35 @@ TEST(Airetd, KnowledgeUpdatesAreValidatedJournalledAndRead) {
   EXPECT_EQ(width, "0.061");
 }
 
+// One knowledge state whatever the command: with no --journal, airetd replays the journal that
+// `airet kb set` wrote beside the store (and appends its own updates to that same file).
+TEST(Airetd, ReadsTheJournalThatKbSetWrote) {
+#ifndef AIRET_CLI
+  GTEST_SKIP() << "the airet command line is not built";
+#else
+  Scratch s;
+  const fs::path store = s.dir / "airlab";
+  fs::copy(fs::path(AIRET_SOURCE_DIR) / "worlds/airlab", store, fs::copy_options::recursive);
+  const std::string ontology = std::string(AIRET_SOURCE_DIR) + "/ontology";
+  const std::string set = std::string(AIRET_CLI) + " kb set --kb " + ontology + " --kb " +
+                          store.string() + " CerealBox1 airet:width 0.061 > " +
+                          (s.dir / "kb-set.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(set.c_str()), 0) << read_text(s.dir / "kb-set.log");
+  const fs::path journal = store / "airet-updates.journal";
+  ASSERT_TRUE(fs::exists(journal)) << read_text(s.dir / "kb-set.log");
+  Daemon d(s, {"--kb", ontology, "--kb", store.string(), "--token-file", s.tokens().string()});
+  const auto shown = json::parse(d.client()->get("/v1/knowledge/CerealBox1").body);
+  std::string width;
+  for (const auto& f : shown["facts"])
+    if (f["property"] == "airet:width") width = f["value"];
+  EXPECT_EQ(width, "0.061") << shown.dump();
+  const auto put =
+      d.client()->request("PUT", "/v1/knowledge/CerealBox1/airet:height", R"({"value": 0.31})");
+  ASSERT_EQ(put.status, 200) << put.body;
+  EXPECT_EQ(json::parse(put.body)["journal"], journal.string());
+#endif
+}
+
 // Reads one SSE stream: the "id:"/"event:" pairs of the first `n` events.
 std::vector<std::pair<std::uint64_t, std::string>> read_events(int port, std::size_t n,
                                                                const std::string& last_id = "") {
