@@ -256,10 +256,12 @@ class DesiredStateNode : public bt::StatefulActionNode {
     const auto rules = context_.strategy->retry_rules();
     const auto failed = failed_attempts_.find(action);
     if (failed != failed_attempts_.end() && failed->second >= rules.transient_attempts) return true;
-    for (const auto& bar : context_.barred)
+    for (const auto& bar : context_.barred) {
+      if (bar.object_damaged && bar.object == spec_.object) return true;
       if (bar.task == b.task && bar.arm == b.candidate.arm &&
           (bar.object.empty() || bar.object == spec_.object) && bar.target == spec_.target)
         return true;
+    }
     return false;
   }
 
@@ -270,9 +272,16 @@ class DesiredStateNode : public bt::StatefulActionNode {
     std::string verdict;
     if (kind == FailureKind::Permanent && rules.bar_permanent) {
       const bool any_object = a.task == "pick" && a.cause == skills::cause::hand_not_free;
+      const bool damaged =
+          a.cause == skills::cause::object_tipped || a.cause == skills::cause::object_broken;
       context_.barred.push_back(
-          {a.task, a.arm, any_object ? std::string() : a.object, a.target, a.cause});
-      verdict = fmt::format("{} is not retried: {} cannot change by repeating it", action, a.cause);
+          {a.task, a.arm, any_object ? std::string() : a.object, a.target, a.cause, damaged});
+      verdict = damaged ? fmt::format(
+                              "{} is damaged ({}): no arm tries it again, the robot cannot put "
+                              "that right",
+                              a.object, a.cause)
+                        : fmt::format("{} is not retried: {} cannot change by repeating it", action,
+                                      a.cause);
     } else if (kind == FailureKind::Transient) {
       const std::size_t n = ++failed_attempts_[action];
       if (n < rules.transient_attempts) return;

@@ -206,6 +206,24 @@ TEST(RetryRules, AHandThatIsNotFreeIsNeverRetried) {
   EXPECT_EQ(agent.log().actions().back().outcome, "declined");
 }
 
+// Once a product is damaged the mission is irrecoverable: the other arm must not try it either.
+TEST(RetryRules, ADamagedProductIsNotTriedByAnyArm) {
+  for (const char* cause : {"object_tipped", "object_broken"}) {
+    AirLab lab;
+    auto robot = reachable("TomatoBox1", "ShelfB");
+    robot.script("pick", std::vector<ScriptedOutcome>(60, ScriptedOutcome{false, cause, 2, {}}));
+    airet::agent::AiretStrategy airet(lab.reasoner);
+    Agent agent(robot, airet, mission(kPickTree, "TomatoBox1", ""));
+    EXPECT_EQ(agent.run().status, NodeStatus::FAILURE) << cause;
+    EXPECT_EQ(robot.started_count("pick"), 1u) << cause;
+    EXPECT_EQ(agent.log().actions().back().outcome, "declined") << cause;
+    bool told = false;
+    for (const auto& e : agent.log().events())
+      told |= e.kind == "decision" && e.message.find("TomatoBox1 is damaged") != std::string::npos;
+    EXPECT_TRUE(told) << cause;
+  }
+}
+
 TEST(RetryRules, TheBaselineRetriesWhateverTheCause) {
   auto robot = reachable("Cup1", "Shelf");
   robot.script("pick",

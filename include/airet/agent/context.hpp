@@ -56,6 +56,9 @@ struct BarredAction {
   std::string object;  // empty: every object (a pick with a hand that is not free)
   std::string target;
   std::string cause;
+  // The failure damaged the object (tipped over, broken): no pick or place of it, by any arm and
+  // to any target, is tried again; the mission cannot be put right by the robot any more.
+  bool object_damaged = false;
 };
 
 struct AgentContext {
