@@ -154,6 +154,9 @@ void run_cases(const CasesArgs& args) {
         args.folder.empty() || fs::equivalent(args.folder, data_directory() / "scenarios", ec);
     std::cout << harness::cases_table(outcomes, thesis);
   }
+  // A row that differs from Table 6-1 (or from the scenario's `expect`) fails the command.
+  for (const auto& o : outcomes)
+    if (!o.mismatches.empty()) throw ExitStatus{1};
 }
 
 struct SweepArgs {
@@ -232,7 +235,8 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
   run->add_option("--location", run_args->location, "sets {location} on the blackboard");
   run->add_option("--mode", run_args->mode, "airet | baseline")->capture_default_str();
   run->add_option("--baseline-order", run_args->baseline_order,
-                  "the baseline's arm order, e.g. right left");
+                  "the baseline's arm order, e.g. right left")
+      ->check(CLI::IsMember({"left", "right"}));
   run->add_option("--seed", run_args->seed, "seed of the first trial")->capture_default_str();
   run->add_option("--trials", run_args->trials, "seeded Monte-Carlo repetitions")
       ->capture_default_str();

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <random>
 
 #include "support/run_cli.hpp"
 
@@ -30,6 +32,30 @@ TEST(CasesCli, JsonFollowsTheContract) {
   EXPECT_EQ(s["actions"][0]["side"], "left");
   EXPECT_EQ(s["actions"][0]["gripper_type"], "VacuumGripper");
   EXPECT_EQ(doc["scenarios"][0]["actions"][0]["task"], "idle");
+}
+
+// A row that differs from what its scenario expects fails the command (exit 1), so a script or CI
+// calling `airet cases` sees it.
+TEST(CasesCli, ARowThatDiffersExitsOne) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("airet-cases-differs-" + std::to_string(std::random_device{}()));
+  std::filesystem::create_directories(dir);
+  std::string text = read_file_text(source_path("scenarios/2-A.yaml"));
+  for (const std::string from : {"../trees", "../worlds", "../ontology"})
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at))
+      text.replace(at, from.size(), source_path(from.substr(3)).string());
+  const auto result = text.find("result: success");
+  ASSERT_NE(result, std::string::npos);
+  std::ofstream(dir / "2-A.yaml") << text;
+  const auto same = run_cli({"cases", "--scenarios", dir.string()});
+  EXPECT_EQ(same.status, 0) << same.out << same.err;
+  EXPECT_NE(same.out.find("as expected"), std::string::npos) << same.out;
+  text.replace(result, std::string("result: success").size(), "result: fail");
+  std::ofstream(dir / "2-A.yaml") << text;
+  const auto differs = run_cli({"cases", "--scenarios", dir.string()});
+  EXPECT_EQ(differs.status, 1) << differs.out << differs.err;
+  EXPECT_NE(differs.out.find("DIFFERS"), std::string::npos) << differs.out;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RunCli, NarratesAndReportsJson) {
@@ -75,6 +101,12 @@ TEST(RunCli, BadInputExitsWithTheRightStatus) {
   EXPECT_NE(bad.err.find("1-A.yaml"), std::string::npos) << bad.err;
   EXPECT_EQ(run_cli({"run", "--tree", source_path("trees/pick.xml"), "--world",
                      source_path("worlds/airlab/world.yaml"), "--mode", "magic"})
+                .status,
+            2);
+  // Sides are separate words: "left,right" names no arm and is refused, not silently ignored.
+  EXPECT_EQ(run_cli({"run", "--tree", source_path("trees/pick.xml"), "--world",
+                     source_path("worlds/airlab/world.yaml"), "--mode", "baseline",
+                     "--baseline-order", "left,right"})
                 .status,
             2);
 }
