@@ -9,14 +9,18 @@ namespace airet::service {
 EventLog::EventLog(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 1)) {}
 
 std::uint64_t EventLog::publish(std::string type, const nlohmann::json& data) {
+  return publish_text(std::move(type), json_text(data));
+}
+
+std::uint64_t EventLog::publish_text(std::string type, std::string data) {
   std::vector<Waker> wake;
   std::uint64_t id = 0;
   {
     std::lock_guard lock(mutex_);
     id = next_id_++;
-    ring_.push_back(Event{id, std::move(type), json_text(data)});
+    ring_.push_back(Event{id, std::move(type), std::move(data)});
     if (ring_.size() > capacity_) ring_.pop_front();
-    wake.reserve(wakers_.size());
+    if (!wakers_.empty()) wake.reserve(wakers_.size());
     for (const auto& [_, w] : wakers_) wake.push_back(w);
   }
   for (const auto& w : wake) w();

@@ -1,6 +1,7 @@
 // airetd's HTTP front (see server.hpp): routing, authentication, limits, event streams, drain.
 #include "airet/service/server.hpp"
 
+#include <array>
 #include <csignal>
 #include <functional>
 #include <iostream>
@@ -17,6 +18,8 @@
 #include <boost/asio/use_awaitable.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+
+#include <openssl/crypto.h>
 
 #include "airet/knowledge/diagnostic.hpp"
 #include "airet/service/request.hpp"
@@ -78,6 +81,35 @@ std::optional<std::uint64_t> event_id(std::string_view text) {
   return v;
 }
 
+// The head of a response as Beast's serializer writes it for these fields (status line, Server,
+// Content-Type, X-Knowledge-Version, WWW-Authenticate, Connection as keep_alive() sets it,
+// Content-Length), into `out`, whose capacity a connection reuses: building a
+// http::response per request and serialising it was ~15 % of a cached query's instructions.
+void write_head(std::string& out, const Reply& r, unsigned version, bool keep_alive) {
+  const auto reason = http::obsolete_reason(static_cast<http::status>(r.status));
+  out.clear();
+  out += "HTTP/";
+  out += static_cast<char>('0' + version / 10 % 10);
+  out += '.';
+  out += static_cast<char>('0' + version % 10);
+  out += ' ';
+  out += std::to_string(r.status);
+  out += ' ';
+  out.append(reason.data(), reason.size());
+  out += "\r\nServer: airetd\r\nContent-Type: ";
+  out += r.content_type;
+  if (r.version != 0) {
+    out += "\r\nX-Knowledge-Version: ";
+    out += std::to_string(r.version);
+  }
+  if (r.status == 401) out += "\r\nWWW-Authenticate: Bearer";
+  if (version >= 11 && !keep_alive) out += "\r\nConnection: close";
+  if (version < 11 && keep_alive) out += "\r\nConnection: keep-alive";
+  out += "\r\nContent-Length: ";
+  out += std::to_string(r.body.size());
+  out += "\r\n\r\n";
+}
+
 }  // namespace
 
 struct Server::Impl {
@@ -109,10 +141,22 @@ struct Server::Impl {
     return service.error(status, airet::Error(message, kind));
   }
 
-  bool authorised(const http::request<http::string_body>& req, bool write) const {
+  // `accepted` is the Authorization header this connection last presented and was accepted
+  // with ("" before that): the same bytes again are accepted without hashing them again (the
+  // SHA-256 of Tokens::accepts was ~10 % of a cached query's instructions). It is compared in
+  // constant time too, and its length is that of a token this connection itself presented.
+  bool authorised(const http::request<http::string_body>& req, bool write,
+                  std::string& accepted) const {
     if (!write && options.open_reads) return true;
     const auto it = req.find(http::field::authorization);
-    return it != req.end() && options.tokens.accepts(sv(it->value()));
+    if (it == req.end()) return false;
+    const auto header = sv(it->value());
+    if (!accepted.empty() && header.size() == accepted.size() &&
+        CRYPTO_memcmp(header.data(), accepted.data(), header.size()) == 0)
+      return true;
+    if (!options.tokens.accepts(header)) return false;
+    accepted.assign(header);
+    return true;
   }
 
   // Runs `work` on the writer thread and resumes the calling coroutine on its strand with the
@@ -133,11 +177,13 @@ struct Server::Impl {
   }
 
   // A reply for every request but the event stream. Domain errors become 4xx here.
-  awaitable<Reply> answer(const http::request<http::string_body>& req, Route& route) {
+  awaitable<Reply> answer(const http::request<http::string_body>& req, Route& route,
+                          std::string& accepted) {
     const std::string_view target(req.target().data(), req.target().size());
     const std::string_view path = path_of(target);
     const auto method = req.method();
-    const std::string body = req.body();
+    // The body, read in place; the routes that answer on another thread copy it into their work.
+    const std::string_view body = req.body();
     auto need = [&](http::verb verb, Route r) {
       route = r;
       return method == verb;
@@ -163,12 +209,12 @@ struct Server::Impl {
       }
       if (path == "/metrics") {
         if (!need(http::verb::get, Route::Metrics)) co_return wrong_method("GET");
-        if (!authorised(req, false)) co_return unauthorised();
+        if (!authorised(req, false, accepted)) co_return unauthorised();
         co_return service.metrics_text(streams.load(), connections.load());
       }
       if (path == "/v1/reason") {
         if (!need(http::verb::post, Route::Reason)) co_return wrong_method("POST");
-        if (!authorised(req, false)) co_return unauthorised();
+        if (!authorised(req, false, accepted)) co_return unauthorised();
         if (auto bad = json_body()) co_return *bad;
         co_return service.reason(body);
       }
@@ -176,30 +222,34 @@ struct Server::Impl {
         const bool repair = path == "/v1/repairs";
         if (!need(http::verb::post, repair ? Route::Repairs : Route::Faults))
           co_return wrong_method("POST");
-        if (!authorised(req, true)) co_return unauthorised();
+        if (!authorised(req, true, accepted)) co_return unauthorised();
         if (auto bad = json_body()) co_return *bad;
-        const std::function<Reply()> work = [this, body, repair] { return guarded(body, repair); };
+        const std::function<Reply()> work = [this, body = std::string(body), repair] {
+          return guarded(body, repair);
+        };
         Reply reply = co_await on_pool(writer, work);
         co_return reply;
       }
       if (path == "/v1/aif/step") {
         if (!need(http::verb::post, Route::AifStep)) co_return wrong_method("POST");
-        if (!authorised(req, false)) co_return unauthorised();
+        if (!authorised(req, false, accepted)) co_return unauthorised();
         if (auto bad = json_body()) co_return *bad;
-        const std::function<Reply()> work = [this, body] { return guarded_aif(body); };
+        const std::function<Reply()> work = [this, body = std::string(body)] {
+          return guarded_aif(body);
+        };
         Reply reply = co_await on_pool(compute, work);
         co_return reply;
       }
       if (path == "/v1/missions") {
         route = Route::Missions;
         if (method == http::verb::get) {
-          if (!authorised(req, false)) co_return unauthorised();
+          if (!authorised(req, false, accepted)) co_return unauthorised();
           co_return service.mission_list();
         }
         if (method != http::verb::post) co_return wrong_method("GET or POST");
-        if (!authorised(req, true)) co_return unauthorised();
+        if (!authorised(req, true, accepted)) co_return unauthorised();
         if (auto bad = json_body()) co_return *bad;
-        const std::function<Reply()> work = [this, body] {
+        const std::function<Reply()> work = [this, body = std::string(body)] {
           return guarded_call([&] { return service.mission_start(body); }, false);
         };
         Reply reply = co_await on_pool(compute, work);
@@ -210,11 +260,11 @@ struct Server::Impl {
         route = Route::Missions;
         const std::string id(path.substr(missions.size()));
         if (method == http::verb::get) {
-          if (!authorised(req, false)) co_return unauthorised();
+          if (!authorised(req, false, accepted)) co_return unauthorised();
           co_return service.mission_status(id);
         }
         if (method != http::verb::delete_) co_return wrong_method("GET or DELETE");
-        if (!authorised(req, true)) co_return unauthorised();
+        if (!authorised(req, true, accepted)) co_return unauthorised();
         const std::function<Reply()> work = [this, id] {
           return guarded_call([&] { return service.mission_stop(id); }, false);
         };
@@ -227,14 +277,14 @@ struct Server::Impl {
         const auto slash = rest.find('/');
         if (slash == std::string_view::npos) {
           if (!need(http::verb::get, Route::KnowledgeGet)) co_return wrong_method("GET");
-          if (!authorised(req, false)) co_return unauthorised();
+          if (!authorised(req, false, accepted)) co_return unauthorised();
           co_return service.knowledge_get(rest);
         }
         if (!need(http::verb::put, Route::KnowledgePut)) co_return wrong_method("PUT");
-        if (!authorised(req, true)) co_return unauthorised();
+        if (!authorised(req, true, accepted)) co_return unauthorised();
         if (auto bad = json_body()) co_return *bad;
         const std::string individual(rest.substr(0, slash)), property(rest.substr(slash + 1));
-        const std::function<Reply()> work = [this, individual, property, body] {
+        const std::function<Reply()> work = [this, individual, property, body = std::string(body)] {
           return guarded_put(individual, property, body);
         };
         Reply reply = co_await on_pool(writer, work);
@@ -395,6 +445,8 @@ struct Server::Impl {
   template <typename Stream>
   awaitable<void> serve(std::shared_ptr<Connection> c, Stream& io) {
     beast::flat_buffer buffer;
+    std::string head;  // the response head, its capacity reused across the connection's requests
+    std::string accepted;  // the Authorization header last accepted on this connection
     for (;;) {
       c->busy = false;
       if (draining.load()) break;
@@ -437,7 +489,7 @@ struct Server::Impl {
       }
       auto req = parser.release();
       if (path_of(sv(req.target())) == "/v1/events" && req.method() == http::verb::get) {
-        if (authorised(req, false)) {
+        if (authorised(req, false, accepted)) {
           co_await stream_events(c, io, req);
           service.metrics().observe(Route::Events, 200, 0);
           break;
@@ -451,22 +503,17 @@ struct Server::Impl {
                 ? failure(401, "auth", "a valid 'Authorization: Bearer TOKEN' header is required")
                 : failure(405, "request", "/v1/events takes GET");
       } else {
-        r = co_await answer(req, route);
+        r = co_await answer(req, route, accepted);
       }
-      http::response<http::string_body> res{static_cast<http::status>(r.status), req.version()};
-      res.set(http::field::server, "airetd");
-      res.set(http::field::content_type, r.content_type);
-      if (r.version != 0) res.set("X-Knowledge-Version", std::to_string(r.version));
-      if (r.status == 401) res.set(http::field::www_authenticate, "Bearer");
-      res.keep_alive(req.keep_alive() && !draining.load());
-      res.body() = std::move(r.body);
-      res.prepare_payload();
+      const bool keep_alive = req.keep_alive() && !draining.load();
+      write_head(head, r, req.version(), keep_alive);
+      const std::array<asio::const_buffer, 2> message{asio::buffer(head), asio::buffer(r.body)};
       c->stream.expires_after(options.request_timeout);
-      co_await http::async_write(io, res, asio::redirect_error(use_awaitable, ec));
+      co_await asio::async_write(io, message, asio::redirect_error(use_awaitable, ec));
       service.metrics().observe(
           route, r.status,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
-      if (ec || !res.keep_alive()) break;
+      if (ec || !keep_alive) break;
     }
   }
 
@@ -484,6 +531,8 @@ struct Server::Impl {
         continue;
       }
       if (connections.load() >= options.max_connections) continue;  // the socket closes here
+      // An answer is one write, but its client waits for it: no Nagle delay before it leaves.
+      socket.set_option(tcp::no_delay(true), ec);
       auto executor = socket.get_executor();
       asio::co_spawn(executor, session(std::move(socket)), [](const std::exception_ptr& e) {
         if (!e) return;

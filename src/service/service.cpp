@@ -36,10 +36,17 @@ struct Reader {
   std::shared_ptr<const Published> at;
   kn::KnowledgeBase kb;
   std::unique_ptr<reasoner::Reasoner> reasoner;
-  // The answer documents written at this version (elapsed_us 0), by query: building and
-  // writing the JSON was 70 % of a cached query's instructions (callgrind), the reasoner's
-  // cached answer itself is cheap. Cleared with the knowledge base.
-  std::unordered_map<std::string, std::string> answers;
+  // What a request body asked at this version, written once: its decoded query, the answer
+  // document (elapsed_us 0) and the decision event. Decoding the body, building and writing the
+  // JSON documents were ~70 % of a repeated query's instructions (callgrind), the reasoner's
+  // cached answer itself is cheap. Keyed by the body's bytes (a body that failed to decode is
+  // never here); cleared with the knowledge base.
+  struct Asked {
+    reasoner::Query query;
+    std::string answer;
+    std::string decision;
+  };
+  std::unordered_map<std::string, Asked> asked;
 };
 
 // A cached answer document with this request's elapsed_us, which to_json writes last.
@@ -114,7 +121,7 @@ struct Service::State {
     auto now = published.load();
     if (r->at != now) {
       r->reasoner.reset();  // it refers to the knowledge base replaced next
-      r->answers.clear();
+      r->asked.clear();
       r->kb = kn::KnowledgeBase::from_snapshot(now->snapshot);
       r->reasoner = std::make_unique<reasoner::Reasoner>(r->kb);
       r->at = std::move(now);
@@ -234,38 +241,35 @@ Reply Service::health() const {
 }
 
 Reply Service::reason(std::string_view body) {
-  const auto request = decode_reason(body);
-  reasoner::Query query;
-  query.robot = request.robot;
-  query.task = *reasoner::parse_task(request.task);  // the decoder admits only the three tasks
-  query.object = request.object;
-  query.target = request.target;
   auto reader = state_->lease();
   struct GiveBack {
     State& s;
     std::unique_ptr<Reader>& r;
     ~GiveBack() { s.give_back(std::move(r)); }
   } give_back{*state_, reader};
+  Reply r;
+  r.version = reader->at->version;
+  const std::string key(body);
+  if (const auto it = reader->asked.find(key); it != reader->asked.end()) {
+    // Asked before at this version: the same query (remembered then), answer and decision.
+    const auto& asked = it->second;
+    const auto evaluated = reader->reasoner->evaluations();
+    const auto answer = reader->reasoner->reason(asked.query);
+    metrics_.count_cache(reader->reasoner->evaluations() == evaluated);
+    r.body = with_elapsed(asked.answer, answer.elapsed_us);
+    events_.publish_text("decision", asked.decision);
+    return r;
+  }
+  const auto request = decode_reason(body);
+  reasoner::Query query;
+  query.robot = request.robot;
+  query.task = *reasoner::parse_task(request.task);  // the decoder admits only the three tasks
+  query.object = request.object;
+  query.target = request.target;
   const auto evaluated = reader->reasoner->evaluations();
   const auto answer = reader->reasoner->reason(query);
   metrics_.count_cache(reader->reasoner->evaluations() == evaluated);
   state_->remember(query);
-  Reply r;
-  r.version = reader->at->version;
-  {
-    auto& cached = reader->answers[query_key(query)];
-    if (cached.empty()) {
-      if (reader->answers.size() > 4096) {  // many distinct queries: start again
-        reader->answers.clear();
-        reader->answers[query_key(query)];
-      }
-      auto& fresh = reader->answers[query_key(query)];
-      fresh = json_text(reasoner::to_json(answer, false));
-      r.body = with_elapsed(fresh, answer.elapsed_us);
-    } else {
-      r.body = with_elapsed(cached, answer.elapsed_us);
-    }
-  }
   // The decision the caller is told: the most likely feasible action, else staying idle.
   const reasoner::Action* best = nullptr;
   for (const auto& a : answer.actions)
@@ -278,7 +282,13 @@ Reply Service::reason(std::string_view body) {
       {"knowledge_version", r.version},
       {"action", best != nullptr && !best->id.empty() ? json(best->id) : json(nullptr)},
       {"prior", best != nullptr ? best->prior : answer.idle_prior}};
-  events_.publish("decision", decision);
+  if (reader->asked.size() >= 4096) reader->asked.clear();  // many distinct bodies: start again
+  auto& asked = reader->asked[key];
+  asked.query = std::move(query);
+  asked.answer = json_text(reasoner::to_json(answer, false));
+  asked.decision = json_text(decision);
+  r.body = with_elapsed(asked.answer, answer.elapsed_us);
+  events_.publish_text("decision", asked.decision);
   return r;
 }
 

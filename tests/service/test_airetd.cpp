@@ -293,6 +293,94 @@ TEST(Airetd, EventStreamInOrderAndResumable) {
   EXPECT_EQ(resumed[1], live[2]);
 }
 
+// One raw HTTP connection: what the server writes, head and body, for requests sent on it.
+struct RawConnection {
+  explicit RawConnection(int port) : fd(::socket(AF_INET, SOCK_STREAM, 0)) {
+    timeval timeout{5, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  }
+  ~RawConnection() { ::close(fd); }
+  RawConnection(const RawConnection&) = delete;
+  RawConnection& operator=(const RawConnection&) = delete;
+  // Sends one request and reads its response: (head, body); head "" when the server closed.
+  std::pair<std::string, std::string> send(const std::string& version, const std::string& token,
+                                           const std::string& body,
+                                           const std::string& more_headers = "") {
+    const std::string req = "POST /v1/reason HTTP/" + version +
+                            "\r\nHost: x\r\nAuthorization: " + token +
+                            "\r\nContent-Type: application/json\r\n" + more_headers +
+                            "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+    (void)::write(fd, req.data(), req.size());
+    char buf[4096];
+    for (;;) {
+      const auto end = pending.find("\r\n\r\n");
+      if (end != std::string::npos) {
+        const auto at = pending.find("Content-Length: ");
+        if (at != std::string::npos && at < end) {
+          const auto length = std::stoul(pending.substr(at + 16));
+          if (pending.size() >= end + 4 + length) {
+            std::pair<std::string, std::string> out{pending.substr(0, end + 2),
+                                                    pending.substr(end + 4, length)};
+            pending.erase(0, end + 4 + length);
+            return out;
+          }
+        }
+      }
+      const auto got = ::read(fd, buf, sizeof buf);
+      if (got <= 0) return {};
+      pending.append(buf, static_cast<std::size_t>(got));
+    }
+  }
+  bool closed_by_server() {
+    char c = 0;
+    return ::read(fd, &c, 1) == 0;
+  }
+  int fd;
+  bool connected = false;
+  std::string pending;
+};
+
+TEST(Airetd, ResponseHeadsAndTokensOverOneConnection) {
+  Scratch s;
+  Daemon d(s, args(s));
+  RawConnection raw(d.port());
+  ASSERT_TRUE(raw.connected);
+  const std::string query = R"({"robot":"Tiago2","task":"pick","object":"CerealBox1"})";
+  const auto [head, body] = raw.send("1.1", "Bearer " + kToken, query);
+  EXPECT_EQ(head.substr(0, 17), "HTTP/1.1 200 OK\r\n") << head;
+  EXPECT_NE(head.find("\r\nServer: airetd\r\n"), std::string::npos) << head;
+  EXPECT_NE(head.find("\r\nContent-Type: application/json\r\n"), std::string::npos) << head;
+  EXPECT_EQ(head.find("X-Knowledge-Version"), std::string::npos) << head;  // version 0: none
+  EXPECT_EQ(head.find("Connection:"), std::string::npos) << head;  // HTTP/1.1 keeps it open
+  EXPECT_EQ(json::parse(body)["query"]["robot"], "Tiago2");
+  // A wrong token of the same length on the connection that was just accepted is refused: the
+  // connection remembers the accepted header, not that it was once authorised.
+  std::string wrong = kToken;
+  wrong.back() = wrong.back() == 'x' ? 'y' : 'x';
+  const auto refused = raw.send("1.1", "Bearer " + wrong, query);
+  EXPECT_EQ(refused.first.substr(0, 27), "HTTP/1.1 401 Unauthorized\r\n") << refused.first;
+  EXPECT_NE(refused.first.find("\r\nWWW-Authenticate: Bearer\r\n"), std::string::npos);
+  EXPECT_EQ(json::parse(refused.second)["error"]["kind"], "auth");
+  // The same query again: the same document but for elapsed_us.
+  auto first = json::parse(body),
+       again = json::parse(raw.send("1.1", "Bearer " + kToken, query).second);
+  first.erase("elapsed_us");
+  again.erase("elapsed_us");
+  EXPECT_EQ(first, again);
+  // HTTP/1.0 asking to keep the connection is told so; then Connection: close ends it.
+  const auto old = raw.send("1.0", "Bearer " + kToken, query, "Connection: keep-alive\r\n");
+  EXPECT_EQ(old.first.substr(0, 17), "HTTP/1.0 200 OK\r\n") << old.first;
+  EXPECT_NE(old.first.find("\r\nConnection: keep-alive\r\n"), std::string::npos) << old.first;
+  const auto last = raw.send("1.1", "Bearer " + kToken, query, "Connection: close\r\n");
+  EXPECT_NE(last.first.find("\r\nConnection: close\r\n"), std::string::npos) << last.first;
+  EXPECT_TRUE(raw.closed_by_server());
+}
+
 TEST(Airetd, MetricsInPrometheusText) {
   Scratch s;
   Daemon d(s, args(s));

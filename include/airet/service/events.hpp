@@ -29,6 +29,9 @@ class EventLog {
 
   // Appends an event (the data gets no id: the SSE frame carries it) and wakes every subscriber.
   std::uint64_t publish(std::string type, const nlohmann::json& data);
+  // The same with `data` already written as one line of JSON (airetd keeps a query's decision
+  // written per knowledge version, so a repeated query does not build and write it again).
+  std::uint64_t publish_text(std::string type, std::string data);
 
   // Events with an id above `after`, at most `max`. `gap` is set when some of the events after
   // `after` have already left the ring.
