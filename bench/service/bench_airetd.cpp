@@ -21,6 +21,7 @@
 #include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -58,6 +59,8 @@ struct Daemon {
   fs::path dir;
 };
 
+std::string airetd_path = AIRETD;  // --airetd PATH: another build of airetd, to compare
+
 Daemon start_daemon(unsigned threads) {
   Daemon d;
   d.dir = fs::temp_directory_path() / fmt::format("airetd-bench-{}", ::getpid());
@@ -66,7 +69,7 @@ Daemon start_daemon(unsigned threads) {
   fs::permissions(d.dir / "tokens", fs::perms::owner_read | fs::perms::owner_write,
                   fs::perm_options::replace);
   fs::remove(d.dir / "port");
-  std::vector<std::string> args{AIRETD,
+  std::vector<std::string> args{airetd_path,
                                 "--kb",
                                 std::string(AIRET_SOURCE_DIR) + "/ontology",
                                 "--kb",
@@ -84,8 +87,8 @@ Daemon start_daemon(unsigned threads) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  if (posix_spawn(&d.pid, AIRETD, nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error("cannot start " + std::string(AIRETD));
+  if (posix_spawn(&d.pid, airetd_path.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + airetd_path);
   for (int i = 0; i < 2000 && d.port == 0; ++i) {
     std::ifstream in(d.dir / "port");
     if (!(in >> d.port)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -140,26 +143,47 @@ struct LoadResult {
   std::size_t errors = 0;
 };
 
-// One keep-alive client sending `query` until `until`.
+// The bytes of a request, as Beast writes them.
+std::string wire(const http::request<http::string_body>& req) {
+  std::ostringstream out;
+  out << req;
+  return out.str();
+}
+
+// One keep-alive client sending `query` until `until`. Lean, as it shares the cores with the
+// server: the request is written once to bytes and sent as they are (Beast's serializer per
+// request cost the client ~15k instructions of its ~49k, callgrind), over a plain socket with
+// TCP_NODELAY; every response is still read and parsed in full by Beast, its status checked,
+// and the first one's body parsed as the answer document.
 awaitable<void> reason_client(tcp::endpoint at, Clock::time_point until, LoadResult& out,
                               const std::string& query) {
-  beast::tcp_stream stream(co_await asio::this_coro::executor);
+  tcp::socket socket(co_await asio::this_coro::executor);
   beast::error_code ec;
-  co_await stream.async_connect(at, asio::redirect_error(use_awaitable, ec));
+  co_await socket.async_connect(at, asio::redirect_error(use_awaitable, ec));
   if (ec) {
     ++out.errors;
     co_return;
   }
+  socket.set_option(tcp::no_delay(true), ec);
   beast::flat_buffer buffer;
-  auto req = make_request(http::verb::post, "/v1/reason", query);
+  const std::string request = wire(make_request(http::verb::post, "/v1/reason", query));
+  bool first = true;
   while (Clock::now() < until) {
     const auto t0 = Clock::now();
-    try {
-      const auto r = co_await round_trip(stream, buffer, req);
-      if (r.status != 200) ++out.errors;
-    } catch (const std::exception&) {
+    co_await asio::async_write(socket, asio::buffer(request),
+                               asio::redirect_error(use_awaitable, ec));
+    http::response<http::string_body> res;
+    if (!ec)
+      co_await http::async_read(socket, buffer, res, asio::redirect_error(use_awaitable, ec));
+    if (ec) {
       ++out.errors;
       co_return;
+    }
+    if (res.result_int() != 200 || res.body().empty()) ++out.errors;
+    if (first) {
+      first = false;
+      const auto doc = json::parse(res.body(), nullptr, false);
+      if (doc.is_discarded() || !doc.contains("actions")) ++out.errors;
     }
     out.us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }
@@ -427,8 +451,15 @@ json stream_load(tcp::endpoint at, std::size_t streams, std::size_t events) {
 
 int main(int argc, char** argv) {
   double seconds = 2.0;
-  for (int i = 1; i + 1 < argc; ++i)
+  bool only_reason = false;  // --only reason: the throughput table alone (for profiling)
+  unsigned threads = 2;      // --threads N: airetd's io threads
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--seconds") seconds = std::stod(argv[i + 1]);
+    if (std::string(argv[i]) == "--only") only_reason = std::string(argv[i + 1]) == "reason";
+    if (std::string(argv[i]) == "--airetd") airetd_path = argv[i + 1];
+    if (std::string(argv[i]) == "--threads")
+      threads = static_cast<unsigned>(std::stoul(argv[i + 1]));
+  }
   rlimit limit{};
   if (::getrlimit(RLIMIT_NOFILE, &limit) == 0) {
     limit.rlim_cur = limit.rlim_max;
@@ -437,8 +468,9 @@ int main(int argc, char** argv) {
   json doc;
   doc["machine"] =
       fmt::format("{} cores (shared; other builds running)", std::thread::hardware_concurrency());
-  {
-    auto d = start_daemon(2);
+  doc["airetd_threads"] = threads;
+  if (!only_reason) {
+    auto d = start_daemon(threads);
     const tcp::endpoint at(asio::ip::make_address("127.0.0.1"),
                            static_cast<unsigned short>(d.port));
     // Events first, on a fresh daemon: ids 1..N are the decisions of this phase.
@@ -446,12 +478,12 @@ int main(int argc, char** argv) {
     stop_daemon(d);
   }
   {
-    auto d = start_daemon(2);
+    auto d = start_daemon(threads);
     const tcp::endpoint at(asio::ip::make_address("127.0.0.1"),
                            static_cast<unsigned short>(d.port));
     for (std::size_t clients : {1, 10, 100, 1000})
       doc["reason"].push_back(reason_load(at, clients, seconds));
-    doc["writers_and_readers"] = consistency_load(at, seconds * 1.5);
+    if (!only_reason) doc["writers_and_readers"] = consistency_load(at, seconds * 1.5);
     stop_daemon(d);
   }
   std::cout << doc.dump(2) << '\n';

@@ -356,7 +356,7 @@ TEST(Airetd, ResponseHeadsAndTokensOverOneConnection) {
   EXPECT_NE(head.find("\r\nServer: airetd\r\n"), std::string::npos) << head;
   EXPECT_NE(head.find("\r\nContent-Type: application/json\r\n"), std::string::npos) << head;
   EXPECT_EQ(head.find("X-Knowledge-Version"), std::string::npos) << head;  // version 0: none
-  EXPECT_EQ(head.find("Connection:"), std::string::npos) << head;  // HTTP/1.1 keeps it open
+  EXPECT_EQ(head.find("Connection:"), std::string::npos) << head;          // HTTP/1.1 keeps it open
   EXPECT_EQ(json::parse(body)["query"]["robot"], "Tiago2");
   // A wrong token of the same length on the connection that was just accepted is refused: the
   // connection remembers the accepted header, not that it was once authorised.
