@@ -2,7 +2,7 @@
 
 Same constructor arguments, methods and attributes; the numpy attributes (A, B, C, D, E, pA, pB,
 pD, policies, gamma, ...) stay the truth as in pymdp: assign or modify them between calls and the
-engine notices (it compares the arrays with its own copy on each call). Differences from pymdp
+engine notices (each call compares the arrays it reads with the engine's copy). Differences from pymdp
 are listed in docs/python.md; options the engine does not implement raise NotImplementedError
 naming the option, invalid models raise ValueError (airet.ModelError) naming the array and index.
 """

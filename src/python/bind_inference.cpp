@@ -1,8 +1,10 @@
 // The engine under airet.Agent (python/airet/agent.py): `_AgentCore` runs pymdp 0.0.7.1's
 // VANILLA loop on the C++ engine (src/inference) while the Agent's numpy attributes stay the
 // truth, as in pymdp: users assign agent.D[0] = ..., agent.C[1][1] = 3.0 or agent.gamma = 4 between
-// calls. Each call compares the model arrays with the copy the engine holds (a memcmp of float64
-// buffers) and rebuilds the engine's model only when something changed.
+// calls. Each call compares the model arrays it reads with the copy the engine holds (a memcmp of
+// float64 buffers; infer_states only the rows of A of the observed outcomes, and B after an action
+// or D before one; infer_policies A, B, C, E) and rebuilds the engine's model from all arrays when
+// something changed. An edit is so seen by the first call that reads the edited part, as in pymdp.
 // Also: the thesis's textbook EFE terms (risk, ambiguity) and the `airet aif` runner.
 #include <algorithm>
 #include <atomic>
@@ -48,6 +50,10 @@ constexpr std::size_t kReleaseGilPolicies = 64;
 // The model attributes of an Agent, in the order the engine reads them.
 constexpr const char* kArrays[] = {"A", "B", "C", "D", "E", "pA", "pB", "pD"};
 constexpr std::size_t kNumArrays = sizeof(kArrays) / sizeof(kArrays[0]);
+// Bits of AgentCore::sync's `reads`, in kArrays' order.
+constexpr unsigned kReadsA = 1u << 0, kReadsB = 1u << 1, kReadsC = 1u << 2, kReadsD = 1u << 3,
+                   kReadsE = 1u << 4, kReadsPA = 1u << 5, kReadsPB = 1u << 6,
+                   kReadsAll = (1u << kNumArrays) - 1;
 
 // Attribute names as interned Python strings, made once: agent.attr("gamma") would build a new
 // str on every call, and the per-step cost of the Python layer is mostly such lookups.
@@ -101,15 +107,39 @@ struct Snapshot {
     return true;
   }
 
-  // Item i is a C-contiguous float64 array of the same shape and contents.
-  bool same_item(PyObject* item, std::size_t i) const {
+  // True when `obj` (A) is an object array of arrays of the same shapes whose rows rows[m]
+  // (A[m][rows[m], ...], the outcome infer_states reads) have the same contents: the other
+  // rows are compared by the next call that reads them (infer_policies). Any other container,
+  // or an index out of range, takes the full comparison.
+  bool same_rows(const py::handle& obj, const std::vector<int>& rows) const {
+    if (!present || rows.size() != shapes.size()) return same_as(obj);
+    const numpy_view::View a(obj.ptr());
+    if (!a || !a.is_object_vector() || static_cast<std::size_t>(a.shape()[0]) != shapes.size())
+      return same_as(obj);
+    PyObject* const* items = static_cast<PyObject* const*>(a.data());
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      const auto rows_i = shapes[i].empty() ? 0 : shapes[i][0];
+      if (rows[i] < 0 || rows[i] >= rows_i) return same_as(obj);
+      const auto row_size = data[i].size() / static_cast<std::size_t>(rows_i);
+      if (!same_item(items[i], i, static_cast<std::size_t>(rows[i]) * row_size, row_size))
+        return false;
+    }
+    return true;
+  }
+
+  // Item i is a C-contiguous float64 array of the same shape and contents (of the `count`
+  // doubles from `offset`, by default all of them).
+  bool same_item(PyObject* item, std::size_t i, std::size_t offset = 0,
+                 std::size_t count = static_cast<std::size_t>(-1)) const {
     const numpy_view::View a(item);
     if (!a || !a.is_float64()) return false;
     const auto& shape = shapes[i];
     if (static_cast<std::size_t>(a.ndim()) != shape.size()) return false;
     for (py::ssize_t d = 0; d < a.ndim(); ++d)
       if (a.shape()[d] != shape[static_cast<std::size_t>(d)]) return false;
-    return std::memcmp(a.data(), data[i].data(), data[i].size() * sizeof(double)) == 0;
+    count = std::min(count, data[i].size() - std::min(offset, data[i].size()));
+    return std::memcmp(static_cast<const double*>(a.data()) + offset, data[i].data() + offset,
+                       count * sizeof(double)) == 0;
   }
 
   void take(const std::vector<py::array_t<double>>* arrays) {
@@ -219,9 +249,13 @@ class AgentCore {
 
   py::object infer_states(const py::handle& agent, const py::handle& observation) {
     const Call call(*this);
-    sync(agent);
-    read_inference_params(agent);
     const std::vector<int> obs = ints_from_python(observation, "observation");
+    {
+      // Only what this call reads: the observed rows of A, and B (after an action) or D.
+      const bool acted = !agent.attr(AIRET_NAME("action")).is_none();
+      sync(agent, acted ? kReadsB : kReadsD, &obs);
+    }
+    read_inference_params(agent);
     const auto prev = current_qs(agent);
     const auto action = current_action(agent);
     const std::vector<inf::Vector> prior =
@@ -236,8 +270,10 @@ class AgentCore {
 
   py::tuple infer_policies(const py::handle& agent) {
     const Call call(*this);
-    sync(agent);
     read_policy_params(agent);
+    // What the policy evaluation reads: A, B, C, E, and pA, pB for their information gain.
+    sync(agent, kReadsA | kReadsB | kReadsC | kReadsE |
+                    (params_.use_param_info_gain ? kReadsPA | kReadsPB : 0u));
     const auto qs = current_qs(agent);
     inf::PolicyPosterior post;
     if (policies_.size() >= kReleaseGilPolicies) {
@@ -460,18 +496,29 @@ class AgentCore {
   std::size_t rebuilds() const { return rebuilds_; }
 
  private:
-  void sync(const py::handle& agent) {
+  // Compares the model arrays in `reads` (bits in kArrays' order; A's rows `A_rows` only when
+  // given, A itself always) with the engine's copy and rebuilds the model from all of them when one
+  // changed. An array a call does not read is compared by the next call that reads it: an edit
+  // takes effect where pymdp would first read it.
+  void sync(const py::handle& agent, unsigned reads = kReadsAll,
+            const std::vector<int>* A_rows = nullptr) {
     py::object policies = agent.attr(AIRET_NAME("policies"));
     if (!policies.is(policies_obj_)) {
       read_policies(agent);
       rebuild_model(agent);
       return;
     }
-    for (std::size_t i = 0; i < kNumArrays; ++i)
-      if (!snapshots_[i].same_as(agent.attr(array_name(i)))) {
+    reads |= kReadsA;
+    for (std::size_t i = 0; i < kNumArrays; ++i) {
+      if (!(reads & (1u << i))) continue;
+      py::object obj = agent.attr(array_name(i));
+      const bool same =
+          i == 0 && A_rows ? snapshots_[0].same_rows(obj, *A_rows) : snapshots_[i].same_as(obj);
+      if (!same) {
         rebuild_model(agent);
         return;
       }
+    }
   }
 
   void read_params(const py::handle& agent) {

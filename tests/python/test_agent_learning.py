@@ -123,3 +123,71 @@ def test_attributes_assigned_between_calls_are_used():
     fresh = airet.Agent(A=A, B=B, C=agent.C, gamma=1.0)
     fresh.infer_states([0, 0])
     np.testing.assert_allclose(fresh.infer_policies()[1], G3, atol=1e-12)
+
+
+def twin(agent):
+    """A new agent built from copies of agent's current A, B, D, at agent's beliefs and action:
+    what pymdp would compute from the arrays as they are now."""
+    t = airet.Agent(A=[a.copy() for a in agent.A], B=[b.copy() for b in agent.B],
+                    C=[c.copy() for c in agent.C], D=[d.copy() for d in agent.D])
+    t.qs = utils.obj_array_from_list([q.copy() for q in agent.qs])
+    t.action = None if agent.action is None else agent.action.copy()
+    return t
+
+
+def assert_same_qs(qs, ref):
+    for q, r in zip(qs, ref):
+        np.testing.assert_allclose(q, r, atol=1e-12)
+
+
+def test_in_place_edits_take_effect_at_the_next_call_that_reads_them():
+    # The engine compares only what a call reads (infer_states: the observed rows of A, and B or
+    # D; infer_policies: all of A, B, C, E): every in-place edit must still be seen there.
+    A, B, _, _, _ = two_factor_model()
+    C = [np.array([0.0, 0.0, 2.0]), np.array([0.0, 1.0])]  # outcomes not interchangeable
+    agent = airet.Agent(A=[a.copy() for a in A], B=[b.copy() for b in B], C=C)
+    agent.infer_states([0, 0])
+    agent.infer_policies()
+    agent.sample_action()
+    kept = agent.qs
+    kept_values = [q.copy() for q in kept]
+
+    # A row that infer_states([0, 0]) does not read (outcome 2 of modality 0): the next
+    # infer_states is unchanged by it, infer_policies must see it.
+    before = twin(agent)
+    agent.A[0][[1, 2]] = agent.A[0][[2, 1]]  # swaps two outcomes: still normalised
+    after = twin(agent)
+    qs = agent.infer_states([0, 0])
+    assert_same_qs(qs, after.infer_states([0, 0]))
+    _, G = agent.infer_policies()
+    before.infer_states([0, 0])
+    _, G_before = before.infer_policies()
+    after_G = after.infer_policies()[1]
+    assert not np.allclose(after_G, G_before)
+    np.testing.assert_allclose(G, after_G, atol=1e-12)
+    agent.sample_action()
+
+    # The observed row itself (outcome 0 of modality 1), edited between steps.
+    before = twin(agent)
+    agent.A[1][[0, 1]] = agent.A[1][[1, 0]]
+    after = twin(agent)
+    qs = agent.infer_states([0, 0])
+    stale = before.infer_states([0, 0])
+    assert not np.allclose(qs[0], stale[0])
+    assert_same_qs(qs, after.infer_states([0, 0]))
+
+    # Between infer_states and infer_policies of one step.
+    agent.A[0][[0, 2]] = agent.A[0][[2, 0]]
+    np.testing.assert_allclose(agent.infer_policies()[1], twin(agent).infer_policies()[1],
+                               atol=1e-12)
+    agent.sample_action()
+
+    # B in place after an action: the next infer_states predicts with the edited B.
+    agent.B[0][:, :, :] = agent.B[0][::-1, :, :]
+    after = twin(agent)
+    assert_same_qs(agent.infer_states([1, 1]), after.infer_states([1, 1]))
+
+    # The qs returned at the first step were not touched by any of this.
+    assert agent.qs is not kept
+    for q, v in zip(kept, kept_values):
+        np.testing.assert_array_equal(q, v)
