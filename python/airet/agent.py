@@ -2,9 +2,10 @@
 
 Same constructor arguments, methods and attributes; the numpy attributes (A, B, C, D, E, pA, pB,
 pD, policies, gamma, ...) stay the truth as in pymdp: assign or modify them between calls and the
-engine notices (each call compares the arrays it reads with the engine's copy). Differences from pymdp
-are listed in docs/python.md; options the engine does not implement raise NotImplementedError
-naming the option, invalid models raise ValueError (airet.ModelError) naming the array and index.
+engine notices (each call compares the arrays it reads with the engine's copy). Differences from
+pymdp are listed in docs/python.md; options the engine does not implement raise
+NotImplementedError naming the option, invalid models raise ValueError (airet.ModelError) naming
+the array and index.
 """
 import copy
 import itertools
