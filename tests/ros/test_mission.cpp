@@ -185,9 +185,21 @@ TEST_F(RosMission, Case4BOverRosEqualsTheInProcessRun) {
     std::ifstream in(graph->dir() / "trace.jsonl");
     for (std::string line; std::getline(in, line);) trace.push_back(json::parse(line));
   }
+  // Every decision that started an action has the same E values; an idle decision's too, except
+  // where it falls relative to the pick's knowledge update: over ROS a skill's result waits for the
+  // perception stamped after it (RosBackend's sync), so under a slow build (ASan) an idle decision
+  // can be taken before the right arm's hand is known full. Its choice must still be the same.
   const auto ros_priors = decision_priors(ros_run.at("events"));
+  const auto in_process_priors = decision_priors(json(trace));
   EXPECT_GE(ros_priors.size(), 3u);  // reach, left pick, right pick at least
-  EXPECT_EQ(ros_priors, decision_priors(json(trace)));
+  ASSERT_EQ(ros_priors.size(), in_process_priors.size());
+  for (std::size_t i = 0; i < ros_priors.size(); ++i) {
+    const auto chosen = ros_priors[i].substr(0, ros_priors[i].find(':'));
+    EXPECT_EQ(chosen, in_process_priors[i].substr(0, in_process_priors[i].find(':'))) << i;
+    if (chosen != "idle") {
+      EXPECT_EQ(ros_priors[i], in_process_priors[i]) << i;
+    }
+  }
 
   // The fault went over the topic, and the knowledge follows: the left arm's E is now ≈ 0.0259,
   // and the right arm, which holds the box, cannot pick it again.
