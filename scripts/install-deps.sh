@@ -9,7 +9,7 @@ packages=(
   libserd-dev libraptor2-dev libxml2-dev
   nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev libcli11-dev libfmt-dev libeigen3-dev
   libzmq3-dev cppzmq-dev
-  libboost-dev libssl-dev openssl
+  libboost-dev libssl-dev openssl curl  # openssl, curl: the service tests and docs.service run them
   konclude
   clang clang-format libclang-rt-14-dev
   raptor2-utils serdi
