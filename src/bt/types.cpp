@@ -1,10 +1,10 @@
-#include <cxxabi.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
 #include "airet/bt/blackboard.hpp"
+#include "demangle.hpp"
 
 namespace airet::bt {
 
@@ -148,10 +148,7 @@ std::string typeName(std::type_index type) {
   for (const auto& [t, n] : names)
     if (t == type) return n;
   // Other types (custom nodes' ports): the readable C++ name, as BT.CPP's demangle() gives it.
-  int status = 0;
-  std::unique_ptr<char, void (*)(void*)> readable(
-      abi::__cxa_demangle(type.name(), nullptr, nullptr, &status), std::free);
-  return status == 0 && readable ? std::string(readable.get()) : std::string(type.name());
+  return detail::demangled_name(type);
 }
 
 void Any::copyInto(Any& dst) const {

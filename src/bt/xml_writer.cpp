@@ -1,5 +1,4 @@
 // TreeNodesModel export and the instantiated tree as XML (Groot2 / .btlog header).
-#include <cxxabi.h>
 #include <tinyxml2.h>
 
 #include <chrono>
@@ -11,6 +10,7 @@
 
 #include "airet/bt/factory.hpp"
 #include "builtin_nodes.hpp"
+#include "demangle.hpp"
 
 namespace airet::bt {
 namespace {
@@ -33,10 +33,7 @@ std::string modelTypeName(std::type_index type) {
   };
   for (const auto& [t, n] : names)
     if (t == type) return n;
-  int status = 0;
-  std::unique_ptr<char, void (*)(void*)> readable(
-      abi::__cxa_demangle(type.name(), nullptr, nullptr, &status), std::free);
-  return status == 0 && readable ? std::string(readable.get()) : std::string(type.name());
+  return detail::demangled_name(type);
 }
 
 void addPort(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* el, const std::string& name,

@@ -268,6 +268,16 @@ class AgentCore {
     return qs_obj_;
   }
 
+  // The policy posterior as pymdp leaves it: q_pi and G on the agent, and returned as a pair.
+  py::tuple publish_policies(const py::handle& agent, const inf::PolicyPosterior& post) {
+    q_pi_ = post.q_pi;
+    q_pi_obj_ = to_numpy(post.q_pi);
+    py::object G = to_numpy(post.neg_efe);
+    agent.attr(AIRET_NAME("q_pi")) = q_pi_obj_;
+    agent.attr(AIRET_NAME("G")) = G;
+    return py::make_tuple(q_pi_obj_, G);
+  }
+
   py::tuple infer_policies(const py::handle& agent) {
     const Call call(*this);
     read_policy_params(agent);
@@ -282,12 +292,7 @@ class AgentCore {
     } else {
       post = evaluator_->evaluate(qs);
     }
-    q_pi_ = post.q_pi;
-    q_pi_obj_ = to_numpy(post.q_pi);
-    py::object G = to_numpy(post.neg_efe);
-    agent.attr(AIRET_NAME("q_pi")) = q_pi_obj_;
-    agent.attr(AIRET_NAME("G")) = G;
-    return py::make_tuple(q_pi_obj_, G);
+    return publish_policies(agent, post);
   }
 
   py::object sample_action(const py::handle& agent) {
@@ -393,12 +398,7 @@ class AgentCore {
       py::gil_scoped_release release;
       post = evaluator_->evaluate_sequences(seqs, Fv);
     }
-    q_pi_ = post.q_pi;
-    q_pi_obj_ = to_numpy(post.q_pi);
-    py::object G = to_numpy(post.neg_efe);
-    agent.attr(AIRET_NAME("q_pi")) = q_pi_obj_;
-    agent.attr(AIRET_NAME("G")) = G;
-    return py::make_tuple(q_pi_obj_, G);
+    return publish_policies(agent, post);
   }
 
   // Bayesian model average of per-policy beliefs (inference.average_states_over_policies).
