@@ -1,1 +1,2 @@
-airet_add_tests(skills SOURCES test_skill_interface.cpp test_scripted_backend.cpp DEPS airet::skills)
+airet_add_tests(skills SOURCES test_skill_interface.cpp test_scripted_backend.cpp test_vocabulary.cpp
+                DEPS airet::skills)
