@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   // 3. The query of thesis case 2: Tiago2 picks the 0.20 m wide cereal box.
   airet::reasoner::Query query;
   query.robot = "Tiago2";
-  query.task = airet::reasoner::Task::Pick;
+  query.task = airet::reasoner::Task::pick;
   query.object = "CerealBox1";
   const auto answer = reasoner.reason(query);
 

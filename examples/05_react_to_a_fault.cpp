@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
                                                    data / "worlds/airlab"});
   airet::reasoner::Reasoner reasoner(kb);
 
-  airet::reasoner::Query pick{"Tiago1", airet::reasoner::Task::Pick, "TomatoBox1", {}, {}};
+  airet::reasoner::Query pick{"Tiago1", airet::reasoner::Task::pick, "TomatoBox1", {}, {}};
   show("before the fault:", reasoner.reason(pick));
 
   // What a skills::FaultSignal {"ServomotorLeftTiago1", "failed"} becomes in the agent's

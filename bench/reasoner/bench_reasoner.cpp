@@ -26,7 +26,7 @@ std::vector<std::filesystem::path> airlab_store() {
 rs::Query pick(const std::string& robot, const std::string& object) {
   rs::Query q;
   q.robot = robot;
-  q.task = rs::Task::Pick;
+  q.task = rs::Task::pick;
   q.object = object;
   return q;
 }

@@ -35,7 +35,7 @@ std::shared_ptr<ActionPriors> AiretStrategy::priors(const TaskRequest& request) 
   auto answer = std::make_shared<const reasoner::Answer>(reasoner_.reason(query));
   auto priors = std::make_shared<ActionPriors>(priors_from_answer(*answer));
   priors->answer = std::move(answer);
-  if (query.task == reasoner::Task::Pick && query.target) check_the_place_after(*priors, query);
+  if (query.task == reasoner::Task::pick && query.target) check_the_place_after(*priors, query);
   return priors;
 }
 
@@ -44,7 +44,7 @@ std::shared_ptr<ActionPriors> AiretStrategy::priors(const TaskRequest& request) 
 // it touches anything. What the hand holds is left out: at pick time it holds nothing yet.
 void AiretStrategy::check_the_place_after(ActionPriors& priors, const reasoner::Query& pick) {
   reasoner::Query place = pick;
-  place.task = reasoner::Task::Place;
+  place.task = reasoner::Task::place;
   const reasoner::Answer answer = reasoner_.reason(place);
   for (auto& c : priors.candidates) {
     if (!c.feasible) continue;

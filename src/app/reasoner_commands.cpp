@@ -113,7 +113,7 @@ std::vector<std::filesystem::path> default_airlab() {
 reasoner::Query pick_query(const std::string& robot, const std::string& object) {
   reasoner::Query q;
   q.robot = robot;
-  q.task = reasoner::Task::Pick;
+  q.task = reasoner::Task::pick;
   q.object = object;
   return q;
 }

@@ -39,12 +39,14 @@ bool not_working(const Context& c, TermId thing) {
 
 TermId task_class(const Terms& t, Task task) {
   switch (task) {
-    case Task::Pick:
+    case Task::pick:
       return t.pick_action;
-    case Task::Place:
+    case Task::place:
       return t.place_action;
-    case Task::Move:
+    case Task::move:
       return t.move_action;
+    case Task::idle:
+      break;
   }
   return t.pick_action;
 }
@@ -77,7 +79,7 @@ TermId gripper_type_of(const Context& c, TermId gripper);
 std::vector<Candidate> candidates(const Context& c, Task task, TermId robot, TermId object,
                                   TermId target) {
   std::vector<Candidate> out;
-  if (task == Task::Move) {
+  if (task == Task::move) {
     for (TermId base : sorted_by_name(c.kb, c.kb.objects(robot, c.terms.has_mobile_base)))
       out.push_back({task, robot, kNoTerm, kNoTerm, base, object, target});
   } else {
@@ -533,10 +535,10 @@ Evaluation evaluate(const Context& c, const Candidate& cand,
   const TermId effective_type = type == kNoTerm ? root_class : type;
 
   Participants who;
-  who.object = cand.task == Task::Move ? kNoTerm : cand.object;
+  who.object = cand.task == Task::move ? kNoTerm : cand.object;
   who.gripper = cand.gripper;
   who.arm = cand.arm;
-  who.target = cand.task == Task::Move ? cand.object : cand.target;
+  who.target = cand.task == Task::move ? cand.object : cand.target;
   who.robot = cand.robot;
   who.base = cand.base != kNoTerm ? cand.base : kb.object(cand.robot, t.has_mobile_base);
 

@@ -60,7 +60,7 @@ struct Requirement {
 std::vector<Requirement> read_requirements(const knowledge::KnowledgeBase& kb, const Terms& terms);
 
 struct Candidate {
-  Task task = Task::Pick;
+  Task task = Task::pick;
   TermId robot = knowledge::kNoTerm;
   TermId arm = knowledge::kNoTerm;
   TermId gripper = knowledge::kNoTerm;

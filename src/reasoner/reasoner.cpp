@@ -18,23 +18,10 @@ using detail::Evaluation;
 using knowledge::kNoTerm;
 using knowledge::TermId;
 
-std::string_view to_string(Task task) {
-  switch (task) {
-    case Task::Pick:
-      return "pick";
-    case Task::Place:
-      return "place";
-    case Task::Move:
-      return "move";
-  }
-  return "pick";
-}
-
 std::optional<Task> parse_task(std::string_view text) {
-  if (text == "pick") return Task::Pick;
-  if (text == "place") return Task::Place;
-  if (text == "move") return Task::Move;
-  return std::nullopt;
+  const auto task = airet::from_string<Task>(text);
+  if (task == Task::idle) return std::nullopt;
+  return task;
 }
 
 QueryError::QueryError(const std::string& message, std::string name,
@@ -111,7 +98,7 @@ struct Reasoner::Impl {
 
   struct Entry {
     Query names;  // the query as local names
-    Task task = Task::Pick;
+    Task task = Task::pick;
     TermId robot = kNoTerm, object = kNoTerm, target = kNoTerm;
     std::vector<detail::NodeEvidence> evidence;
     std::vector<TermId> depends_on;  // what the list of candidates depends on
@@ -377,14 +364,16 @@ void Reasoner::set_options(const Options& options) {
 Answer Reasoner::reason(const Query& query) {
   const auto start = std::chrono::steady_clock::now();
   Impl& m = *impl_;
+  if (query.task == Task::idle)
+    throw QueryError("idle is no task to reason about (pick, place, move)", "", {});
   const TermId robot = m.resolve_robot(query.robot);
-  const TermId object = query.task == Task::Move
+  const TermId object = query.task == Task::move
                             ? m.resolve(query.object, "destination",
                                         {m.terms.place_class, m.terms.shelf_class,
                                          m.terms.table_class, m.terms.basket_class})
                             : m.resolve(query.object, "object", {m.terms.product_class});
   TermId target = kNoTerm;
-  if (query.task == Task::Place && !query.target)
+  if (query.task == Task::place && !query.target)
     throw QueryError("a place task needs a target (where the object goes)", "", {});
   if (query.target)
     target = m.resolve(

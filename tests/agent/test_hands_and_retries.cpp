@@ -147,7 +147,7 @@ TEST(HandsAndSlots, AHeldProductMakesTheNextPickOfThatArmInfeasible) {
   const std::string arm = agent.log().actions().at(0).arm;
   EXPECT_EQ(lab.held_by(arm), "TomatoBox1");
   EXPECT_EQ(lab.occupant("ShelfB1"), "");
-  airet::reasoner::Query q{"Tiago1", airet::reasoner::Task::Pick, "TeaBox1", std::nullopt, {}};
+  airet::reasoner::Query q{"Tiago1", airet::reasoner::Task::pick, "TeaBox1", std::nullopt, {}};
   const auto answer = lab.reasoner.reason(q);
   for (const auto& a : answer.actions) {
     if (a.arm != arm) continue;

@@ -21,7 +21,7 @@ inline knowledge::KnowledgeBase load_airlab() {
 inline reasoner::Query pick(const std::string& robot, const std::string& object) {
   reasoner::Query q;
   q.robot = robot;
-  q.task = reasoner::Task::Pick;
+  q.task = reasoner::Task::pick;
   q.object = object;
   return q;
 }

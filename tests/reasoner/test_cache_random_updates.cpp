@@ -206,18 +206,18 @@ std::vector<reasoner::Query> query_pool(const Store& s, std::mt19937_64& rng, st
     q.robot = pick_one(rng, s.robot_names);
     const int kind = static_cast<int>(rng() % 8);
     if (kind < 3) {
-      q.task = reasoner::Task::Pick;
+      q.task = reasoner::Task::pick;
       q.object = pick_one(rng, s.product_names);
     } else if (kind < 5) {
-      q.task = reasoner::Task::Pick;
+      q.task = reasoner::Task::pick;
       q.object = pick_one(rng, s.product_names);
       q.target = pick_one(rng, s.place_names);
     } else if (kind < 7) {
-      q.task = reasoner::Task::Place;
+      q.task = reasoner::Task::place;
       q.object = pick_one(rng, s.product_names);
       q.target = pick_one(rng, s.place_names);
     } else {
-      q.task = reasoner::Task::Move;
+      q.task = reasoner::Task::move;
       q.object = pick_one(rng, s.place_names);
     }
     if (rng() % 6 == 0) q.evidence.push_back({pick_one(rng, s.component_names), rng() % 3 != 0});

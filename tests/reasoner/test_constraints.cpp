@@ -34,7 +34,7 @@ knowledge::KnowledgeBase load_with(const std::string& name, const std::string& b
 reasoner::Query place(const std::string& object, const std::string& target) {
   reasoner::Query q;
   q.robot = "Tiago1";
-  q.task = reasoner::Task::Place;
+  q.task = reasoner::Task::place;
   q.object = object;
   q.target = target;
   return q;

@@ -121,7 +121,7 @@ TEST(ReasonerGolden, SharedBatteryOfTheMoveActionCountedOnce) {
   reasoner::Reasoner r(kb);
   reasoner::Query q;
   q.robot = "Tiago1";
-  q.task = reasoner::Task::Move;
+  q.task = reasoner::Task::move;
   q.object = "ShelfA";
   const auto answer = r.reason(q);
   ASSERT_EQ(answer.actions.size(), 1u);

@@ -134,7 +134,7 @@ TEST(ReasonerMoreComponents, OutOfServiceRefusesExactlyTheActionsThatNeedIt) {
   // The power board is a move's requirement too; the torso controller is not.
   reasoner::Query move;
   move.robot = "Tiago1";
-  move.task = reasoner::Task::Move;
+  move.task = reasoner::Task::move;
   move.object = "ShelfA";
   r.report_out_of_service("TorsoControllerTiago1");
   for (const auto& a : r.reason(move).actions) EXPECT_TRUE(a.feasible) << a.id;

@@ -74,7 +74,7 @@ TEST(ReasonerJson, PlaceQueryNamesItsTarget) {
   reasoner::Reasoner r(kb);
   reasoner::Query q;
   q.robot = "lab:Tiago1";  // prefixed names resolve too
-  q.task = reasoner::Task::Place;
+  q.task = reasoner::Task::place;
   q.object = "TomatoBox1";
   q.target = std::string(knowledge::vocab::lab) + "ShelfB";
   const auto doc = reasoner::to_json(r.reason(q));
@@ -116,10 +116,19 @@ TEST(ReasonerQuery, UnknownNamesAreNamedWithTheClosest) {
     EXPECT_NE(std::string(e.what()).find("not a robot"), std::string::npos) << e.what();
   }
   reasoner::Query q = pick("Tiago1", "TomatoBox1");
-  q.task = reasoner::Task::Place;
+  q.task = reasoner::Task::place;
   EXPECT_THROW((void)r.reason(q), reasoner::QueryError);  // no target
   q.target = "ShelfZ";
   EXPECT_THROW((void)r.reason(q), reasoner::QueryError);
-  EXPECT_EQ(reasoner::parse_task("move"), reasoner::Task::Move);
+  EXPECT_EQ(reasoner::parse_task("move"), reasoner::Task::move);
   EXPECT_FALSE(reasoner::parse_task("fly").has_value());
+  // idle is a word of the shared vocabulary (an action), but no query's task.
+  EXPECT_FALSE(reasoner::parse_task("idle").has_value());
+  q.task = reasoner::Task::idle;
+  try {
+    (void)r.reason(q);
+    FAIL() << "an idle query was answered";
+  } catch (const reasoner::QueryError& e) {
+    EXPECT_NE(std::string(e.what()).find("idle is no task"), std::string::npos) << e.what();
+  }
 }

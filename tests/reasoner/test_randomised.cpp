@@ -351,7 +351,7 @@ TEST(ReasonerRandomised, GeneratedStoresNoUnsafeAnswer) {
                      bool is_pick) {
     reasoner::Query q;
     q.robot = robot.name;
-    q.task = is_pick ? reasoner::Task::Pick : reasoner::Task::Place;
+    q.task = is_pick ? reasoner::Task::pick : reasoner::Task::place;
     q.object = p.name;
     if (target) q.target = target->name;
     const auto answer = r.reason(q);

@@ -21,7 +21,7 @@ reasoner::Query place(const std::string& robot, const std::string& object,
                       const std::string& target) {
   reasoner::Query q;
   q.robot = robot;
-  q.task = reasoner::Task::Place;
+  q.task = reasoner::Task::place;
   q.object = object;
   q.target = target;
   return q;

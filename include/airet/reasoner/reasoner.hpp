@@ -18,11 +18,13 @@
 
 #include "airet/error.hpp"
 #include "airet/knowledge/knowledge_base.hpp"
+#include "airet/vocabulary.hpp"
 
 namespace airet::reasoner {
 
-enum class Task : std::uint8_t { Pick, Place, Move };
-[[nodiscard]] std::string_view to_string(Task task);
+// A query's task: pick, place or move (the shared vocabulary; idle is no query).
+using Task = airet::Task;
+using airet::to_string;
 [[nodiscard]] std::optional<Task> parse_task(std::string_view text);  // "pick" | "place" | "move"
 
 // A component observed working or failed, conditioning the network as hard evidence (beyond the
@@ -34,7 +36,7 @@ struct Observation {
 
 struct Query {
   std::string robot;  // robot individual: local name, prefixed name or full IRI
-  Task task = Task::Pick;
+  Task task = Task::pick;
   std::string object;                 // pick/place: the product; move: the destination
   std::optional<std::string> target;  // place: where the product goes
   std::vector<Observation> evidence;

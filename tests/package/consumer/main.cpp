@@ -12,7 +12,7 @@ int main() {
                                                    data / "worlds/airlab"});
   airet::reasoner::Reasoner reasoner(kb);
   const auto answer =
-      reasoner.reason({"Tiago2", airet::reasoner::Task::Pick, "CerealBox1", {}, {}});
+      reasoner.reason({"Tiago2", airet::reasoner::Task::pick, "CerealBox1", {}, {}});
   for (const auto& a : answer.actions)
     std::printf("%s %s E=%.4f\n", a.id.c_str(), a.action_type.c_str(), a.prior);
   return answer.actions.empty() ? 1 : 0;
