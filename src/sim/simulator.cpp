@@ -14,23 +14,6 @@ using skills::SkillState;
 using skills::SkillStatus;
 namespace cause = skills::cause;
 
-namespace {
-constexpr std::array<std::string_view, 6> kind_names = {"move_base", "move_to_reach", "pick",
-                                                        "place",     "push",          "idle"};
-constexpr std::array<std::string_view, 6> kind_aliases = {"MoveBase", "MoveToReach", "Pick",
-                                                          "Place",    "Push",        "Idle"};
-}  // namespace
-
-std::string_view to_string(SkillKind kind) {
-  return kind_names[static_cast<std::size_t>(kind)];
-}
-
-std::optional<SkillKind> skill_kind_from_name(std::string_view name) {
-  for (std::size_t i = 0; i < kind_names.size(); ++i)
-    if (kind_names[i] == name || kind_aliases[i] == name) return static_cast<SkillKind>(i);
-  return std::nullopt;
-}
-
 struct Simulator::State {
   State(World world, std::string_view robot, std::optional<std::uint64_t> seed);
   void reset(std::optional<std::uint64_t> seed);

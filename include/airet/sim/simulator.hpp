@@ -26,12 +26,14 @@
 #include "airet/skills/fault_signal.hpp"
 #include "airet/skills/perception.hpp"
 #include "airet/skills/skill.hpp"
+#include "airet/vocabulary.hpp"
 
 namespace airet::sim {
 
-enum class SkillKind : std::uint8_t { move_base, move_to_reach, pick, place, push, idle };
-std::string_view to_string(SkillKind kind);
-std::optional<SkillKind> skill_kind_from_name(std::string_view name);  // "pick" or "Pick", …
+// The skills the simulator runs: the shared vocabulary's (names "pick" or "Pick", …).
+using SkillKind = airet::SkillKind;
+using airet::skill_kind_from_name;
+using airet::to_string;
 
 // A skill request with its names resolved to indices (the fast path: resolve once, start often).
 struct PreparedSkill {
