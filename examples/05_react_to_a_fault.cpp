@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   airet::reasoner::Query pick{"Tiago1", airet::reasoner::Task::pick, "TomatoBox1", {}, {}};
   show("before the fault:", reasoner.reason(pick));
 
-  // What a skills::FaultSignal {"ServomotorLeftTiago1", "failed"} becomes in the agent's
+  // What a skills::FaultSignal {"ServomotorLeftTiago1", FaultKind::failed} becomes in the agent's
   // UpdateKnowledge node: one knowledge update. Only the answers that depend on it are redone.
   reasoner.report_fault("ServomotorLeftTiago1");
   show("after ServomotorLeftTiago1 failed:", reasoner.reason(pick));

@@ -455,12 +455,12 @@ class UpdateKnowledgeNode : public bt::SyncActionNode {
     e.time = context_.now();
     e.kind = "fault";
     e.data = {{"component", signal.component},
-              {"kind", signal.kind},
+              {"kind", to_string(signal.kind)},
               {"confidence", signal.confidence},
               {"reported_at", signal.time}};
     if (context_.strategy == nullptr) {
       e.message = fmt::format("fault report: {} {} (no strategy: not taken into account)",
-                              signal.component, signal.kind);
+                              signal.component, to_string(signal.kind));
     } else {
       auto response = context_.strategy->on_fault(signal);
       e.message = std::move(response.message);

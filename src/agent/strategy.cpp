@@ -74,16 +74,16 @@ std::unique_ptr<Selector> AiretStrategy::make_selector(inference::Domain domain)
 }
 
 FaultResponse AiretStrategy::on_fault(const skills::FaultSignal& signal) {
-  if (signal.kind == "failed") {
+  if (signal.kind == FaultKind::failed) {
     reasoner_.report_fault(signal.component);
     return {true, fmt::format("fault report: {} failed → knowledge updated", signal.component)};
   }
-  if (signal.kind == "recovered") {
+  if (signal.kind == FaultKind::recovered) {
     reasoner_.report_repair(signal.component);
     return {true, fmt::format("fault report: {} recovered → knowledge updated", signal.component)};
   }
   return {false, fmt::format("fault report: {} {} (transient, knowledge unchanged)",
-                             signal.component, signal.kind)};
+                             signal.component, to_string(signal.kind))};
 }
 
 void AiretStrategy::on_outcome(const CandidateAction& candidate, bool success) {
@@ -148,7 +148,7 @@ std::unique_ptr<Selector> BaselineStrategy::make_selector(inference::Domain doma
 
 FaultResponse BaselineStrategy::on_fault(const skills::FaultSignal& signal) {
   return {false, fmt::format("fault report: {} {} (no reasoner: not taken into account)",
-                             signal.component, signal.kind)};
+                             signal.component, to_string(signal.kind))};
 }
 
 }  // namespace airet::agent

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -186,22 +187,11 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
     nlohmann::json steps = nlohmann::json::array();
     bool all_ok = true;
     for (const std::string& spec : run_skills) {
-      const auto colon = spec.find(':');
-      skills::SkillRequest request(spec.substr(0, colon));
-      if (colon != std::string::npos) {
-        std::string rest = spec.substr(colon + 1);
-        std::size_t pos = 0;
-        while (pos <= rest.size()) {
-          const auto comma = rest.find(',', pos);
-          const std::string kv =
-              rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-          const auto eq = kv.find('=');
-          if (eq == std::string::npos)
-            throw CLI::ValidationError("--skill", "expected key=value in '" + spec + "'");
-          request.with(kv.substr(0, eq), kv.substr(eq + 1));
-          if (comma == std::string::npos) break;
-          pos = comma + 1;
-        }
+      skills::SkillRequest request;
+      try {
+        request = skills::parse_skill_request(spec);
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--skill", e.what());
       }
       const auto id = s.start(request);
       const auto status = s.run(id);
@@ -219,12 +209,9 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
     for (const auto& p : s.world().products)
       products[p.name] = {{"pose", sim::to_string(p.pose)},
                           {"slot", p.slot == sim::no_index ? "" : s.world().slots[p.slot].name}};
+    const auto fault_signals = s.poll_fault_signals();
     nlohmann::json signals = nlohmann::json::array();
-    for (const auto& f : s.poll_fault_signals())
-      signals.push_back({{"component", f.component},
-                         {"kind", f.kind},
-                         {"confidence", f.confidence},
-                         {"time", f.time}});
+    for (const auto& f : fault_signals) signals.push_back(f);
     if (run_json) {
       std::cout << nlohmann::json{{"robot", run_robot},   {"steps", steps},
                                   {"time", s.now()},      {"robot_location", s.robot_location()},
@@ -232,10 +219,9 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
                        .dump(2)
                 << '\n';
     } else {
-      for (const auto& f : signals)
-        std::cout << fmt::format("fault signal: {} {} (confidence {}) at t={}\n",
-                                 f["component"].get<std::string>(), f["kind"].get<std::string>(),
-                                 f["confidence"].get<double>(), f["time"].get<double>());
+      for (const auto& f : fault_signals)
+        std::cout << fmt::format("fault signal: {} {} (confidence {}) at t={}\n", f.component,
+                                 to_string(f.kind), f.confidence, f.time);
     }
     if (!all_ok) throw ExitStatus{1};
   });

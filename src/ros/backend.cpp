@@ -110,7 +110,7 @@ struct RosBackend::Impl {
     faults = nh.subscribe<std_msgs::String>(
         options.fault_topic, 100, [this](const std_msgs::String::ConstPtr& m) {
           std::lock_guard lock(mutex);
-          fault_signals.push_back({m->data, "failed", 1.0, now()});
+          fault_signals.push_back({m->data, airet::FaultKind::failed, 1.0, now()});
           ++faults_received;
           wake_locked();
         });

@@ -194,7 +194,8 @@ struct SimRobot::Impl {
     if (!paused) sim.advance(options.step_s);
     publish_clock();
     for (const auto& f : sim.poll_fault_signals()) {
-      if (f.kind != "failed") continue;  // the fault topic carries failures (thesis)
+      if (f.kind != airet::FaultKind::failed)
+        continue;  // the fault topic carries failures (thesis)
       std_msgs::String m;
       m.data = f.component;
       faults.publish(m);

@@ -556,8 +556,8 @@ void Simulator::State::process_events_at(double time) {
       ComponentState& st = comp_[c];
       if (!st.reported && st.report_at <= time) {
         st.reported = true;
-        signals_.push_back(
-            {world_.components[c].name, "failed", detection_of(c).confidence, st.report_at});
+        signals_.push_back({world_.components[c].name, FaultKind::failed,
+                            detection_of(c).confidence, st.report_at});
       }
     }
     refresh_component_event();
@@ -566,7 +566,8 @@ void Simulator::State::process_events_at(double time) {
   for (Index a = 0; a < arms_.size(); ++a) {
     ArmState& arm = arms_[a];
     if (arm.shutdown_until >= 0 && arm.shutdown_until <= time) {
-      signals_.push_back({robot.arms[a].gripper.name, "recovered", 1.0, arm.shutdown_until});
+      signals_.push_back(
+          {robot.arms[a].gripper.name, FaultKind::recovered, 1.0, arm.shutdown_until});
       arm.heat = 0;
       arm.heat_time = arm.shutdown_until;
       arm.shutdown_until = -1;
@@ -712,7 +713,7 @@ void Simulator::State::complete_pick(Record& r) {
     state.heat += g.overheat.heat_per_grip;
     if (state.heat >= g.overheat.shutdown_at) {
       state.shutdown_until = now_ + g.overheat.cooldown;
-      signals_.push_back({g.name, "overheated", 1.0, now_});
+      signals_.push_back({g.name, FaultKind::overheated, 1.0, now_});
       return fail(cause::gripper_overheated);
     }
   }

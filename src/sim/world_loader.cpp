@@ -556,8 +556,8 @@ class Loader {
       f.component = world.component_index(name);
       if (f.component == no_index)
         r.at("component").fail("fault: unknown component " + in_quotes(name));
-      f.kind = r.text("kind", "failed");
-      if (f.kind != "failed") r.at("kind").fail("fault: 'kind' must be failed");
+      if (from_string<FaultKind>(r.text("kind", "failed")) != FaultKind::failed)
+        r.at("kind").fail("fault: 'kind' must be failed");
       int triggers = 0;
       if (r.has("at_time")) {
         f.trigger = FaultTrigger::at_time;

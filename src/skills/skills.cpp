@@ -1,4 +1,6 @@
 #include <array>
+#include <stdexcept>
+#include <string>
 
 #include "airet/skills/fault_signal.hpp"
 #include "airet/skills/perception.hpp"
@@ -24,6 +26,25 @@ std::optional<std::string_view> SkillRequest::parameter(std::string_view key) co
   for (const auto& [k, v] : parameters)
     if (k == key) return std::string_view(v);
   return std::nullopt;
+}
+
+SkillRequest parse_skill_request(std::string_view spec) {
+  const auto colon = spec.find(':');
+  SkillRequest request{std::string(spec.substr(0, colon))};
+  if (colon == std::string_view::npos) return request;
+  const std::string_view rest = spec.substr(colon + 1);
+  std::size_t pos = 0;
+  for (;;) {
+    const auto comma = rest.find(',', pos);
+    const std::string_view kv =
+        rest.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
+    const auto eq = kv.find('=');
+    if (eq == std::string_view::npos)
+      throw std::invalid_argument("expected key=value in '" + std::string(spec) + "'");
+    request.with(std::string(kv.substr(0, eq)), std::string(kv.substr(eq + 1)));
+    if (comma == std::string_view::npos) return request;
+    pos = comma + 1;
+  }
 }
 
 namespace {

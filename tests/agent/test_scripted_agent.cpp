@@ -153,7 +153,7 @@ TEST(ScriptedAgent, AFaultReportChangesTheNextChoice) {
   robot.set_fact({Predicate::is_reachable, "TomatoBox1", ""}, true);
   robot.script("pick", ScriptedOutcome{false, "arm_does_not_move", 3, {}});
   robot.script("pick", holds("TomatoBox1"));
-  robot.report_fault({"ServomotorRightTiago1", "failed", 1.0, 2.0});
+  robot.report_fault({"ServomotorRightTiago1", airet::FaultKind::failed, 1.0, 2.0});
   airet::agent::AiretStrategy airet(lab.reasoner);
   Agent agent(robot, airet, pick("Tiago1", "TomatoBox1"));
   EXPECT_EQ(agent.run().status, NodeStatus::SUCCESS);
@@ -199,8 +199,10 @@ TEST(Strategies, EachHasItsOwnSelectorType) {
   EXPECT_NE(dynamic_cast<airet::agent::AiretSelector*>(airet.make_selector(domain).get()), nullptr);
   EXPECT_NE(dynamic_cast<airet::agent::BaselineSelector*>(baseline.make_selector(domain).get()),
             nullptr);
-  EXPECT_FALSE(airet.on_fault({"Nothing", "overheated", 1.0, 0.0}).knowledge_changed);
-  EXPECT_FALSE(baseline.on_fault({"ServomotorLeftTiago1", "failed", 1.0, 0.0}).knowledge_changed);
+  EXPECT_FALSE(
+      airet.on_fault({"Nothing", airet::FaultKind::overheated, 1.0, 0.0}).knowledge_changed);
+  EXPECT_FALSE(baseline.on_fault({"ServomotorLeftTiago1", airet::FaultKind::failed, 1.0, 0.0})
+                   .knowledge_changed);
 }
 
 }  // namespace

@@ -184,7 +184,7 @@ TEST_F(RosBackendTest, PerceptionAndFaultsFromTopics) {
     return !signals.empty();
   }));
   EXPECT_EQ(signals[0].component, "ServomotorLeftTiago1");
-  EXPECT_EQ(signals[0].kind, "failed");
+  EXPECT_EQ(signals[0].kind, airet::FaultKind::failed);
   EXPECT_TRUE(backend.poll_fault_signals().empty());  // each signal once
 
   const double t0 = backend.now();

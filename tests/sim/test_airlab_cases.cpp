@@ -84,7 +84,7 @@ TEST(AirlabCases, Case4_FaultDetectionReportsTheServomotorAfterItsDelay) {
   auto signals = sim.poll_fault_signals();
   ASSERT_EQ(signals.size(), 1u);
   EXPECT_EQ(signals[0].component, "ServomotorLeftTiago1");
-  EXPECT_EQ(signals[0].kind, "failed");
+  EXPECT_EQ(signals[0].kind, airet::FaultKind::failed);
   EXPECT_DOUBLE_EQ(signals[0].time, 10.0);
   EXPECT_DOUBLE_EQ(signals[0].confidence, 0.95);
 }

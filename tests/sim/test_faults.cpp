@@ -76,7 +76,7 @@ TEST(FaultDetection, ReportsAfterTheConfiguredDelay) {
   const auto signals = sim.poll_fault_signals();
   ASSERT_EQ(signals.size(), 1u);
   EXPECT_EQ(signals[0].component, "ServoMotor");
-  EXPECT_EQ(signals[0].kind, "failed");
+  EXPECT_EQ(signals[0].kind, airet::FaultKind::failed);
   EXPECT_DOUBLE_EQ(signals[0].confidence, 0.9);
   EXPECT_DOUBLE_EQ(signals[0].time, 7.0);
   sim.advance(100);

@@ -170,13 +170,13 @@ TEST(PickRules, AnOverheatedGripperShutsDownAndRecoversAfterCoolDown) {
   auto signals = sim.poll_fault_signals();
   ASSERT_EQ(signals.size(), 1u);
   EXPECT_EQ(signals[0].component, "Servo");
-  EXPECT_EQ(signals[0].kind, "overheated");
+  EXPECT_EQ(signals[0].kind, airet::FaultKind::overheated);
   EXPECT_EQ(sim.execute(pick("ServoArm", "Small")).cause, cause::gripper_overheated);
   sim.advance_to(hot.finishes_at + 100.0);
   EXPECT_FALSE(sim.gripper_shut_down("ServoArm"));
   signals = sim.poll_fault_signals();
   ASSERT_EQ(signals.size(), 1u);
-  EXPECT_EQ(signals[0].kind, "recovered");
+  EXPECT_EQ(signals[0].kind, airet::FaultKind::recovered);
   EXPECT_DOUBLE_EQ(signals[0].time, hot.finishes_at + 100.0);
   EXPECT_EQ(sim.execute(pick("ServoArm", "Small")).state, SkillState::succeeded);
 }

@@ -1,2 +1,3 @@
 airet_add_tests(skills SOURCES test_skill_interface.cpp test_scripted_backend.cpp test_vocabulary.cpp
-                DEPS airet::skills)
+                test_skill_text.cpp
+                DEPS airet::skills nlohmann_json::nlohmann_json)

@@ -47,7 +47,7 @@ TEST(ScriptedBackend, IdleLastsItsDurationAndCanBeCancelled) {
 
 TEST(ScriptedBackend, FaultSignalsArriveWhenTheirTimeHasCome) {
   ScriptedBackend robot;
-  robot.report_fault({"MotorA", "failed", 1.0, 5.0});
+  robot.report_fault({"MotorA", airet::FaultKind::failed, 1.0, 5.0});
   EXPECT_TRUE(robot.poll_fault_signals().empty());
   robot.wait(5.0);
   const auto signals = robot.poll_fault_signals();

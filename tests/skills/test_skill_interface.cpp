@@ -51,7 +51,9 @@ class Instant final : public SkillExecutor, public Perception, public FaultSigna
   Observation observe(const PerceptionQuery& q) override {
     return {q.predicate == Predicate::is_at, 1.0};
   }
-  std::vector<FaultSignal> poll_fault_signals() override { return {{"X", "failed", 0.9, 1.0}}; }
+  std::vector<FaultSignal> poll_fault_signals() override {
+    return {{"X", airet::FaultKind::failed, 0.9, 1.0}};
+  }
 
  private:
   SkillId id_ = 0;
@@ -72,5 +74,5 @@ TEST(Interfaces, AreImplementableByAnyBackend) {
   FaultSignalSource& faults = backend;
   const auto signals = faults.poll_fault_signals();
   ASSERT_EQ(signals.size(), 1u);
-  EXPECT_EQ(signals[0].kind, "failed");
+  EXPECT_EQ(signals[0].kind, airet::FaultKind::failed);
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "airet/error.hpp"
+#include "airet/vocabulary.hpp"
 
 namespace airet::sim {
 
@@ -151,7 +152,7 @@ enum class FaultTrigger : std::uint8_t { at_time, at_use, rate, per_use };
 
 struct Fault {
   Index component = no_index;
-  std::string kind = "failed";  // "failed" (permanent)
+  FaultKind kind = FaultKind::failed;  // failed (permanent): the only kind a world schedules
   FaultTrigger trigger = FaultTrigger::at_time;
   double value = 0;  // time (s), use number (1-based), rate (1/s) or probability per use
   Detection detection;

@@ -60,6 +60,11 @@ struct SkillRequest {
   std::optional<std::string_view> parameter(std::string_view key) const;
 };
 
+// A request written NAME[:key=value,…], as `airet sim run --skill` takes it, e.g.
+// "pick:arm=RightArmTiago1,object=CerealBox1" (values may contain '=' but not ','). Throws
+// std::invalid_argument "expected key=value in 'SPEC'" for an entry without '=' (an empty one too).
+SkillRequest parse_skill_request(std::string_view spec);
+
 using SkillId = std::uint64_t;
 
 struct SkillStatus {
