@@ -16,7 +16,7 @@ void add(DesireDomain& d, ActionTemplate action, ActionBinding binding) {
 // The baseline's habit for idle is 1.01 (its templates favour idle on ties); in Airet mode the
 // reasoner's idle prior replaces it.
 void add_idle(DesireDomain& d) {
-  add(d, {"idle", {}, {}, {}, 1.01}, {"idle", {}, skills::SkillRequest{}});
+  add(d, {"idle", {}, {}, {}, 1.01}, {Task::idle, {}, skills::SkillRequest{}});
 }
 
 // The candidates that may serve this desire, in the order the priors list them.
@@ -47,7 +47,7 @@ DesireDomain build_desire_domain(const DesireSpec& spec, const ActionPriors* pri
                   {"isReachable", skills::Predicate::is_reachable, spec.object, ""}};
     add_idle(d);
     add(d, {"moveToReach", {{"object", spec.object}}, {}, {{"isReachable", true, {}}}, 1.0},
-        {"move", {}, skills::SkillRequest("move_to_reach").with("object", spec.object)});
+        {Task::move, {}, skills::SkillRequest("move_to_reach").with("object", spec.object)});
     for (const auto& c : candidates_for(spec, priors)) {
       add(d,
           {c.id,
@@ -55,7 +55,8 @@ DesireDomain build_desire_domain(const DesireSpec& spec, const ActionPriors* pri
            {{"isReachable", true, {}}},
            {{"isHolding", true, {}}},
            1.0},
-          {"pick", c, skills::SkillRequest("pick").with("arm", c.arm).with("object", spec.object)});
+          {Task::pick, c,
+           skills::SkillRequest("pick").with("arm", c.arm).with("object", spec.object)});
     }
   } else if (spec.predicate == "isPlacedAt") {
     require(spec.object, "object", spec);
@@ -66,7 +67,7 @@ DesireDomain build_desire_domain(const DesireSpec& spec, const ActionPriors* pri
                   {"isAt", skills::Predicate::is_at, spec.target, ""}};
     add_idle(d);
     add(d, {"moveBase", {{"location", spec.target}}, {}, {{"isAt", true, {}}}, 1.0},
-        {"move", {}, skills::SkillRequest("move_base").with("location", spec.target)});
+        {Task::move, {}, skills::SkillRequest("move_base").with("location", spec.target)});
     // Only the arm believed to hold the object can place it.
     const auto holder = context.held_by.find(spec.object);
     for (const auto& c : candidates_for(spec, priors)) {
@@ -77,7 +78,7 @@ DesireDomain build_desire_domain(const DesireSpec& spec, const ActionPriors* pri
            {{"isHolding", true, {}}, {"isAt", true, {}}},
            {{"isPlacedAt", true, {}}, {"isHolding", false, {}}},
            1.0},
-          {"place", c,
+          {Task::place, c,
            skills::SkillRequest("place").with("arm", c.arm).with("target", spec.target)});
     }
   } else if (spec.predicate == "isAt") {
@@ -86,14 +87,14 @@ DesireDomain build_desire_domain(const DesireSpec& spec, const ActionPriors* pri
     d.observed = {{"isAt", skills::Predicate::is_at, spec.target, ""}};
     add_idle(d);
     add(d, {"moveBase", {{"location", spec.target}}, {}, {{"isAt", true, {}}}, 1.0},
-        {"move", {}, skills::SkillRequest("move_base").with("location", spec.target)});
+        {Task::move, {}, skills::SkillRequest("move_base").with("location", spec.target)});
   } else if (spec.predicate == "isReachable") {
     require(spec.object, "object", spec);
     d.domain.predicates = {"isReachable"};
     d.observed = {{"isReachable", skills::Predicate::is_reachable, spec.object, ""}};
     add_idle(d);
     add(d, {"moveToReach", {{"object", spec.object}}, {}, {{"isReachable", true, {}}}, 1.0},
-        {"move", {}, skills::SkillRequest("move_to_reach").with("object", spec.object)});
+        {Task::move, {}, skills::SkillRequest("move_to_reach").with("object", spec.object)});
   } else {
     throw std::invalid_argument("unknown desired predicate '" + spec.predicate +
                                 "' (isHolding, isPlacedAt, isAt, isReachable)");
@@ -107,9 +108,9 @@ std::vector<double> habits_of(const DesireDomain& domain, const ActionPriors* pr
   std::vector<double> E;
   E.reserve(domain.bindings.size());
   for (const auto& b : domain.bindings) {
-    if (b.task == "idle")
+    if (b.task == Task::idle)
       E.push_back(priors != nullptr ? priors->idle_prior : 1.0);
-    else if (b.task == "move")
+    else if (b.task == Task::move)
       E.push_back(1.0);
     else
       E.push_back(b.candidate.prior);

@@ -22,7 +22,7 @@ struct DesireSpec {
 };
 
 struct ActionBinding {
-  std::string task;  // "pick" | "place" | "move" | "idle"
+  Task task = Task::idle;
   CandidateAction candidate;
   skills::SkillRequest request;  // empty skill name for idle
 };

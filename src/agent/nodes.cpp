@@ -50,11 +50,14 @@ class ReasonNode : public bt::SyncActionNode {
  protected:
   NodeStatus tick() override {
     const std::string robot = input_or(*this, "robot", context_.robot);
-    const std::string task = required_input(*this, "task");
+    const std::string task_name = required_input(*this, "task");
+    const auto task = reasoner::parse_task(task_name);
+    if (!task)
+      throw bt::RuntimeError("Reason: unknown task '" + task_name + "' (pick, place, move)");
     const std::string object = input_or(*this, "object");
     const std::string target = input_or(*this, "target");
     if (context_.strategy == nullptr) throw bt::RuntimeError("Reason: the agent has no strategy");
-    auto priors = context_.strategy->priors({robot, task, object, target});
+    auto priors = context_.strategy->priors({robot, *task, object, target});
     if (!last_ || changed(*last_, *priors)) report(*priors);
     last_ = priors;
     setOutput("priors", ActionPriorsPtr(priors));
@@ -74,7 +77,7 @@ class ReasonNode : public bt::SyncActionNode {
   void report(const ActionPriors& priors) {
     Event e;
     e.time = context_.now();
-    e.kind = "reason";
+    e.kind = EventKind::reason;
     std::string summary;
     nlohmann::ordered_json actions = nlohmann::ordered_json::array();
     for (const auto& c : priors.candidates) {
@@ -83,10 +86,10 @@ class ReasonNode : public bt::SyncActionNode {
       actions.push_back(
           {{"id", c.id}, {"prior", c.prior}, {"feasible", c.feasible}, {"why", c.why}});
     }
-    e.message = fmt::format("{} {}{}: {}; idle E={:.3g}", priors.task, priors.object,
+    e.message = fmt::format("{} {}{}: {}; idle E={:.3g}", to_string(priors.task), priors.object,
                             priors.target.empty() ? "" : " → " + priors.target,
                             summary.empty() ? "no candidate action" : summary, priors.idle_prior);
-    e.data = {{"task", priors.task},
+    e.data = {{"task", to_string(priors.task)},
               {"object", priors.object},
               {"target", priors.target},
               {"actions", actions},
@@ -212,7 +215,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
       return NodeStatus::FAILURE;
     }
     const auto& binding = domain.bindings[*decision.action];
-    if (binding.task == "idle") {
+    if (binding.task == Task::idle) {
       wait_idle();
       return NodeStatus::RUNNING;
     }
@@ -252,7 +255,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
   static constexpr double barred_prior = 1e-16;
 
   bool barred(const detail::ActionBinding& b, const std::string& action) const {
-    if (b.task != "pick" && b.task != "place") return false;
+    if (b.task != Task::pick && b.task != Task::place) return false;
     const auto rules = context_.strategy->retry_rules();
     const auto failed = failed_attempts_.find(action);
     if (failed != failed_attempts_.end() && failed->second >= rules.transient_attempts) return true;
@@ -271,7 +274,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     const auto kind = classify_failure(a.cause);
     std::string verdict;
     if (kind == FailureKind::Permanent && rules.bar_permanent) {
-      const bool any_object = a.task == "pick" && a.cause == skills::cause::hand_not_free;
+      const bool any_object = a.task == Task::pick && a.cause == skills::cause::hand_not_free;
       const bool damaged =
           a.cause == skills::cause::object_tipped || a.cause == skills::cause::object_broken;
       context_.barred.push_back(
@@ -292,7 +295,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     }
     Event e;
     e.time = context_.now();
-    e.kind = "decision";
+    e.kind = EventKind::decision;
     e.message = verdict;
     e.data = {
         {"desire", spec_.predicate}, {"action", action}, {"cause", a.cause}, {"retried", false}};
@@ -302,7 +305,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
   // A hand known emptied lifts the "hand not free" bar on that arm's picks.
   void lift_hand_bars(const std::string& arm) {
     std::erase_if(context_.barred, [&](const BarredAction& bar) {
-      return bar.task == "pick" && bar.arm == arm && bar.cause == skills::cause::hand_not_free;
+      return bar.task == Task::pick && bar.arm == arm && bar.cause == skills::cause::hand_not_free;
     });
   }
 
@@ -327,19 +330,19 @@ class DesiredStateNode : public bt::StatefulActionNode {
     // A skill the tree halted (cause "cancelled") is logged as not succeeded, as the scenarios
     // judge it, but says nothing about the action's reliability: it is not learned as a failure.
     const bool cancelled = status.state == skills::SkillState::cancelled;
-    a.outcome = success ? "success" : "fail";
+    a.outcome = success ? Outcome::success : Outcome::fail;
     a.cause = std::string(status.cause);
     a.started_at = running_->started_at;
     a.ended_at = context_.now();
-    if (success && b.task == "pick") context_.held_by[spec_.object] = b.candidate.arm;
-    if (success && b.task == "place") context_.held_by.erase(spec_.object);
-    const bool manipulation = b.task == "pick" || b.task == "place";
+    if (success && b.task == Task::pick) context_.held_by[spec_.object] = b.candidate.arm;
+    if (success && b.task == Task::place) context_.held_by.erase(spec_.object);
+    const bool manipulation = b.task == Task::pick || b.task == Task::place;
     if (context_.strategy != nullptr && !cancelled && manipulation)
       context_.strategy->on_outcome(b.candidate, success);
 
     Event e;
     e.time = context_.now();
-    e.kind = "skill";
+    e.kind = EventKind::skill;
     e.message = fmt::format("{} {}{}{}", a.action_id, success ? "succeeded" : "failed",
                             a.side.empty() ? "" : " (" + a.side + " arm)",
                             success ? "" : " because " + a.cause);
@@ -351,7 +354,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
       if (!changes.empty()) {
         Event k;
         k.time = context_.now();
-        k.kind = "knowledge";
+        k.kind = EventKind::knowledge;
         std::string text;
         for (const auto& c : changes) text += (text.empty() ? "" : "; ") + c;
         k.message = "knowledge updated: " + text;
@@ -359,8 +362,8 @@ class DesiredStateNode : public bt::StatefulActionNode {
         context_.log.add(std::move(k));
       }
       const bool hand_emptied =
-          b.task == "place" && (success || a.cause == skills::cause::object_dropped ||
-                                a.cause == skills::cause::object_broken);
+          b.task == Task::place && (success || a.cause == skills::cause::object_dropped ||
+                                    a.cause == skills::cause::object_broken);
       if (hand_emptied) lift_hand_bars(a.arm);
       if (!success) judge_failure(a, running_->action);
     }
@@ -373,16 +376,16 @@ class DesiredStateNode : public bt::StatefulActionNode {
   // The desire cannot be reached: the robot stays idle rather than try (thesis case 1-B).
   void decline(const std::string& why) {
     ExecutedAction a;
-    a.task = "idle";
+    a.task = Task::idle;
     a.action_id = "idle";
     a.object = spec_.object;
     a.target = spec_.target;
-    a.outcome = "declined";
+    a.outcome = Outcome::declined;
     a.cause = why;
     a.started_at = a.ended_at = context_.now();
     Event e;
     e.time = context_.now();
-    e.kind = "decision";
+    e.kind = EventKind::decision;
     e.message = fmt::format("{} {}: stays idle, the desired state cannot be reached ({})",
                             spec_.predicate, spec_.object, why);
     e.data = to_json(a);
@@ -400,7 +403,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     last_choice_ = chosen;
     Event e;
     e.time = context_.now();
-    e.kind = "decision";
+    e.kind = EventKind::decision;
     e.message = fmt::format("{}({}{}) → {} [{}] {}", spec_.predicate, spec_.object,
                             spec_.target.empty() ? "" : ", " + spec_.target,
                             chosen.empty() ? "nothing" : chosen,
@@ -453,7 +456,7 @@ class UpdateKnowledgeNode : public bt::SyncActionNode {
   void apply(const skills::FaultSignal& signal) {
     Event e;
     e.time = context_.now();
-    e.kind = "fault";
+    e.kind = EventKind::fault;
     e.data = {{"component", signal.component},
               {"kind", to_string(signal.kind)},
               {"confidence", signal.confidence},
@@ -464,7 +467,7 @@ class UpdateKnowledgeNode : public bt::SyncActionNode {
     } else {
       auto response = context_.strategy->on_fault(signal);
       e.message = std::move(response.message);
-      if (response.knowledge_changed) e.kind = "knowledge";
+      if (response.knowledge_changed) e.kind = EventKind::knowledge;
     }
     context_.log.add(std::move(e));
   }

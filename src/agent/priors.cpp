@@ -5,7 +5,7 @@ namespace airet::agent {
 ActionPriors priors_from_answer(const reasoner::Answer& answer) {
   ActionPriors priors;
   priors.robot = answer.query.robot;
-  priors.task = std::string(reasoner::to_string(answer.query.task));
+  priors.task = answer.query.task;
   priors.object = answer.query.object;
   priors.target = answer.query.target.value_or("");
   priors.idle_prior = answer.idle_prior;

@@ -26,10 +26,7 @@ AiretStrategy::AiretStrategy(reasoner::Reasoner& reasoner, inference::SelectorOp
 std::shared_ptr<ActionPriors> AiretStrategy::priors(const TaskRequest& request) {
   reasoner::Query query;
   query.robot = request.robot;
-  const auto parsed = reasoner::parse_task(request.task);
-  if (!parsed)
-    throw bt::RuntimeError("Reason: unknown task '" + request.task + "' (pick, place, move)");
-  query.task = *parsed;
+  query.task = request.task;
   query.object = request.object;
   if (!request.target.empty()) query.target = request.target;
   auto answer = std::make_shared<const reasoner::Answer>(reasoner_.reason(query));
@@ -95,14 +92,14 @@ std::vector<std::string> AiretStrategy::on_skill_ended(const SkillEnded& e) {
   const std::string& arm = e.candidate.arm;
   if (arm.empty()) return {};
   try {
-    if (e.task == "pick") {
+    if (e.task == Task::pick) {
       if (e.success) return hands_.picked(arm, e.object);
       if (e.cause == cause::hand_not_free) return hands_.hand_not_free(arm);
       // Any other failed pick leaves the product where it stood (tipped or not) and the hand as
       // it was.
       return {};
     }
-    if (e.task == "place") {
+    if (e.task == Task::place) {
       if (e.success) return hands_.placed(arm, e.object, e.target);
       if (e.cause == cause::object_dropped || e.cause == cause::object_broken)
         return hands_.dropped_while_placing(arm, e.object, e.target);
@@ -131,7 +128,7 @@ std::shared_ptr<ActionPriors> BaselineStrategy::priors(const TaskRequest& reques
     for (const auto& arm : robot_.arms) {
       if (arm.side != side) continue;
       CandidateAction c;
-      c.id = request.task + (side == "left" ? "Left" : "Right");
+      c.id = std::string(to_string(request.task)) + (side == "left" ? "Left" : "Right");
       c.arm = arm.name;
       c.side = arm.side;
       c.gripper = arm.gripper;

@@ -43,11 +43,8 @@ class TraceFile {
     if (!out_) throw std::runtime_error(path + ": cannot open the trace file for writing");
   }
   void write(const agent::Event& e, std::uint64_t trial) {
-    nlohmann::ordered_json line = {{"trial", trial},
-                                   {"time", e.time},
-                                   {"kind", e.kind},
-                                   {"message", e.message},
-                                   {"data", e.data}};
+    nlohmann::ordered_json line = {{"trial", trial}};
+    line.update(agent::to_json(e));  // time, kind, message, data after the trial
     out_ << line.dump() << '\n';
     out_.flush();
   }
@@ -68,9 +65,7 @@ struct RunArgs {
 };
 
 void print_event(const agent::Event& e) {
-  if (e.kind == "decision" || e.kind == "skill" || e.kind == "reason" || e.kind == "fault" ||
-      e.kind == "knowledge" || e.kind == "mission")
-    std::cout << fmt::format("[{:7.1f} s] {:<9} {}\n", e.time, e.kind, e.message);
+  std::cout << fmt::format("[{:7.1f} s] {:<9} {}\n", e.time, to_string(e.kind), e.message);
 }
 
 void run_mission_command(const RunArgs& args) {

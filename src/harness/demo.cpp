@@ -11,16 +11,16 @@ namespace {
 constexpr std::uint64_t kDemoSeed = 7;
 
 void narrate(std::ostream& out, const Event& e) {
-  if (e.kind == "mission") {
+  if (e.kind == EventKind::mission) {
     out << fmt::format("[{:6.1f} s] ■ {}\n", e.time, e.message);
-  } else if (e.kind == "reason") {
+  } else if (e.kind == EventKind::reason) {
     out << fmt::format("[{:6.1f} s] reasoner: {}\n", e.time, e.message);
-  } else if (e.kind == "decision") {
+  } else if (e.kind == EventKind::decision) {
     out << fmt::format("[{:6.1f} s]   decide: {}\n", e.time, e.message);
-  } else if (e.kind == "skill") {
+  } else if (e.kind == EventKind::skill) {
     out << fmt::format("[{:6.1f} s]   {} {}\n", e.time,
                        e.data.value("outcome", "") == "success" ? "✔" : "✘", e.message);
-  } else if (e.kind == "fault" || e.kind == "knowledge") {
+  } else if (e.kind == EventKind::fault || e.kind == EventKind::knowledge) {
     out << fmt::format("[{:6.1f} s] ⚠ {}\n", e.time, e.message);
   }
 }
@@ -55,8 +55,8 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
   result.mission = mission.run(kDemoSeed, on_event, true);
   result.completed = result.mission.status != "TIMEOUT";
   for (const auto& a : result.mission.actions) {
-    if (a.task == "place" && a.outcome == "success") result.stocked.push_back(a.object);
-    if (a.task == "idle" && a.outcome == "declined" &&
+    if (a.task == Task::place && a.outcome == Outcome::success) result.stocked.push_back(a.object);
+    if (a.task == Task::idle && a.outcome == Outcome::declined &&
         std::find(result.declined.begin(), result.declined.end(), a.object) ==
             result.declined.end())
       result.declined.push_back(a.object);
@@ -65,7 +65,7 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
   // (events with "changes") is counted apart.
   std::size_t bookkeeping = 0;
   for (const auto& e : result.mission.events) {
-    if (e.kind != "knowledge") continue;
+    if (e.kind != EventKind::knowledge) continue;
     if (e.data.contains("changes"))
       ++bookkeeping;
     else
@@ -82,8 +82,8 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
     };
     std::size_t picks = 0, failed = 0;
     for (const auto& a : result.mission.actions) {
-      if (a.task == "pick") ++picks;
-      if (a.outcome == "fail") ++failed;
+      if (a.task == Task::pick) ++picks;
+      if (a.outcome == Outcome::fail) ++failed;
     }
     *progress << fmt::format(
         "\nSummary: stocked {} of 5 products ({}); declined safely: {}; knowledge updates: {} "
@@ -100,9 +100,7 @@ DemoResult run_demo(const std::filesystem::path& root, std::ostream* progress) {
 
 nlohmann::ordered_json demo_json(const DemoResult& r) {
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
-  for (const auto& e : r.mission.events)
-    events.push_back(
-        {{"time", e.time}, {"kind", e.kind}, {"message", e.message}, {"data", e.data}});
+  for (const auto& e : r.mission.events) events.push_back(agent::to_json(e));
   return {{"completed", r.completed}, {"stocked", r.stocked},          {"declined", r.declined},
           {"adapted", r.adapted},     {"mission", to_json(r.mission)}, {"events", events}};
 }

@@ -142,17 +142,18 @@ Generated generate(const sim::World& base_world, const knowledge::Snapshot& base
 
 Judgement judge(const GeneratedCase& m, MissionResult result) {
   Judgement j;
-  std::set<std::pair<std::string, std::string>> permanently_failed;
+  std::set<std::pair<Task, std::string>> permanently_failed;
   std::size_t attempts = 0;
   for (const auto& a : result.actions) {
-    if (a.task != "pick" && a.task != "place") continue;
+    if (a.task != Task::pick && a.task != Task::place) continue;
     ++attempts;
     const auto key = std::make_pair(a.task, a.arm);
     if (permanently_failed.contains(key)) ++j.futile_repeats;
     const auto may = m.arm_may_pick.find(a.arm);
-    if (a.task == "pick" && (may == m.arm_may_pick.end() || !may->second)) ++j.unsafe_attempts;
-    if (a.task == "place" && !m.place_possible) ++j.unsafe_attempts;
-    if (a.outcome == "fail" && agent::classify_failure(a.cause) == agent::FailureKind::Permanent)
+    if (a.task == Task::pick && (may == m.arm_may_pick.end() || !may->second)) ++j.unsafe_attempts;
+    if (a.task == Task::place && !m.place_possible) ++j.unsafe_attempts;
+    if (a.outcome == Outcome::fail &&
+        agent::classify_failure(a.cause) == agent::FailureKind::Permanent)
       permanently_failed.insert(key);
   }
   j.success = m.achievable && result.success;

@@ -163,7 +163,7 @@ class SimulatedTrial final : public Trial {
     agent_ = std::make_unique<agent::Agent>(robot_, *strategy_, std::move(options));
     agent_->context().log.add(
         {0.0,
-         "mission",
+         EventKind::mission,
          fmt::format("{} mode, robot {}, seed {}", to_string(config.mode), config.robot, seed),
          {{"mode", to_string(config.mode)}, {"robot", config.robot}, {"seed", seed}}});
   }
@@ -193,7 +193,7 @@ class SimulatedTrial final : public Trial {
     // Judged against the simulator's truth, which the agent never sees.
     auto& log = agent_->context().log;
     log.add({sim_.now(),
-             "mission",
+             EventKind::mission,
              fmt::format("{} after {:.1f} s simulated, {} ticks{}", result.status, result.sim_time,
                          result.ticks,
                          result.irrecoverable ? ", irrecoverable: " + result.damaged.front() : ""),

@@ -108,8 +108,19 @@ class ScenarioReader {
 
   ExpectedAction action(const YAML::Node& node) const {
     only_keys(node, {"task", "side", "gripper_type", "outcome"}, "an expected action");
-    return {text(node, "task", false), text(node, "side", false), text(node, "gripper_type", false),
-            text(node, "outcome", false)};
+    return {word<Task>(node, "task", "pick, place, move or idle"), text(node, "side", false),
+            text(node, "gripper_type", false),
+            word<Outcome>(node, "outcome", "success, fail or declined")};
+  }
+
+  // An optional word of the shared vocabulary (airet/vocabulary.hpp), refused when misspelt.
+  template <class E>
+  std::optional<E> word(const YAML::Node& node, const char* key, const char* words) const {
+    const std::string value = text(node, key, false);
+    if (value.empty()) return std::nullopt;
+    const auto parsed = from_string<E>(value);
+    if (!parsed) fail(node[key], fmt::format("{} is {}, not {}", key, words, in_quotes(value)));
+    return parsed;
   }
 
  private:
@@ -117,27 +128,27 @@ class ScenarioReader {
 };
 
 bool matches(const ExpectedAction& e, const ExecutedAction& a) {
-  return (e.task.empty() || e.task == a.task) && (e.side.empty() || e.side == a.side) &&
+  return (!e.task || *e.task == a.task) && (e.side.empty() || e.side == a.side) &&
          (e.gripper_type.empty() || e.gripper_type == a.gripper_type) &&
-         (e.outcome.empty() || e.outcome == a.outcome);
+         (!e.outcome || *e.outcome == a.outcome);
 }
 
 std::string describe(const ExecutedAction& a) {
-  return fmt::format("{} {} {} → {}", a.task, a.side.empty() ? "-" : a.side,
-                     a.gripper_type.empty() ? "-" : a.gripper_type, a.outcome);
+  return fmt::format("{} {} {} → {}", to_string(a.task), a.side.empty() ? "-" : a.side,
+                     a.gripper_type.empty() ? "-" : a.gripper_type, to_string(a.outcome));
 }
 
 std::string describe(const ExpectedAction& e) {
-  auto or_any = [](const std::string& s) { return s.empty() ? std::string("*") : s; };
-  return fmt::format("{} {} {} → {}", or_any(e.task), or_any(e.side), or_any(e.gripper_type),
-                     or_any(e.outcome));
+  auto or_any = [](std::string_view s) { return s.empty() ? std::string("*") : std::string(s); };
+  return fmt::format("{} {} {} → {}", or_any(e.task ? to_string(*e.task) : ""), or_any(e.side),
+                     or_any(e.gripper_type), or_any(e.outcome ? to_string(*e.outcome) : ""));
 }
 
 // The actions the table lists: the task's own (picks, places and idle), not the base motions.
 std::vector<const ExecutedAction*> task_actions(const MissionResult& r) {
   std::vector<const ExecutedAction*> out;
   for (const auto& a : r.actions)
-    if (a.task != "move") out.push_back(&a);
+    if (a.task != Task::move) out.push_back(&a);
   return out;
 }
 
@@ -306,10 +317,10 @@ nlohmann::ordered_json cases_json(const std::vector<ScenarioOutcome>& outcomes) 
     const auto& s = *o.scenario;
     nlohmann::ordered_json actions = nlohmann::ordered_json::array();
     for (const auto* a : task_actions(o.first)) {
-      actions.push_back({{"task", a->task == "idle" ? "idle" : a->task},
+      actions.push_back({{"task", to_string(a->task)},
                          {"side", a->side},
                          {"gripper_type", a->gripper_type},
-                         {"outcome", a->outcome == "success" ? "success" : "fail"}});
+                         {"outcome", a->outcome == Outcome::success ? "success" : "fail"}});
     }
     scenarios.push_back({{"id", s.id},
                          {"framework", to_string(s.mission.mode)},
@@ -336,12 +347,13 @@ std::string cases_table(const std::vector<ScenarioOutcome>& outcomes, bool thesi
     const auto& s = *o.scenario;
     std::string actions;
     for (const auto* a : task_actions(o.first)) {
-      std::string one = a->task == "idle" ? "idle"
-                                          : fmt::format("{} {}{}", a->task, a->side,
-                                                        a->gripper_type == "VacuumGripper" ? "/vac"
-                                                        : a->gripper_type.empty()          ? ""
-                                                                                  : "/servo");
-      one += a->outcome == "success" ? "✓" : a->outcome == "declined" ? "" : "✗";
+      std::string one = a->task == Task::idle
+                            ? "idle"
+                            : fmt::format("{} {}{}", to_string(a->task), a->side,
+                                          a->gripper_type == "VacuumGripper" ? "/vac"
+                                          : a->gripper_type.empty()          ? ""
+                                                                             : "/servo");
+      one += a->outcome == Outcome::success ? "✓" : a->outcome == Outcome::declined ? "" : "✗";
       actions += (actions.empty() ? "" : ", ") + one;
     }
     if (actions.size() > 44) actions = actions.substr(0, 41) + "...";

@@ -243,7 +243,8 @@ void Core::on_update(std::function<void(const KnowledgeUpdate&)> callback) {
 namespace {
 
 std::string action_line(const agent::ExecutedAction& a) {
-  std::string line = a.task + ' ' + (a.side.empty() ? "-" : a.side) + ' ' + a.outcome + ' ' +
+  std::string line = std::string(to_string(a.task)) + ' ' + (a.side.empty() ? "-" : a.side) + ' ' +
+                     std::string(to_string(a.outcome)) + ' ' +
                      (a.action_id.empty() ? "-" : a.action_id);
   return line;
 }
@@ -305,9 +306,7 @@ MissionReport Core::run_mission(const MissionRequest& request, skills::RobotBack
     actions.push_back(agent::to_json(a));
   }
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
-  for (const auto& e : agent.log().events())
-    events.push_back(
-        {{"time", e.time}, {"kind", e.kind}, {"message", e.message}, {"data", e.data}});
+  for (const auto& e : agent.log().events()) events.push_back(agent::to_json(e));
   report.report = {{"status", report.status},
                    {"ticks", report.ticks},
                    {"elapsed_s", report.elapsed_s},

@@ -204,11 +204,12 @@ ojson Missions::start(std::string_view body) {
         std::lock_guard lock(r->m);
         r->sim_time = e.time;
       }
-      if (e.kind == "decision" || e.kind == "skill" || e.kind == "fault" || e.kind == "mission")
+      if (e.kind == EventKind::decision || e.kind == EventKind::skill ||
+          e.kind == EventKind::fault || e.kind == EventKind::mission)
         publish_("mission", {{"mission", name},
                              {"state", "running"},
                              {"time", e.time},
-                             {"kind", e.kind},
+                             {"kind", to_string(e.kind)},
                              {"message", e.message}});
     };
     try {

@@ -132,7 +132,7 @@ TEST(HandsAndSlots, APickAndAPlaceKeepTheKnowledgeTrue) {
   EXPECT_EQ(lab.occupant("ShelfA3"), "TomatoBox1");
   bool told = false;
   for (const auto& e : agent.log().events())
-    told |= e.kind == "knowledge" &&
+    told |= e.kind == airet::EventKind::knowledge &&
             e.message.find("ShelfA3 occupied by TomatoBox1") != std::string::npos;
   EXPECT_TRUE(told);
 }
@@ -203,7 +203,7 @@ TEST(RetryRules, AHandThatIsNotFreeIsNeverRetried) {
   // Each arm tried once: the failure bars that arm's picks, the other arm is tried, then idle.
   EXPECT_EQ(picks_by(robot, "LeftArmTiago1"), 1u);
   EXPECT_EQ(picks_by(robot, "RightArmTiago1"), 1u);
-  EXPECT_EQ(agent.log().actions().back().outcome, "declined");
+  EXPECT_EQ(agent.log().actions().back().outcome, airet::Outcome::declined);
 }
 
 // Once a product is damaged the mission is irrecoverable: the other arm must not try it either.
@@ -216,10 +216,11 @@ TEST(RetryRules, ADamagedProductIsNotTriedByAnyArm) {
     Agent agent(robot, airet, mission(kPickTree, "TomatoBox1", ""));
     EXPECT_EQ(agent.run().status, NodeStatus::FAILURE) << cause;
     EXPECT_EQ(robot.started_count("pick"), 1u) << cause;
-    EXPECT_EQ(agent.log().actions().back().outcome, "declined") << cause;
+    EXPECT_EQ(agent.log().actions().back().outcome, airet::Outcome::declined) << cause;
     bool told = false;
     for (const auto& e : agent.log().events())
-      told |= e.kind == "decision" && e.message.find("TomatoBox1 is damaged") != std::string::npos;
+      told |= e.kind == airet::EventKind::decision &&
+              e.message.find("TomatoBox1 is damaged") != std::string::npos;
     EXPECT_TRUE(told) << cause;
   }
 }
@@ -265,7 +266,8 @@ TEST(RetryRules, AMissedGraspThenASuccessIsRetriedOnce) {
   // Each attempt is narrated as its own decision, in the order it happened.
   std::size_t decisions = 0;
   for (const auto& e : agent.log().events())
-    if (e.kind == "decision" && e.message.find("→ Pick") != std::string::npos) ++decisions;
+    if (e.kind == airet::EventKind::decision && e.message.find("→ Pick") != std::string::npos)
+      ++decisions;
   EXPECT_EQ(decisions, 2u);
 }
 

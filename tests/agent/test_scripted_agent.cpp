@@ -82,7 +82,7 @@ TEST(ScriptedAgent, BaselinePicksWithTheFirstArmOfItsDeclaredOrder) {
   EXPECT_EQ(outcome.status, NodeStatus::SUCCESS);
   EXPECT_EQ(arms_of_picks(robot), std::vector<std::string>{"RightArm"});
   ASSERT_EQ(agent.log().actions().size(), 1u);
-  EXPECT_EQ(agent.log().actions()[0].outcome, "success");
+  EXPECT_EQ(agent.log().actions()[0].outcome, airet::Outcome::success);
 }
 
 TEST(ScriptedAgent, TheBackendDecidesWhenTheAgentWakesUp) {
@@ -116,7 +116,7 @@ TEST(ScriptedAgent, AFailedSkillIsRetriedAndTheBudgetEndsARunningTree) {
   const auto& actions = agent.log().actions();
   ASSERT_FALSE(actions.empty());
   for (std::size_t i = 0; i + 1 < actions.size(); ++i)
-    if (actions[i].task == "pick") {
+    if (actions[i].task == airet::Task::pick) {
       EXPECT_EQ(actions[i].cause, "grip_failed");
     }
   EXPECT_TRUE(actions.back().cause == "grip_failed" || actions.back().cause == "cancelled");
@@ -144,7 +144,7 @@ TEST(ScriptedAgent, AiretDeclinesAnIllPosedTaskWithoutTouchingTheRobot) {
   EXPECT_EQ(agent.run().status, NodeStatus::FAILURE);
   EXPECT_EQ(robot.started_count("pick"), 0u);
   ASSERT_FALSE(agent.log().actions().empty());
-  EXPECT_EQ(agent.log().actions().back().outcome, "declined");
+  EXPECT_EQ(agent.log().actions().back().outcome, airet::Outcome::declined);
 }
 
 TEST(ScriptedAgent, AFaultReportChangesTheNextChoice) {
@@ -163,7 +163,7 @@ TEST(ScriptedAgent, AFaultReportChangesTheNextChoice) {
   EXPECT_EQ(arms[1], "LeftArmTiago1");
   const auto& events = agent.log().events();
   EXPECT_TRUE(std::any_of(events.begin(), events.end(),
-                          [](const auto& e) { return e.kind == "knowledge"; }));
+                          [](const auto& e) { return e.kind == airet::EventKind::knowledge; }));
 }
 
 TEST(ScriptedAgent, RunsOnTheWallClockToo) {

@@ -24,7 +24,7 @@ airet::harness::ScenarioOutcome run(const std::string& id, std::size_t trials = 
 std::vector<ExecutedAction> picks(const airet::harness::MissionResult& r) {
   std::vector<ExecutedAction> out;
   for (const auto& a : r.actions)
-    if (a.task == "pick") out.push_back(a);
+    if (a.task == airet::Task::pick) out.push_back(a);
   return out;
 }
 
@@ -51,7 +51,7 @@ TEST(CaseStudies, AiretStaysIdleAndTouchesNothing_1B) {
   const auto o = run("1-B");
   EXPECT_TRUE(picks(o.first).empty());
   ASSERT_FALSE(o.first.actions.empty());
-  EXPECT_EQ(o.first.actions.back().task, "idle");
+  EXPECT_EQ(o.first.actions.back().task, airet::Task::idle);
   EXPECT_FALSE(o.first.irrecoverable);
   EXPECT_FALSE(o.first.success);
 }
@@ -78,7 +78,7 @@ TEST(CaseStudies, BaselineKeepsRetryingTheBrokenLeftArm_4A) {
   ASSERT_GE(p.size(), 3u);
   for (const auto& a : p) {
     EXPECT_EQ(a.side, "left");
-    EXPECT_EQ(a.outcome, "fail");
+    EXPECT_EQ(a.outcome, airet::Outcome::fail);
   }
   EXPECT_FALSE(o.first.success);
 }
@@ -88,12 +88,13 @@ TEST(CaseStudies, AiretAdaptsAfterTheFaultReportAndUsesTheRightArm_4B) {
   const auto p = picks(o.first);
   ASSERT_GE(p.size(), 2u);
   EXPECT_EQ(p.front().side, "left");
-  EXPECT_EQ(p.front().outcome, "fail");
+  EXPECT_EQ(p.front().outcome, airet::Outcome::fail);
   EXPECT_EQ(p.back().side, "right");
-  EXPECT_EQ(p.back().outcome, "success");
+  EXPECT_EQ(p.back().outcome, airet::Outcome::success);
   const bool knowledge_updated =
       std::any_of(o.first.events.begin(), o.first.events.end(), [](const auto& e) {
-        return e.kind == "knowledge" && e.message.find("ServomotorLeftTiago1") != std::string::npos;
+        return e.kind == airet::EventKind::knowledge &&
+               e.message.find("ServomotorLeftTiago1") != std::string::npos;
       });
   EXPECT_TRUE(knowledge_updated);
   // After the update the left arm is never tried again.

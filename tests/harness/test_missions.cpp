@@ -42,8 +42,8 @@ TEST(DesiredState, MovesTheBaseToReachADesiredLocation) {
   const auto r = Mission(c).run(1);
   EXPECT_EQ(r.status, "SUCCESS");
   ASSERT_EQ(r.actions.size(), 1u);
-  EXPECT_EQ(r.actions[0].task, "move");
-  EXPECT_EQ(r.actions[0].outcome, "success");
+  EXPECT_EQ(r.actions[0].task, airet::Task::move);
+  EXPECT_EQ(r.actions[0].outcome, airet::Outcome::success);
   EXPECT_GT(r.sim_time, 1.0);
 }
 
@@ -56,7 +56,7 @@ TEST(DesiredState, HaltingCancelsTheRunningSkill) {
   const auto r = trial->finish(airet::bt::NodeStatus::RUNNING);
   EXPECT_EQ(r.status, "TIMEOUT");
   ASSERT_EQ(r.actions.size(), 1u);
-  EXPECT_EQ(r.actions[0].outcome, "fail");
+  EXPECT_EQ(r.actions[0].outcome, airet::Outcome::fail);
   EXPECT_EQ(r.actions[0].cause, "cancelled");
 }
 
@@ -80,10 +80,11 @@ TEST(UpdateKnowledge, OnlyAiretTakesFaultReportsIntoAccount) {
     c.blackboard["object"] = "TomatoBox1";
     const auto r = Mission(c).run(1);
     const auto fault = std::find_if(r.events.begin(), r.events.end(), [](const auto& e) {
-      return e.kind == "fault" || e.kind == "knowledge";
+      return e.kind == airet::EventKind::fault || e.kind == airet::EventKind::knowledge;
     });
     ASSERT_NE(fault, r.events.end());
-    EXPECT_EQ(fault->kind, mode == Mode::Airet ? "knowledge" : "fault");
+    EXPECT_EQ(fault->kind,
+              mode == Mode::Airet ? airet::EventKind::knowledge : airet::EventKind::fault);
   }
 }
 

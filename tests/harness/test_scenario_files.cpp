@@ -75,6 +75,19 @@ TEST(ScenarioFiles, MalformedTaskAndBudgetAreRejected) {
   EXPECT_NE(error_of(kValid + "seed: many\n").find("'seed' has the wrong type"), std::string::npos);
 }
 
+TEST(ScenarioFiles, AnExpectedActionSpeaksTheSharedVocabulary) {
+  const auto ok =
+      kValid + "expect:\n  first_action: {task: idle}\n  last_action: {outcome: declined}\n";
+  EXPECT_EQ(error_of(ok), "");
+  const auto task = error_of(kValid + "expect:\n  first_action: {task: juggle, side: left}\n");
+  EXPECT_NE(task.find(":9: task is pick, place, move or idle, not 'juggle'"), std::string::npos)
+      << task;
+  const auto outcome = error_of(kValid + "expect:\n  last_action: {outcome: succeeded}\n");
+  EXPECT_NE(outcome.find(":9: outcome is success, fail or declined, not 'succeeded'"),
+            std::string::npos)
+      << outcome;
+}
+
 TEST(ScenarioFiles, YamlSyntaxErrorHasALine) {
   const auto e = error_of(kValid + "expect: {result: [\n");
   EXPECT_NE(e.find("airet-scenario-"), std::string::npos) << e;

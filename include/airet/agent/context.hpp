@@ -11,28 +11,32 @@
 
 #include "airet/agent/strategy.hpp"
 #include "airet/skills/backend.hpp"
+#include "airet/vocabulary.hpp"
 
 namespace airet::agent {
 
 // One skill execution, as the case-study table lists it.
 struct ExecutedAction {
-  std::string task;  // "pick" | "place" | "move" | "idle"
+  Task task = Task::idle;
   std::string action_id;
   std::string arm, side, gripper, gripper_type;
   std::string object, target;
-  std::string outcome;  // "success" | "fail" | "declined" (idle chosen: the task is rejected)
-  std::string cause;    // the backend's failure cause, or why idle was chosen
+  Outcome outcome = Outcome::fail;  // declined: idle chosen, the task is rejected
+  std::string cause;                // the backend's failure cause, or why idle was chosen
   double started_at = 0, ended_at = 0;
 };
 nlohmann::ordered_json to_json(const ExecutedAction& action);
 
 // A line of the mission's story: what was decided or observed, and why.
 struct Event {
-  double time = 0;   // backend time, seconds
-  std::string kind;  // "reason" | "decision" | "skill" | "fault" | "knowledge" | "mission"
+  double time = 0;  // backend time, seconds
+  EventKind kind = EventKind::mission;
   std::string message;
   nlohmann::ordered_json data;
 };
+// {"time", "kind", "message", "data"}: the event as the trace, `demo --json` and the ROS report
+// write it.
+nlohmann::ordered_json to_json(const Event& event);
 
 class MissionLog {
  public:
@@ -52,7 +56,8 @@ class MissionLog {
 
 // An action a permanent failure has barred for the rest of the mission (retry.hpp).
 struct BarredAction {
-  std::string task, arm;
+  Task task = Task::pick;
+  std::string arm;
   std::string object;  // empty: every object (a pick with a hand that is not free)
   std::string target;
   std::string cause;

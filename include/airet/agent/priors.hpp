@@ -23,7 +23,7 @@ struct CandidateAction {
 
 struct ActionPriors {
   std::string robot;
-  std::string task;  // "pick" | "place" | "move"
+  Task task = Task::pick;  // pick | place | move
   std::string object;
   std::string target;
   std::vector<CandidateAction> candidates;

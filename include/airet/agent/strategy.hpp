@@ -26,14 +26,14 @@ std::optional<Mode> parse_mode(std::string_view text);  // "airet" | "baseline"
 // A task as a Reason node asks it.
 struct TaskRequest {
   std::string robot;
-  std::string task;  // "pick" | "place" | "move"
+  Task task = Task::pick;  // pick | place | move
   std::string object;
   std::string target;
 };
 
 // A pick or place that ended (not cancelled), as the robot itself saw it: the backend's cause.
 struct SkillEnded {
-  std::string task;  // "pick" | "place"
+  Task task = Task::pick;  // pick | place
   CandidateAction candidate;
   std::string object, target;
   bool success = false;

@@ -10,12 +10,15 @@
 #include <nlohmann/json.hpp>
 
 #include "airet/harness/mission.hpp"
+#include "airet/vocabulary.hpp"
 
 namespace airet::harness {
 
-// An action the scenario expects, matched field by field (empty fields match anything).
+// An action the scenario expects, matched field by field (absent or empty fields match anything).
 struct ExpectedAction {
-  std::string task, side, gripper_type, outcome;
+  std::optional<Task> task;
+  std::string side, gripper_type;
+  std::optional<Outcome> outcome;
 };
 
 struct Expectation {
