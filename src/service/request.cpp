@@ -64,11 +64,12 @@ ReasonRequest decode_reason(std::string_view body) {
   const json doc = parse_object(body, {"robot", "task", "object", "target"});
   ReasonRequest r;
   r.robot = name_field(doc, "robot", true);
-  r.task = name_field(doc, "task", true);
-  if (r.task != "pick" && r.task != "place" && r.task != "move")
+  const std::string task = name_field(doc, "task", true);
+  const auto parsed = from_string<Task>(task);
+  if (!parsed || *parsed == Task::idle)
     throw RequestError(
-        400, "task",
-        "field 'task' must be pick, place or move, not '" + r.task.substr(0, 100) + "'");
+        400, "task", "field 'task' must be pick, place or move, not '" + task.substr(0, 100) + "'");
+  r.task = *parsed;
   r.object = name_field(doc, "object", true);
   if (auto target = name_field(doc, "target", false); !target.empty()) r.target = target;
   return r;

@@ -263,7 +263,7 @@ Reply Service::reason(std::string_view body) {
   const auto request = decode_reason(body);
   reasoner::Query query;
   query.robot = request.robot;
-  query.task = *reasoner::parse_task(request.task);  // the decoder admits only the three tasks
+  query.task = request.task;  // the decoder admits only pick, place and move
   query.object = request.object;
   query.target = request.target;
   const auto evaluated = reader->reasoner->evaluations();
@@ -276,7 +276,7 @@ Reply Service::reason(std::string_view body) {
     if (a.feasible && (best == nullptr || a.prior > best->prior)) best = &a;
   json decision = {
       {"robot", request.robot},
-      {"task", request.task},
+      {"task", to_string(request.task)},
       {"object", request.object},
       {"target", request.target ? json(*request.target) : json(nullptr)},
       {"knowledge_version", r.version},

@@ -20,7 +20,7 @@ TEST(RequestDecoder, ReasonFields) {
   const auto r = decode_reason(R"({"robot": "Tiago1", "task": "place", "object": "Milk1",
                                   "target": "ShelfA2"})");
   EXPECT_EQ(r.robot, "Tiago1");
-  EXPECT_EQ(r.task, "place");
+  EXPECT_EQ(r.task, airet::Task::place);
   EXPECT_EQ(r.target.value_or(""), "ShelfA2");
   EXPECT_FALSE(decode_reason(R"({"robot":"a","task":"move","object":"b","target":null})").target);
   std::string field;
@@ -35,6 +35,19 @@ TEST(RequestDecoder, ReasonFields) {
                 &field),
       400);
   EXPECT_EQ(field, "x");
+  // idle is a word of the vocabulary, but no task to reason about.
+  for (const char* task : {"idle", "Pick", "fly"}) {
+    field.clear();
+    EXPECT_EQ(status_of(
+                  [&] {
+                    (void)decode_reason(std::string(R"({"robot":"a","task":")") + task +
+                                        R"(","object":"b"})");
+                  },
+                  &field),
+              400)
+        << task;
+    EXPECT_EQ(field, "task") << task;
+  }
   EXPECT_EQ(status_of([&] {
               (void)decode_reason(std::string(R"({"robot":")") +
                                   std::string(kMaxNameBytes + 1, 'a') +

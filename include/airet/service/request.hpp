@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "airet/error.hpp"
+#include "airet/vocabulary.hpp"
 
 namespace airet::service {
 
@@ -41,7 +42,7 @@ inline constexpr std::size_t kMaxNameBytes = 1024;
 // POST /v1/reason: {"robot", "task": "pick"|"place"|"move", "object", "target"?}
 struct ReasonRequest {
   std::string robot;
-  std::string task;
+  Task task = Task::pick;  // pick | place | move
   std::string object;
   std::optional<std::string> target;
 };
