@@ -202,7 +202,7 @@ Scenario read_scenario(const fs::path& file, const ScenarioReader& reader, const
   std::istringstream words(s.task);
   std::string verb, object, target;
   words >> verb >> object >> target;
-  if ((verb != "pick" && verb != "place" && verb != "move") || object.empty())
+  if (!reasoner::parse_task(verb) || object.empty())
     reader.fail(root["task"],
                 "task must be 'pick OBJECT', 'place OBJECT TARGET' or 'move LOCATION'");
   s.mission.blackboard["object"] = object;
@@ -238,7 +238,7 @@ Scenario read_scenario(const fs::path& file, const ScenarioReader& reader, const
     s.mission.baseline_order.clear();
     for (const auto& side : order) {
       const auto v = reader.single(side, "a side");
-      if (v != "left" && v != "right")
+      if (from_string<Side>(v).value_or(Side::none) == Side::none)
         reader.fail(side, "a side is 'left' or 'right', not " + in_quotes(v));
       s.mission.baseline_order.push_back(v);
     }

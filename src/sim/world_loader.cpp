@@ -480,7 +480,7 @@ class Loader {
         arm.name = a.text("name");
         declare(a, arm.name);
         arm.side = a.text("side");
-        if (arm.side != "left" && arm.side != "right")
+        if (from_string<Side>(arm.side).value_or(Side::none) == Side::none)
           a.at("side").fail("arm " + arm.name + ": 'side' must be left or right");
         for (const Arm& other : robot.arms)
           if (other.side == arm.side)
