@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the RDF/XML copies (Protégé's default format) of the Turtle ontology and store:
-#   ontology/airet.ttl      -> ontology/airet.rdf
+#   ontology/airet.ttl      -> ontology/rdfxml/airet.rdf
 #   worlds/airlab/NAME.ttl  -> worlds/airlab/rdfxml/NAME.rdf
 # with rapper (Debian package raptor2-utils). Turtle is the canonical source: edit it, then run
 # this script. `--check` only verifies that every copy holds exactly the triples of its source
@@ -23,7 +23,7 @@ fi
 # Sorted N-Triples of a file (blank-node-free files compare exactly).
 triples() { rapper -q -i "$1" -o ntriples "$2" | LC_ALL=C sort -u; }
 
-pairs=("$root/ontology/airet.ttl" "$root/ontology/airet.rdf")
+pairs=("$root/ontology/airet.ttl" "$root/ontology/rdfxml/airet.rdf")
 for ttl in "$root"/worlds/airlab/*.ttl; do
   pairs+=("$ttl" "$root/worlds/airlab/rdfxml/$(basename "${ttl%.ttl}").rdf")
 done

@@ -142,8 +142,19 @@ TEST(AirlabStore, RdfXmlCopyLoadsToTheSameTriples) {
 
 TEST(AirlabStore, TBoxRdfXmlCopyMatchesTheTurtle) {
   const auto turtle = KnowledgeBase::load({repo("ontology/airet.ttl")});
-  const auto xml = KnowledgeBase::load({repo("ontology/airet.rdf")});
+  const auto xml = KnowledgeBase::load({repo("ontology/rdfxml")});
+  EXPECT_TRUE(xml.diagnostics().empty()) << describe(xml.diagnostics());
   EXPECT_EQ(asserted_triples(turtle), asserted_triples(xml));
+}
+
+// `--kb ontology` reads the Turtle files only (the RDF/XML copy lives in ontology/rdfxml/, as the
+// store's does in worlds/airlab/rdfxml/): no duplicate of the TBox to parse and skip.
+TEST(AirlabStore, OntologyFolderHoldsTurtleOnly) {
+  const auto kb = KnowledgeBase::load({repo("ontology")});
+  EXPECT_TRUE(kb.diagnostics().empty()) << describe(kb.diagnostics());
+  const auto files = kb.loaded_files();
+  EXPECT_EQ(files.size(), 2U);
+  for (const auto& f : files) EXPECT_EQ(std::filesystem::path(f).extension(), ".ttl") << f;
 }
 
 // ---- checks ------------------------------------------------------------------------------------

@@ -6,9 +6,7 @@
   <arg name="world" default="airlab"/>
   <arg name="journal" default="$(arg data)/worlds/$(arg world)/airet-updates.journal"/>
   <node pkg="airet_ros" type="airet_ros" name="airet" output="screen" required="true"
-        args="--kb $(arg data)/ontology/airet.ttl --kb $(arg data)/ontology/airet-constraints.ttl --kb $(arg data)/worlds/$(arg world)">
-    <!-- The ontology's two Turtle files rather than the folder: the folder also holds airet.rdf
-         (the same triples as RDF/XML), which costs start-up time to read and compare. -->
+        args="--kb $(arg data)/ontology --kb $(arg data)/worlds/$(arg world)">
     <!-- The defaults, written out: change them here or with rosparam before the node starts. -->
     <param name="journal" value="$(arg journal)"/>
     <param name="infeasible_prior" type="double" value="1.0e-16"/>
