@@ -10,10 +10,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(GNUInstallDirs)
-# An installed airet (and anything installed beside it) finds shared rooms relative to itself.
-if(NOT CMAKE_INSTALL_RPATH)
-  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-endif()
 # Every build goes through ccache when it is installed (scripts/install-deps.sh installs it).
 find_program(AIRET_CCACHE ccache)
 if(AIRET_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -27,6 +23,13 @@ option(AIRET_BUILD_TESTS "Build the unit tests" ON)
 option(AIRET_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(AIRET_BUILD_EXAMPLES "Build the tutorial programs in examples/ (run by make test)" ON)
 option(BUILD_SHARED_LIBS "Build the rooms as shared libraries (versioned, with a SONAME)" OFF)
+# An installed airet (and anything installed beside it) finds shared rooms relative to itself.
+# Only when the rooms are shared: with static rooms there is nothing to find there, and CMake pads
+# the build-tree RUNPATH with one empty entry (= the working directory) per character of the
+# install RPATH, so that every start-up searched the working directory for each library.
+if(NOT CMAKE_INSTALL_RPATH AND BUILD_SHARED_LIBS)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 # Rooms in dependency order. A developer may build a subset (-DAIRET_ROOMS="bt") while other
 # rooms are being written; the default is all of them.
 set(AIRET_ALL_ROOMS knowledge bayes reasoner inference bt skills sim agent harness service ros)

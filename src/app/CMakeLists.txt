@@ -37,4 +37,12 @@ foreach(room IN LISTS AIRET_BUILT_ROOMS)
   set_property(SOURCE json_error.cpp knowledge_commands.cpp bt_commands.cpp sim_commands.cpp APPEND PROPERTY COMPILE_DEFINITIONS AIRET_HAS_${_room}=1)
   target_link_libraries(airet PRIVATE airet::${room})
 endforeach()
+# `--server` (the service room's client) is the one user of OpenSSL in `airet`: libssl is loaded
+# on its first call (src/deferred/openssl.cpp), so that no other run pays for relocating it. The
+# definitions are objects of the executable, so the client's calls bind to them and
+# `-Wl,--as-needed` drops -lssl -lcrypto.
+if(AIRET_DEFER_LIBRARIES AND service IN_LIST AIRET_BUILT_ROOMS)
+  target_sources(airet PRIVATE ${PROJECT_SOURCE_DIR}/src/deferred/openssl.cpp)
+  target_link_libraries(airet PRIVATE ${CMAKE_DL_LIBS})
+endif()
 install(TARGETS airet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -39,7 +39,10 @@ std::optional<SourceLocation> location_in_message(std::string_view message,
       where.column = column;
       next += used_column;
     }
-    if (where.file.empty() || where.file.find('\n') != std::string::npos) return std::nullopt;
+    // A URL's HOST:PORT ("cannot connect to https://127.0.0.1:8787: …") is no FILE:LINE.
+    if (where.file.empty() || where.file.find('\n') != std::string::npos ||
+        (where.file.find("://") != std::string::npos && where.file.rfind("file://", 0) != 0))
+      return std::nullopt;
     if (rest != nullptr) {
       auto tail = message.substr(next);
       while (!tail.empty() && tail.front() == ' ') tail.remove_prefix(1);

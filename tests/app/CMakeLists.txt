@@ -1,4 +1,6 @@
 airet_add_tests(app SOURCES test_cli.cpp test_json_errors.cpp)
+# Cli.LoadsOnlyWhatEveryRunNeeds: the libraries opened on first use (cmake/AiretDeferred.cmake).
+target_compile_definitions(test_app PRIVATE AIRET_DEFER_LIBRARIES=$<BOOL:${AIRET_DEFER_LIBRARIES}>)
 # Issue 17's checks and the worked example store call the knowledge, reasoner, agent, sim and
 # harness rooms through the CLI.
 set(_newcomer_rooms knowledge reasoner agent sim harness)

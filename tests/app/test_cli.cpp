@@ -1,6 +1,9 @@
 // The command-line contract every subcommand shares (ARCHITECTURE.md): exit statuses and help.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -63,4 +66,43 @@ TEST(Cli, HelpShowsNoBuildMachinePaths) {
     EXPECT_EQ(r.out.find(source), std::string::npos) << name << r.out;
     EXPECT_EQ(r.out.find(build), std::string::npos) << name << r.out;
   }
+}
+
+// Start-up (issue 11): `airet` loads only the libraries every run needs. raptor2 (RDF/XML),
+// libzmq (the Groot2 monitor) and OpenSSL (`--server`) are opened on first use, and the
+// executable has no RUNPATH entry that makes the loader search the working directory. Read from
+// the dynamic loader's own trace of a run that reads the AIR-lab store (--kb ontology is Turtle
+// only) and answers a query.
+TEST(Cli, LoadsOnlyWhatEveryRunNeeds) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("airet-ld-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto trace = dir / "ld.txt";
+  const std::string command =
+      "cd " + airet::testing::shell_quote(dir.string()) + " && LD_DEBUG=libs " +
+      airet::testing::shell_quote(AIRET_CLI) + " reason --kb " +
+      airet::testing::shell_quote(airet::testing::source_path("ontology").string()) + " --kb " +
+      airet::testing::shell_quote(airet::testing::source_path("worlds/airlab").string()) +
+      " --robot Tiago2 --task pick --object CerealBox1 >/dev/null 2>" +
+      airet::testing::shell_quote(trace.string());
+  const int raw = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << command;
+  std::ifstream in(trace);
+  std::vector<std::string> loaded, relative;
+  for (std::string line; std::getline(in, line);) {
+    if (const auto at = line.find("calling init: "); at != std::string::npos)
+      loaded.push_back(line.substr(at + 14));
+    if (const auto at = line.find("trying file=");
+        at != std::string::npos && line.compare(at + 12, 1, "/") != 0)
+      relative.push_back(line.substr(at + 12));
+  }
+  std::filesystem::remove_all(dir);
+  EXPECT_FALSE(loaded.empty()) << "no LD_DEBUG trace";
+  EXPECT_TRUE(relative.empty()) << "a library was searched in the working directory: "
+                                << relative.front();
+#if AIRET_DEFER_LIBRARIES
+  for (const auto& object : loaded)
+    for (const char* deferred : {"libraptor2", "libxml2", "libzmq", "libssl", "libcrypto"})
+      EXPECT_EQ(object.find(deferred), std::string::npos) << object << " was loaded at start-up";
+#endif
 }

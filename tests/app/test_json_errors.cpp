@@ -100,6 +100,19 @@ TEST(JsonErrors, SimCheckBtRunAndKbCheckShareTheShape) {
   std::filesystem::remove_all(dir);
 }
 
+// A server that cannot be reached: the URL's HOST:PORT is not taken for FILE:LINE.
+TEST(JsonErrors, AnUnreachableServerHasNoFileOrLine) {
+  // Port 1 on the loopback: nothing listens there, the connection is refused at once.
+  const auto r = run_cli({"reason", "--server", "http://127.0.0.1:1", "--robot", "Tiago2", "--task",
+                          "pick", "--object", "CerealBox1", "--json"});
+  EXPECT_EQ(r.status, 1);
+  const auto e = error_of(r);
+  EXPECT_EQ(e["kind"], "connection");
+  EXPECT_TRUE(e["file"].is_null()) << r.out;
+  EXPECT_TRUE(e["line"].is_null()) << r.out;
+  EXPECT_NE(e["message"].get<std::string>().find("http://127.0.0.1:1"), std::string::npos);
+}
+
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 // The last resort: memory runs out (here under a 150 MB address-space limit) and the CLI says so.
 TEST(JsonErrors, OutOfMemoryIsAClearMessage) {

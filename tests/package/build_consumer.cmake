@@ -19,3 +19,11 @@ if(NOT step_output MATCHES "PickVacBox")
 endif()
 step(${PREFIX}/bin/airet reason --kb ${PREFIX}/share/airet/ontology
      --kb ${PREFIX}/share/airet/worlds/airlab --robot Tiago2 --task pick --object CerealBox1)
+# The RDF/XML copies are installed apart from the folders `--kb` reads, and their catalogs still
+# resolve: the store's RDF/XML imports the TBox's from ontology/rdfxml/.
+step(${PREFIX}/bin/airet reason --kb ${PREFIX}/share/airet/worlds/airlab/rdfxml
+     --kb ${PREFIX}/share/airet/ontology/airet-constraints.ttl --robot Tiago2 --task pick
+     --object CerealBox1)
+if(NOT step_output MATCHES "PickVacBoxTiago2Left +PickVacBox +left +yes")
+  message(FATAL_ERROR "the installed RDF/XML store did not give the reasoner's answer:\n${step_output}")
+endif()
