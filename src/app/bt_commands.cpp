@@ -222,63 +222,69 @@ void benchBt(bool json, size_t samples) {
 
 }  // namespace
 
-void add_bt_commands(CLI::App& app, CLI::App& bench) {
-  auto* bt = app.add_subcommand("bt", "Behaviour trees in BehaviorTree.CPP v4 XML");
-  bt->require_subcommand(1);
+void add_bt_commands(Commands& commands) {
+  auto* bt = commands.add("bt", "Behaviour trees in BehaviorTree.CPP v4 XML");
+  if (bt != nullptr) bt->require_subcommand(1);
 
-  auto* check = bt->add_subcommand(
-      "check", "Validate a tree file and its Airet nodes' port values (errors name file and line)");
-  auto file = std::make_shared<std::string>();
-  auto kb_paths = std::make_shared<std::vector<std::string>>();
-  check->add_option("FILE", *file, "BehaviorTree.CPP v4 XML file")
-      ->required()
-      ->check(CLI::ExistingFile);
-  check
-      ->add_option("--kb", *kb_paths,
-                   "ontology and store files or folders: robot, object and place names in the "
-                   "Airet nodes must name something there (repeat for several)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  check->callback([file, kb_paths] { checkFile(*file, *kb_paths); });
+  if (auto* check = commands.add(
+          bt, "check",
+          "Validate a tree file and its Airet nodes' port values (errors name file and line)")) {
+    auto file = std::make_shared<std::string>();
+    auto kb_paths = std::make_shared<std::vector<std::string>>();
+    check->add_option("FILE", *file, "BehaviorTree.CPP v4 XML file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    check
+        ->add_option("--kb", *kb_paths,
+                     "ontology and store files or folders: robot, object and place names in the "
+                     "Airet nodes must name something there (repeat for several)")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    check->callback([file, kb_paths] { checkFile(*file, *kb_paths); });
+  }
 
-  auto opt = std::make_shared<RunOptions>();
-  auto* run =
-      bt->add_subcommand("run", "Run a tree made of built-in nodes, ticking without sleeping");
-  run->add_option("FILE", opt->file, "BehaviorTree.CPP v4 XML file")->required();
-  run->add_option("--max-ticks", opt->max_ticks,
-                  "stop after N ticks of the root, re-ticks after a wake-up included (default "
-                  "1000)")
-      ->check(CLI::PositiveNumber);
-  run->add_flag("--json", opt->json, "print {status, ticks, blackboard} as one JSON document");
-  run->add_flag("--exactly-once", opt->exactly_once,
-                "tick the root exactly once per iteration (BT.CPP tickExactlyOnce) instead of "
-                "tickOnce, which re-ticks at once when a node asked to be woken up");
-  run->add_option("--log-json", opt->log_json, "write every status transition as JSON lines");
-  run->add_option("--btlog", opt->btlog, "write a Groot2 FileLogger2 .btlog file");
-  run->add_option("--groot2", opt->groot2_port,
-                  "serve the Groot2 live monitor on this port (REP) and the next (PUB)");
-  run->add_option("--groot2-bind", opt->groot2_bind,
-                  "address the Groot2 monitor listens on (default 127.0.0.1; '*' = every "
-                  "interface: Groot2's breakpoints can then change the tree from the network)");
-  run->add_option("--period-ms", opt->period_ms,
-                  "sleep between ticks (to watch a run in Groot2; default 0)");
-  run->callback([opt] { runFile(*opt); });
+  if (auto* run =
+          commands.add(bt, "run", "Run a tree made of built-in nodes, ticking without sleeping")) {
+    auto opt = std::make_shared<RunOptions>();
+    run->add_option("FILE", opt->file, "BehaviorTree.CPP v4 XML file")->required();
+    run->add_option("--max-ticks", opt->max_ticks,
+                    "stop after N ticks of the root, re-ticks after a wake-up included (default "
+                    "1000)")
+        ->check(CLI::PositiveNumber);
+    run->add_flag("--json", opt->json, "print {status, ticks, blackboard} as one JSON document");
+    run->add_flag("--exactly-once", opt->exactly_once,
+                  "tick the root exactly once per iteration (BT.CPP tickExactlyOnce) instead of "
+                  "tickOnce, which re-ticks at once when a node asked to be woken up");
+    run->add_option("--log-json", opt->log_json, "write every status transition as JSON lines");
+    run->add_option("--btlog", opt->btlog, "write a Groot2 FileLogger2 .btlog file");
+    run->add_option("--groot2", opt->groot2_port,
+                    "serve the Groot2 live monitor on this port (REP) and the next (PUB)");
+    run->add_option("--groot2-bind", opt->groot2_bind,
+                    "address the Groot2 monitor listens on (default 127.0.0.1; '*' = every "
+                    "interface: Groot2's breakpoints can then change the tree from the network)");
+    run->add_option("--period-ms", opt->period_ms,
+                    "sleep between ticks (to watch a run in Groot2; default 0)");
+    run->callback([opt] { runFile(*opt); });
+  }
 
-  auto* nodes =
-      bt->add_subcommand("nodes", "Print the TreeNodesModel XML of every registered node");
-  nodes->callback([] {
-    BehaviorTreeFactory factory;
-    register_palette(factory);
-    std::cout << writeTreeNodesModelXML(factory, true);
-  });
+  if (auto* nodes =
+          commands.add(bt, "nodes", "Print the TreeNodesModel XML of every registered node")) {
+    nodes->callback([] {
+      BehaviorTreeFactory factory;
+      register_palette(factory);
+      std::cout << writeTreeNodesModelXML(factory, true);
+    });
+  }
 
-  auto* b = bench.add_subcommand("bt", "Tick cost per node and load time of a 1,000-node tree");
-  auto json = std::make_shared<bool>(false);
-  auto samples = std::make_shared<size_t>(2000);
-  b->add_flag("--json", *json, "JSON output");
-  b->add_option("--samples", *samples, "samples per measurement");
-  b->callback([json, samples] { benchBt(*json, *samples); });
+  if (auto* b = commands.add(commands.bench(), "bt",
+                             "Tick cost per node and load time of a 1,000-node tree")) {
+    auto json = std::make_shared<bool>(false);
+    auto samples = std::make_shared<size_t>(2000);
+    b->add_flag("--json", *json, "JSON output");
+    b->add_option("--samples", *samples, "samples per measurement");
+    b->callback([json, samples] { benchBt(*json, *samples); });
+  }
 }
 
 }  // namespace airet::app

@@ -212,16 +212,10 @@ std::vector<Latency> benchmark_decisions(const fs::path& root) {
   return results;
 }
 
-}  // namespace
-
-void add_harness_commands(CLI::App& app, CLI::App& bench) {
-  node_palette().push_back([](bt::BehaviorTreeFactory& factory) {
-    static agent::AgentContext listing_only;  // the nodes are only listed or checked, never ticked
-    agent::register_agent_nodes(factory, listing_only);
-  });
+void add_run(Commands& commands) {
+  auto* run = commands.add("run", "Run a behaviour tree with the Airet nodes in the simulator");
+  if (run == nullptr) return;
   auto run_args = std::make_shared<RunArgs>();
-  auto* run =
-      app.add_subcommand("run", "Run a behaviour tree with the Airet nodes in the simulator");
   run->add_option("--tree", run_args->tree, "BehaviorTree.CPP v4 XML")
       ->required()
       ->check(CLI::ExistingFile);
@@ -247,9 +241,12 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
   run->add_flag("--json", run_args->json, "print one JSON document");
   run->add_flag("--quiet", run_args->quiet, "do not narrate the first trial");
   run->callback([run_args] { run_mission_command(*run_args); });
+}
 
+void add_cases(Commands& commands) {
+  auto* cases = commands.add("cases", "Reproduce the thesis case studies (Table 6-1)");
+  if (cases == nullptr) return;
   auto cases_args = std::make_shared<CasesArgs>();
-  auto* cases = app.add_subcommand("cases", "Reproduce the thesis case studies (Table 6-1)");
   cases->add_option("--scenarios", cases_args->folder,
                     "folder of scenario files (default: the bundled ones)");
   cases->add_option("--trials", cases_args->trials, "seeded trials per scenario")
@@ -257,11 +254,14 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
   cases->add_option("--only", cases_args->only, "scenario ids to run, e.g. 1-A 4-B");
   cases->add_flag("--json", cases_args->json, "print one JSON document");
   cases->callback([cases_args] { run_cases(*cases_args); });
+}
 
+void add_missions(Commands& commands) {
+  auto* missions = commands.add(
+      "missions", "Pick-and-place missions over generated stores: Airet vs the baseline");
+  if (missions == nullptr) return;
   auto missions_args = std::make_shared<harness::GeneratedMissionsConfig>();
   auto missions_json = std::make_shared<bool>(false);
-  auto* missions = app.add_subcommand(
-      "missions", "Pick-and-place missions over generated stores: Airet vs the baseline");
   missions->add_option("--generated", missions_args->count, "how many missions to generate")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
@@ -280,31 +280,60 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
     else
       std::cout << harness::to_table(report);
   });
+}
 
+void add_sweep(Commands& commands) {
+  auto* sweep = commands.add("sweep", "Recompute thesis Figures 4-6 and 4-7 with the engine");
+  if (sweep == nullptr) return;
   auto sweep_args = std::make_shared<SweepArgs>();
-  auto* sweep = app.add_subcommand("sweep", "Recompute thesis Figures 4-6 and 4-7 with the engine");
   sweep->add_option("--figure", sweep_args->figure, "4-6 | 4-7")->capture_default_str();
   sweep->add_option("--svg", sweep_args->svg, "write the plot as SVG");
   sweep->add_option("--csv", sweep_args->csv, "write the curves as CSV");
   sweep->add_flag("--json", sweep_args->json, "print one JSON document");
   sweep->callback([sweep_args] { run_sweep(*sweep_args); });
+}
 
-  auto demo_json = std::make_shared<bool>(false);
+void add_demo(Commands& commands) {
   auto* demo =
-      app.add_subcommand("demo", "A stocking mission in the AIR-lab store (what `make demo` runs)");
+      commands.add("demo", "A stocking mission in the AIR-lab store (what `make demo` runs)");
+  if (demo == nullptr) return;
+  auto demo_json = std::make_shared<bool>(false);
   demo->add_flag("--json", *demo_json, "print the mission's events as one JSON document");
   demo->callback([demo_json] {
     const auto result = harness::run_demo(data_directory(), *demo_json ? nullptr : &std::cout);
     if (*demo_json) std::cout << harness::demo_json(result).dump(2) << '\n';
     if (!result.completed) throw ExitStatus{1};
   });
+}
 
-  auto bench_json = std::make_shared<bool>(false);
+void add_bench_decide(Commands& commands) {
   auto* decide =
-      bench.add_subcommand("decide", "Cost of one full decision and of a case-study run");
+      commands.add(commands.bench(), "decide", "Cost of one full decision and of a case-study run");
+  if (decide == nullptr) return;
+  auto bench_json = std::make_shared<bool>(false);
   decide->add_flag("--json", *bench_json, "print one JSON document");
   decide->callback(
       [bench_json] { print_latencies(benchmark_decisions(data_directory()), *bench_json); });
+}
+
+}  // namespace
+
+void add_harness_commands(Commands& commands) {
+  // `bt check` and `bt nodes` list the agent's nodes too (once, whatever the passes).
+  static const bool palette = [] {
+    node_palette().push_back([](bt::BehaviorTreeFactory& factory) {
+      static agent::AgentContext listing_only;  // the nodes are only listed or checked
+      agent::register_agent_nodes(factory, listing_only);
+    });
+    return true;
+  }();
+  (void)palette;
+  add_run(commands);
+  add_cases(commands);
+  add_missions(commands);
+  add_sweep(commands);
+  add_demo(commands);
+  add_bench_decide(commands);
 }
 
 }  // namespace airet::app

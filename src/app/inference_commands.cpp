@@ -64,37 +64,41 @@ void print_text(const inference::RunResult& result) {
 
 }  // namespace
 
-void add_inference_commands(CLI::App& app, CLI::App& bench) {
-  auto* aif = app.add_subcommand(
-      "aif", "Run the discrete active-inference engine (pymdp 0.0.7.1 conventions) on a model");
-  static std::string model_path;
-  static bool json = false;
-  aif->add_option("--model", model_path, "JSON model file (format in docs/inference.md)")
-      ->required();
-  aif->add_flag("--json", json, "print one JSON document on stdout");
-  aif->callback([] {
-    const inference::ModelFile file = inference::load_model_file(model_path);
-    const inference::RunResult result = inference::run(file);
-    if (json)
-      std::cout << inference::to_json(result).dump() << '\n';
-    else
-      print_text(result);
-  });
+void add_inference_commands(Commands& commands) {
+  if (auto* aif = commands.add(
+          "aif",
+          "Run the discrete active-inference engine (pymdp 0.0.7.1 conventions) on a model")) {
+    static std::string model_path;
+    static bool json = false;
+    aif->add_option("--model", model_path, "JSON model file (format in docs/inference.md)")
+        ->required();
+    aif->add_flag("--json", json, "print one JSON document on stdout");
+    aif->callback([] {
+      const inference::ModelFile file = inference::load_model_file(model_path);
+      const inference::RunResult result = inference::run(file);
+      if (json)
+        std::cout << inference::to_json(result).dump() << '\n';
+      else
+        print_text(result);
+    });
+  }
 
-  auto* bench_aif = bench.add_subcommand(
-      "aif", "µs per active-inference step (infer states + policies + action) and per decision");
-  static bool bench_json = false;
-  static std::size_t samples = 0;
-  bench_aif->add_flag("--json", bench_json, "print one JSON document on stdout");
-  bench_aif->add_option("--samples", samples, "samples per case (default: chosen per case)");
-  bench_aif->callback([] {
-    std::vector<Latency> results;
-    for (const auto& c : inference::benchmark_cases()) {
-      std::size_t n = samples ? samples : c.default_samples;
-      results.push_back(measure(c.name, c.run, n, std::max<std::size_t>(n / 20, 2)));
-    }
-    print_latencies(results, bench_json);
-  });
+  if (auto* bench_aif = commands.add(
+          commands.bench(), "aif",
+          "µs per active-inference step (infer states + policies + action) and per decision")) {
+    static bool bench_json = false;
+    static std::size_t samples = 0;
+    bench_aif->add_flag("--json", bench_json, "print one JSON document on stdout");
+    bench_aif->add_option("--samples", samples, "samples per case (default: chosen per case)");
+    bench_aif->callback([] {
+      std::vector<Latency> results;
+      for (const auto& c : inference::benchmark_cases()) {
+        std::size_t n = samples ? samples : c.default_samples;
+        results.push_back(measure(c.name, c.run, n, std::max<std::size_t>(n / 20, 2)));
+      }
+      print_latencies(results, bench_json);
+    });
+  }
 }
 
 }  // namespace airet::app

@@ -123,16 +123,17 @@ std::string value_text(const kn::KnowledgeBase& kb, kn::TermId id) {
 
 // ---- kb check ---------------------------------------------------------------------------------
 
-void add_check(CLI::App& kb_cmd) {
+void add_check(Commands& commands, CLI::App* kb_cmd) {
   auto args = std::make_shared<KbArgs>();
   auto no_dl = std::make_shared<bool>(false);
   auto konclude = std::make_shared<std::string>("/usr/bin/Konclude");
   auto timeout_s = std::make_shared<double>(30.0);
-  CLI::App* cmd = kb_cmd.add_subcommand(
-      "check",
+  CLI::App* cmd = commands.add(
+      kb_cmd, "check",
       "Validate: syntax, undeclared terms, datatypes, class/property clashes; Airet's rules "
       "(dimensions, priors, prior cycles, action types that do not fit their gripper); and OWL DL "
       "consistency through Konclude");
+  if (cmd == nullptr) return;
   add_kb_options(cmd, *args);
   cmd->add_flag("--no-dl", *no_dl, "Skip the Konclude DL check");
   cmd->add_option("--konclude", *konclude, "Path of the Konclude binary");
@@ -216,11 +217,12 @@ void add_check(CLI::App& kb_cmd) {
 
 // ---- kb show ----------------------------------------------------------------------------------
 
-void add_show(CLI::App& kb_cmd) {
+void add_show(Commands& commands, CLI::App* kb_cmd) {
   auto args = std::make_shared<KbArgs>();
   auto name = std::make_shared<std::string>();
-  CLI::App* cmd = kb_cmd.add_subcommand(
-      "show", "What is known about an individual (or class); inferred facts are marked");
+  CLI::App* cmd = commands.add(
+      kb_cmd, "show", "What is known about an individual (or class); inferred facts are marked");
+  if (cmd == nullptr) return;
   add_kb_options(cmd, *args, true);
   cmd->add_option("NAME", *name, "Local name, prefixed name or full IRI")->required();
   cmd->add_option("--server", args->server, "Ask a running airetd (http://HOST:PORT) instead");
@@ -274,16 +276,17 @@ void add_show(CLI::App& kb_cmd) {
 
 // ---- kb set ----------------------------------------------------------------------------------
 
-void add_set(CLI::App& kb_cmd) {
+void add_set(Commands& commands, CLI::App* kb_cmd) {
   auto args = std::make_shared<KbArgs>();
   auto name = std::make_shared<std::string>();
   auto property = std::make_shared<std::string>();
   auto value = std::make_shared<std::string>();
   auto add_only = std::make_shared<bool>(false);
   auto remove = std::make_shared<bool>(false);
-  CLI::App* cmd = kb_cmd.add_subcommand(
-      "set",
+  CLI::App* cmd = commands.add(
+      kb_cmd, "set",
       "Persisted update: replace the values of NAME PROPERTY by VALUE (journalled, fsync'd)");
+  if (cmd == nullptr) return;
   add_kb_options(cmd, *args, true);
   cmd->add_option("NAME", *name, "Subject: local name, prefixed name or full IRI")->required();
   cmd->add_option("PROPERTY", *property, "Property: local, prefixed or full IRI")->required();
@@ -382,10 +385,12 @@ void add_set(CLI::App& kb_cmd) {
 
 // ---- kb stats ---------------------------------------------------------------------------------
 
-void add_stats(CLI::App& kb_cmd) {
+void add_stats(Commands& commands, CLI::App* kb_cmd) {
   auto args = std::make_shared<KbArgs>();
-  CLI::App* cmd = kb_cmd.add_subcommand(
-      "stats", "Triples asserted and inferred, classes, properties, individuals, load time");
+  CLI::App* cmd =
+      commands.add(kb_cmd, "stats",
+                   "Triples asserted and inferred, classes, properties, individuals, load time");
+  if (cmd == nullptr) return;
   add_kb_options(cmd, *args);
   cmd->callback([=] {
     const auto kb = load(*args, false);
@@ -478,17 +483,18 @@ ScaleRow measure_scale(std::size_t target, const std::string& tbox, const fs::pa
   return row;
 }
 
-void add_bench(CLI::App& bench) {
+void add_bench(Commands& commands) {
   auto paths = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
   auto triples = std::make_shared<std::size_t>(100000);
   auto sizes = std::make_shared<std::vector<std::size_t>>(
       std::vector<std::size_t>{10000, 100000, 1000000, 2000000});
   auto tbox_path = std::make_shared<std::string>("ontology/airet.ttl");
-  CLI::App* cmd = bench.add_subcommand(
-      "kb",
+  CLI::App* cmd = commands.add(
+      commands.bench(), "kb",
       "Knowledge base: load the AIR-lab store, snapshots, load store-shaped files of growing size "
       "beside serdi, typed point lookups");
+  if (cmd == nullptr) return;
   cmd->add_option("--kb", *paths,
                   "Store to load (default: ontology/ and worlds/airlab/ under the current folder)");
   cmd->add_option("--triples", *triples, "Size of the generated store for the lookups");
@@ -622,14 +628,14 @@ void add_bench(CLI::App& bench) {
 
 }  // namespace
 
-void add_knowledge_commands(CLI::App& app, CLI::App& bench) {
-  CLI::App* kb = app.add_subcommand("kb", "Knowledge base: check, show, set, stats");
-  kb->require_subcommand(1);
-  add_check(*kb);
-  add_show(*kb);
-  add_set(*kb);
-  add_stats(*kb);
-  add_bench(bench);
+void add_knowledge_commands(Commands& commands) {
+  CLI::App* kb = commands.add("kb", "Knowledge base: check, show, set, stats");
+  if (kb != nullptr) kb->require_subcommand(1);
+  add_check(commands, kb);
+  add_show(commands, kb);
+  add_set(commands, kb);
+  add_stats(commands, kb);
+  add_bench(commands);
 }
 
 }  // namespace airet::app

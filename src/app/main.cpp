@@ -1,5 +1,6 @@
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <string_view>
 
@@ -17,19 +18,27 @@ bool wants_json(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Named, so that usage lines say `airet`, not the path the binary was started from.
-  CLI::App app{
-      "Airet: knowledge-based action selection with active inference for mobile manipulation",
-      "airet"};
-  app.require_subcommand(1);
-  CLI::App* bench = app.add_subcommand("bench", "Measure the cost of a room's hot paths");
-  bench->require_subcommand(1);
-  airet::app::register_commands(app, *bench);
+  // Only the subcommand the command line names is built (command.hpp); a second pass lists the
+  // others by name when it names none of them.
+  airet::app::Commands commands(argc, argv);
+  std::unique_ptr<CLI::App> app;
+  do {
+    // Named, so that usage lines say `airet`, not the path the binary was started from.
+    app = std::make_unique<CLI::App>(
+        "Airet: knowledge-based action selection with active inference for mobile manipulation",
+        "airet");
+    app->require_subcommand(1);
+    commands.begin(*app);
+    CLI::App* bench = commands.add("bench", "Measure the cost of a room's hot paths");
+    if (bench != nullptr) bench->require_subcommand(1);
+    commands.set_bench(bench);
+    airet::app::register_commands(commands);
+  } while (!commands.complete());
   const bool json = wants_json(argc, argv);
   try {
-    app.parse(argc, argv);
+    app->parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int status = app.exit(e);
+    const int status = app->exit(e);
     if (status != 0 && json)
       std::cout << airet::app::error_document("usage", e.what()).dump(2) << '\n';
     return status == 0 ? 0 : 2;

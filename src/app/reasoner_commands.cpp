@@ -259,43 +259,48 @@ void run_reasoner_bench(const ReasonerBenchArgs& args) {
 
 }  // namespace
 
-void add_reasoner_commands(CLI::App& app, CLI::App& bench) {
-  auto args = std::make_shared<ReasonArgs>();
-  CLI::App* reason = app.add_subcommand(
-      "reason", "The reasoner's answer for one query: candidate actions, constraints, priors E");
-  reason->add_option("--kb", args->kb, "Knowledge files or folders (several allowed)")
-      ->check(CLI::ExistingPath);
-  reason->add_option("--server", args->server, "Ask a running airetd (http://HOST:PORT) instead");
-  reason->add_option("--robot", args->robot, "Robot individual, e.g. Tiago1")->required();
-  reason->add_option("--task", args->task, "pick | place | move")
-      ->required()
-      ->check(CLI::IsMember({"pick", "place", "move"}));
-  reason->add_option("--object", args->object, "The product (pick, place) or destination (move)")
-      ->required();
-  reason->add_option("--target", args->target,
-                     "Where the product goes (place; a pick with a target checks it too)");
-  reason->add_option("--failed", args->failed,
-                     "A fault report on COMPONENT before reasoning: its prior node takes its "
-                     "failedPriorPlan (several allowed)");
-  reason->add_option("--out-of-service", args->out_of_service,
-                     "COMPONENT is known out of service: every action needing it is infeasible "
-                     "(several allowed)");
-  reason->add_flag("--json", args->json, "Print one JSON document");
-  reason->add_flag("--no-timing", args->no_timing,
-                   "Write elapsed_us as 0 so that outputs compare byte for byte");
-  reason->callback([args] { run_reason(*args); });
+void add_reasoner_commands(Commands& commands) {
+  if (CLI::App* reason = commands.add(
+          "reason",
+          "The reasoner's answer for one query: candidate actions, constraints, priors E")) {
+    auto args = std::make_shared<ReasonArgs>();
+    reason->add_option("--kb", args->kb, "Knowledge files or folders (several allowed)")
+        ->check(CLI::ExistingPath);
+    reason->add_option("--server", args->server, "Ask a running airetd (http://HOST:PORT) instead");
+    reason->add_option("--robot", args->robot, "Robot individual, e.g. Tiago1")->required();
+    reason->add_option("--task", args->task, "pick | place | move")
+        ->required()
+        ->check(CLI::IsMember({"pick", "place", "move"}));
+    reason->add_option("--object", args->object, "The product (pick, place) or destination (move)")
+        ->required();
+    reason->add_option("--target", args->target,
+                       "Where the product goes (place; a pick with a target checks it too)");
+    reason->add_option("--failed", args->failed,
+                       "A fault report on COMPONENT before reasoning: its prior node takes its "
+                       "failedPriorPlan (several allowed)");
+    reason->add_option("--out-of-service", args->out_of_service,
+                       "COMPONENT is known out of service: every action needing it is infeasible "
+                       "(several allowed)");
+    reason->add_flag("--json", args->json, "Print one JSON document");
+    reason->add_flag("--no-timing", args->no_timing,
+                     "Write elapsed_us as 0 so that outputs compare byte for byte");
+    reason->callback([args] { run_reason(*args); });
+  }
 
-  auto bench_args = std::make_shared<ReasonerBenchArgs>();
-  CLI::App* b = bench.add_subcommand(
-      "reason", "Reasoner latency: the four thesis cases, a generated store, after a fault");
-  b->add_option("--kb", bench_args->kb,
-                "The AIR-lab knowledge (default: ontology/ and worlds/airlab/ of the source tree)")
-      ->check(CLI::ExistingPath);
-  b->add_option("--samples", bench_args->samples, "Timed queries per benchmark");
-  b->add_option("--products", bench_args->products, "Products in the generated store");
-  b->add_option("--robots", bench_args->robots, "Robots in the generated store");
-  b->add_flag("--json", bench_args->json, "Print one JSON document");
-  b->callback([bench_args] { run_reasoner_bench(*bench_args); });
+  if (CLI::App* b = commands.add(
+          commands.bench(), "reason",
+          "Reasoner latency: the four thesis cases, a generated store, after a fault")) {
+    auto bench_args = std::make_shared<ReasonerBenchArgs>();
+    b->add_option(
+         "--kb", bench_args->kb,
+         "The AIR-lab knowledge (default: ontology/ and worlds/airlab/ of the source tree)")
+        ->check(CLI::ExistingPath);
+    b->add_option("--samples", bench_args->samples, "Timed queries per benchmark");
+    b->add_option("--products", bench_args->products, "Products in the generated store");
+    b->add_option("--robots", bench_args->robots, "Robots in the generated store");
+    b->add_flag("--json", bench_args->json, "Print one JSON document");
+    b->callback([bench_args] { run_reasoner_bench(*bench_args); });
+  }
 }
 
 }  // namespace airet::app

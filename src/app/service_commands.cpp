@@ -45,9 +45,8 @@ int send(const RemoteCall& call) {
 
 }  // namespace
 
-void add_service_commands(CLI::App& app, CLI::App& bench) {
-  (void)app;
-  (void)bench;
+void add_service_commands(Commands& commands) {
+  (void)commands;
   remote_transport() = send;
   remote_path_encoder() = service::encode_path_segment;
 }

@@ -97,15 +97,11 @@ std::string default_bench_world() {
   return relative.string();
 }
 
-}  // namespace
-
-void add_sim_commands(CLI::App& app, CLI::App& bench) {
-  CLI::App* simcmd = app.add_subcommand("sim", "Retail-store simulator: check worlds, run skills");
-  simcmd->require_subcommand(1);
-
-  auto* check = simcmd->add_subcommand(
-      "check",
+void add_sim_check(Commands& commands, CLI::App* simcmd) {
+  auto* check = commands.add(
+      simcmd, "check",
       "Validate a world YAML file (docs/world.md); with --kb, cross-check the robot's knowledge");
+  if (check == nullptr) return;
   static std::string check_file;
   static bool check_json = false;
   static std::vector<std::string> check_kb;
@@ -164,9 +160,12 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
       throw ExitStatus{1};
     }
   });
+}
 
-  // `airet sim run WORLD --robot R --skill pick arm=… object=…`: one skill, then the truth.
-  auto* run = simcmd->add_subcommand("run", "Run skills in a world and print their outcomes");
+// `airet sim run WORLD --robot R --skill pick arm=… object=…`: one skill, then the truth.
+void add_sim_run(Commands& commands, CLI::App* simcmd) {
+  auto* run = commands.add(simcmd, "run", "Run skills in a world and print their outcomes");
+  if (run == nullptr) return;
   static std::string run_file, run_robot = "Tiago1";
   static std::vector<std::string> run_skills;
   static std::uint64_t run_seed = 0;
@@ -239,8 +238,12 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
     }
     if (!all_ok) throw ExitStatus{1};
   });
+}
 
-  auto* b = bench.add_subcommand("sim", "Simulated skill executions per second (with perception)");
+void add_sim_bench(Commands& commands) {
+  auto* b = commands.add(commands.bench(), "sim",
+                         "Simulated skill executions per second (with perception)");
+  if (b == nullptr) return;
   static std::string bench_file;
   static bool bench_json = false;
   static double bench_seconds = 1.0;
@@ -346,6 +349,16 @@ void add_sim_commands(CLI::App& app, CLI::App& bench) {
                                  r.cpu_executions_per_second);
     }
   });
+}
+
+}  // namespace
+
+void add_sim_commands(Commands& commands) {
+  CLI::App* simcmd = commands.add("sim", "Retail-store simulator: check worlds, run skills");
+  if (simcmd != nullptr) simcmd->require_subcommand(1);
+  add_sim_check(commands, simcmd);
+  add_sim_run(commands, simcmd);
+  add_sim_bench(commands);
 }
 
 }  // namespace airet::app

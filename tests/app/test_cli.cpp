@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/run_cli.hpp"
@@ -105,4 +106,34 @@ TEST(Cli, LoadsOnlyWhatEveryRunNeeds) {
     for (const char* deferred : {"libraptor2", "libxml2", "libzmq", "libssl", "libcrypto"})
       EXPECT_EQ(object.find(deferred), std::string::npos) << object << " was loaded at start-up";
 #endif
+}
+
+// The command line is built lazily (src/app/command.hpp): a run builds only the subcommand it
+// names, and every other way in still lists what exists. A group's help lists all its
+// subcommands, wherever -h stands; a name that is no subcommand is a usage error.
+TEST(Cli, GroupsListTheirSubcommandsWhenNoneIsNamed) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> groups = {
+      {"kb", {"check", "show", "set", "stats"}},
+      {"bt", {"check", "run", "nodes"}},
+      {"sim", {"check", "run"}},
+      {"bench", {"kb", "reason", "aif", "bt", "sim", "decide"}}};
+  for (const auto& [group, children] : groups) {
+    for (const auto& args :
+         std::vector<std::vector<std::string>>{{group, "--help"}, {"-h", group}}) {
+      const auto r = run_cli(args);
+      ASSERT_EQ(r.status, 0) << group << r.err;
+      for (const auto& child : children)
+        EXPECT_NE(r.out.find("\n  " + child + " "), std::string::npos)
+            << group << " help lacks " << child << ":\n"
+            << r.out;
+    }
+    const auto missing = run_cli({group});
+    EXPECT_EQ(missing.status, 2) << group;
+    EXPECT_NE(missing.err.find("A subcommand is required"), std::string::npos) << missing.err;
+    EXPECT_EQ(run_cli({group, "no-such-command"}).status, 2) << group;
+  }
+  const auto top = run_cli({"--help"});
+  for (const char* name :
+       {"bench", "kb", "reason", "aif", "bt", "sim", "run", "cases", "missions", "sweep", "demo"})
+    EXPECT_NE(top.out.find(std::string("\n  ") + name + " "), std::string::npos) << name;
 }
