@@ -46,8 +46,9 @@ struct RunOptions {
 };
 
 // The Airet nodes' port values (task, predicate, side, names against --kb when given), each
-// problem at its file and line; exit 1 when there is any.
-void checkPorts(const std::string& file, const std::vector<std::string>& kb_paths) {
+// problem at its file and line; exit 1 when there is any (with --json, the first one as the
+// error document).
+void checkPorts(const std::string& file, const std::vector<std::string>& kb_paths, bool json) {
 #ifdef AIRET_HAS_AGENT
   std::optional<knowledge::KnowledgeBase> kb;
   if (!kb_paths.empty())
@@ -55,15 +56,22 @@ void checkPorts(const std::string& file, const std::vector<std::string>& kb_path
         std::vector<std::filesystem::path>(kb_paths.begin(), kb_paths.end()));
   const auto problems = agent::check_ports(file, kb ? &*kb : nullptr);
   for (const auto& p : problems) std::cerr << p.to_string() << '\n';
-  if (!problems.empty()) throw ExitStatus{1};
+  if (problems.empty()) return;
+  if (json)
+    std::cout << error_document("tree", problems.front().message,
+                                SourceLocation{problems.front().file, problems.front().line, 0})
+                     .dump(2)
+              << '\n';
+  throw ExitStatus{1};
 #else
   if (!kb_paths.empty()) throw RuntimeError("this airet was built without the agent room: no --kb");
   (void)file;
+  (void)json;
 #endif
 }
 
-void checkFile(const std::string& file, const std::vector<std::string>& kb_paths) {
-  checkPorts(file, kb_paths);
+void checkFile(const std::string& file, const std::vector<std::string>& kb_paths, bool json) {
+  checkPorts(file, kb_paths, json);
   BehaviorTreeFactory factory;
   register_palette(factory);
   factory.registerBehaviorTreeFromFile(file);
@@ -76,6 +84,16 @@ void checkFile(const std::string& file, const std::vector<std::string>& kb_paths
   if (main.empty())
     throw RuntimeError(file + ":1: [main_tree_to_execute] was not specified correctly");
   factory.createTree(main);
+  if (json) {
+    std::cout << nlohmann::ordered_json{{"file", file},
+                                        {"ok", true},
+                                        {"trees", ids.size()},
+                                        {"main_tree", main},
+                                        {"nodes", nodes}}
+                     .dump(2)
+              << '\n';
+    return;
+  }
   std::cout << fmt::format("{}: ok ({} BehaviorTree{}, main tree \"{}\", {} nodes)\n", file,
                            ids.size(), ids.size() == 1 ? "" : "s", main, nodes);
 }
@@ -102,7 +120,8 @@ void runFile(const RunOptions& opt) {
     }
   } catch (const std::exception& e) {
     if (opt.json) {
-      std::cout << error_document(e).dump() << '\n';
+      std::cerr << "airet: " << e.what() << '\n';
+      std::cout << error_document(e).dump(2) << '\n';
       throw ExitStatus{1};
     }
     throw;
@@ -142,13 +161,16 @@ void runFile(const RunOptions& opt) {
         std::this_thread::sleep_for(std::chrono::milliseconds(opt.period_ms));
     } while (status == NodeStatus::RUNNING && root_ticks < opt.max_ticks);
   } catch (const std::exception& e) {
+    const std::string message =
+        opt.file + ": error at tick " + std::to_string(ticks + 1) + ": " + e.what();
     if (opt.json) {
+      std::cerr << "airet: " << message << '\n';
       auto doc = error_document(e);
       doc["error"]["ticks"] = ticks;
-      std::cout << doc.dump() << '\n';
+      std::cout << doc.dump(2) << '\n';
       throw ExitStatus{1};
     }
-    throw RuntimeError(opt.file + ": error at tick " + std::to_string(ticks + 1) + ": " + e.what());
+    throw RuntimeError(message);
   }
   file_logger.reset();
   json_logger.reset();
@@ -231,6 +253,7 @@ void add_bt_commands(Commands& commands) {
           "Validate a tree file and its Airet nodes' port values (errors name file and line)")) {
     auto file = std::make_shared<std::string>();
     auto kb_paths = std::make_shared<std::vector<std::string>>();
+    auto json = std::make_shared<bool>(false);
     check->add_option("FILE", *file, "BehaviorTree.CPP v4 XML file")
         ->required()
         ->check(CLI::ExistingFile);
@@ -241,7 +264,10 @@ void add_bt_commands(Commands& commands) {
         ->expected(1)
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    check->callback([file, kb_paths] { checkFile(*file, *kb_paths); });
+    check->add_flag("--json", *json,
+                    "print {file, ok, trees, main_tree, nodes} as one JSON document (on an error: "
+                    "the error document)");
+    check->callback([file, kb_paths, json] { checkFile(*file, *kb_paths, *json); });
   }
 
   if (auto* run =

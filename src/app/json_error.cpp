@@ -59,9 +59,26 @@ namespace airet::app {
 
 nlohmann::ordered_json error_document(std::string_view kind, std::string_view message,
                                       const std::optional<SourceLocation>& where) {
+  // The message never repeats its place: its "FILE:LINE[:COLUMN]: " (or "FILE: ") prefix goes to
+  // file, line and column, whether the error carried its location or only wrote it in its text.
   std::optional<SourceLocation> place = where;
   std::string_view text = message;
-  if (!place) place = location_in_message(message, &text);
+  std::string_view rest;
+  const auto written = location_in_message(message, &rest);
+  if (!place) {
+    place = written;
+    if (written) text = rest;
+  } else if (written && written->file == place->file) {
+    text = rest;
+    if (place->line <= 0) {
+      place->line = written->line;
+      place->column = written->column;
+    }
+  } else if (!place->file.empty() && message.size() > place->file.size() + 2 &&
+             message.substr(0, place->file.size()) == place->file &&
+             message.substr(place->file.size(), 2) == ": ") {
+    text = message.substr(place->file.size() + 2);
+  }
   nlohmann::ordered_json e = {{"kind", kind}, {"message", text}};
   e["file"] = place && !place->file.empty() ? nlohmann::ordered_json(place->file) : nullptr;
   e["line"] = place && place->line > 0 ? nlohmann::ordered_json(place->line) : nullptr;

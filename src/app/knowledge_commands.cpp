@@ -165,6 +165,9 @@ void add_check(Commands& commands, CLI::App* kb_cmd) {
     }
     const bool failed = kn::has_errors(diagnostics);
     const auto stats = kb.stats();
+    // The messages go to stderr with --json too (the one error model: the document on stdout,
+    // the human message on stderr).
+    for (const auto& d : diagnostics) std::cerr << d.to_string() << '\n';
     if (args->json) {
       nlohmann::json doc{{"ok", !failed},
                          {"files", nlohmann::json::array()},
@@ -190,7 +193,6 @@ void add_check(Commands& commands, CLI::App* kb_cmd) {
           {"elapsed_ms", dl.elapsed_ms}};
       std::cout << doc.dump(2) << '\n';
     } else {
-      for (const auto& d : diagnostics) std::cerr << d.to_string() << '\n';
       std::size_t errors = 0, warnings = 0;
       for (const auto& d : diagnostics) {
         errors += d.severity == kn::Severity::Error;

@@ -113,6 +113,72 @@ TEST(JsonErrors, AnUnreachableServerHasNoFileOrLine) {
   EXPECT_NE(e["message"].get<std::string>().find("http://127.0.0.1:1"), std::string::npos);
 }
 
+// Every command that reads an input, given a bad one with --json: exit status 1, exactly one
+// document on stdout with the one "error" object (kb check keeps its report around it), the
+// human message on stderr, and a message that does not repeat the file and line it names.
+TEST(JsonErrors, EveryCommandFailsWithTheOneDocument) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("airet-json-every-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "scenarios");
+  const auto ttl = (dir / "bad.ttl").string();
+  std::ofstream(ttl) << "@prefix x: <http://x/> .\nx:a x:b .\n";
+  const auto tree = (dir / "bad.xml").string();
+  std::ofstream(tree) << "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"T\">\n"
+                         "    <NoSuchNode/>\n  </BehaviorTree>\n</root>\n";
+  const auto world = (dir / "bad.yaml").string();
+  std::ofstream(world) << "airet_world: 1\nsmell: fresh\n";
+  const auto model = (dir / "bad.json").string();
+  std::ofstream(model) << "{\"A\": [[[1.0]]], \"B\": 3}\n";
+  std::ofstream(dir / "scenarios" / "x.yaml") << "id: X\nbogus: 1\n";
+  struct Case {
+    std::vector<std::string> args;
+    std::string kind, file;
+    int line;  // 0: no line
+  };
+  const std::vector<Case> cases = {
+      {{"reason", "--kb", ttl, "--robot", "R", "--task", "pick", "--object", "O"},
+       "knowledge",
+       ttl,
+       2},
+      {{"bt", "run", tree}, "tree", tree, 3},
+      {{"bt", "check", tree}, "tree", tree, 3},
+      {{"kb", "check", "--no-dl", "--kb", ttl}, "knowledge", ttl, 2},
+      {{"kb", "show", "--kb", ttl, "X"}, "knowledge", ttl, 2},
+      {{"kb", "set", "--kb", ttl, "X", "x:b", "1"}, "knowledge", ttl, 2},
+      {{"kb", "stats", "--kb", ttl}, "knowledge", ttl, 2},
+      {{"sim", "check", world}, "world", world, 2},
+      {{"sim", "run", world, "--skill", "pick"}, "world", world, 2},
+      {{"run", "--tree", source_path("trees/pick.xml").string(), "--world", world, "--mode",
+        "baseline"},
+       "world",
+       world,
+       2},
+      {{"cases", "--scenarios", (dir / "scenarios").string()},
+       "scenario",
+       (dir / "scenarios" / "x.yaml").string(),
+       2},
+      {{"aif", "--model", model}, "model", model, 0},
+  };
+  for (const auto& c : cases) {
+    auto args = c.args;
+    args.push_back("--json");
+    const auto r = run_cli(args);
+    SCOPED_TRACE(c.args[0] + " " + c.args[1]);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_FALSE(r.err.empty()) << "no message on stderr";
+    const auto e = error_of(r);
+    EXPECT_EQ(e["kind"], c.kind) << r.out;
+    EXPECT_EQ(e["file"], c.file) << r.out;
+    if (c.line > 0)
+      EXPECT_EQ(e["line"], c.line) << r.out;
+    else
+      EXPECT_TRUE(e["line"].is_null()) << r.out;
+    EXPECT_NE(e["message"].get<std::string>().rfind(c.file, 0), 0U)
+        << "the message repeats the file: " << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 // The last resort: memory runs out (here under a 150 MB address-space limit) and the CLI says so.
 TEST(JsonErrors, OutOfMemoryIsAClearMessage) {

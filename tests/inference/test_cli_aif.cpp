@@ -43,8 +43,11 @@ TEST(CliAif, InvalidModelExitsOneWithFileAndPath) {
   const auto r = run_cli({"aif", "--model", path, "--json"});
   EXPECT_EQ(r.status, 1);
   // With --json the failure is one JSON error document on stdout (issue #11).
-  const auto message = nlohmann::json::parse(r.out)["error"]["message"].get<std::string>();
-  EXPECT_NE(message.find(path + ": A[0][:][0]: column sums to 1.1"), std::string::npos) << r.out;
+  // The file is its own member; the message does not repeat it.
+  const auto error = nlohmann::json::parse(r.out)["error"];
+  EXPECT_EQ(error["file"], path) << r.out;
+  EXPECT_EQ(error["message"].get<std::string>().rfind("A[0][:][0]: column sums to 1.1", 0), 0U)
+      << r.out;
   EXPECT_NE(r.err.find(path + ": A[0][:][0]: column sums to 1.1, not 1"), std::string::npos)
       << r.err;
 }
