@@ -46,8 +46,9 @@ struct RunOptions {
 };
 
 // The Airet nodes' port values (task, predicate, side, names against --kb when given), each
-// problem at its file and line; exit 1 when there is any.
-void checkPorts(const std::string& file, const std::vector<std::string>& kb_paths) {
+// problem at its file and line; exit 1 when there is any (with --json, the first one as the
+// error document).
+void checkPorts(const std::string& file, const std::vector<std::string>& kb_paths, bool json) {
 #ifdef AIRET_HAS_AGENT
   std::optional<knowledge::KnowledgeBase> kb;
   if (!kb_paths.empty())
@@ -55,15 +56,22 @@ void checkPorts(const std::string& file, const std::vector<std::string>& kb_path
         std::vector<std::filesystem::path>(kb_paths.begin(), kb_paths.end()));
   const auto problems = agent::check_ports(file, kb ? &*kb : nullptr);
   for (const auto& p : problems) std::cerr << p.to_string() << '\n';
-  if (!problems.empty()) throw ExitStatus{1};
+  if (problems.empty()) return;
+  if (json)
+    std::cout << error_document("tree", problems.front().message,
+                                SourceLocation{problems.front().file, problems.front().line, 0})
+                     .dump(2)
+              << '\n';
+  throw ExitStatus{1};
 #else
   if (!kb_paths.empty()) throw RuntimeError("this airet was built without the agent room: no --kb");
   (void)file;
+  (void)json;
 #endif
 }
 
-void checkFile(const std::string& file, const std::vector<std::string>& kb_paths) {
-  checkPorts(file, kb_paths);
+void checkFile(const std::string& file, const std::vector<std::string>& kb_paths, bool json) {
+  checkPorts(file, kb_paths, json);
   BehaviorTreeFactory factory;
   register_palette(factory);
   factory.registerBehaviorTreeFromFile(file);
@@ -76,6 +84,16 @@ void checkFile(const std::string& file, const std::vector<std::string>& kb_paths
   if (main.empty())
     throw RuntimeError(file + ":1: [main_tree_to_execute] was not specified correctly");
   factory.createTree(main);
+  if (json) {
+    std::cout << nlohmann::ordered_json{{"file", file},
+                                        {"ok", true},
+                                        {"trees", ids.size()},
+                                        {"main_tree", main},
+                                        {"nodes", nodes}}
+                     .dump(2)
+              << '\n';
+    return;
+  }
   std::cout << fmt::format("{}: ok ({} BehaviorTree{}, main tree \"{}\", {} nodes)\n", file,
                            ids.size(), ids.size() == 1 ? "" : "s", main, nodes);
 }
@@ -102,7 +120,8 @@ void runFile(const RunOptions& opt) {
     }
   } catch (const std::exception& e) {
     if (opt.json) {
-      std::cout << error_document(e).dump() << '\n';
+      std::cerr << "airet: " << e.what() << '\n';
+      std::cout << error_document(e).dump(2) << '\n';
       throw ExitStatus{1};
     }
     throw;
@@ -142,13 +161,16 @@ void runFile(const RunOptions& opt) {
         std::this_thread::sleep_for(std::chrono::milliseconds(opt.period_ms));
     } while (status == NodeStatus::RUNNING && root_ticks < opt.max_ticks);
   } catch (const std::exception& e) {
+    const std::string message =
+        opt.file + ": error at tick " + std::to_string(ticks + 1) + ": " + e.what();
     if (opt.json) {
+      std::cerr << "airet: " << message << '\n';
       auto doc = error_document(e);
       doc["error"]["ticks"] = ticks;
-      std::cout << doc.dump() << '\n';
+      std::cout << doc.dump(2) << '\n';
       throw ExitStatus{1};
     }
-    throw RuntimeError(opt.file + ": error at tick " + std::to_string(ticks + 1) + ": " + e.what());
+    throw RuntimeError(message);
   }
   file_logger.reset();
   json_logger.reset();
@@ -222,63 +244,73 @@ void benchBt(bool json, size_t samples) {
 
 }  // namespace
 
-void add_bt_commands(CLI::App& app, CLI::App& bench) {
-  auto* bt = app.add_subcommand("bt", "Behaviour trees in BehaviorTree.CPP v4 XML");
-  bt->require_subcommand(1);
+void add_bt_commands(Commands& commands) {
+  auto* bt = commands.add("bt", "Behaviour trees in BehaviorTree.CPP v4 XML");
+  if (bt != nullptr) bt->require_subcommand(1);
 
-  auto* check = bt->add_subcommand(
-      "check", "Validate a tree file and its Airet nodes' port values (errors name file and line)");
-  auto file = std::make_shared<std::string>();
-  auto kb_paths = std::make_shared<std::vector<std::string>>();
-  check->add_option("FILE", *file, "BehaviorTree.CPP v4 XML file")
-      ->required()
-      ->check(CLI::ExistingFile);
-  check
-      ->add_option("--kb", *kb_paths,
-                   "ontology and store files or folders: robot, object and place names in the "
-                   "Airet nodes must name something there (repeat for several)")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  check->callback([file, kb_paths] { checkFile(*file, *kb_paths); });
+  if (auto* check = commands.add(
+          bt, "check",
+          "Validate a tree file and its Airet nodes' port values (errors name file and line)")) {
+    auto file = std::make_shared<std::string>();
+    auto kb_paths = std::make_shared<std::vector<std::string>>();
+    auto json = std::make_shared<bool>(false);
+    check->add_option("FILE", *file, "BehaviorTree.CPP v4 XML file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    check
+        ->add_option("--kb", *kb_paths,
+                     "ontology and store files or folders: robot, object and place names in the "
+                     "Airet nodes must name something there (repeat for several)")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    check->add_flag("--json", *json,
+                    "print {file, ok, trees, main_tree, nodes} as one JSON document (on an error: "
+                    "the error document)");
+    check->callback([file, kb_paths, json] { checkFile(*file, *kb_paths, *json); });
+  }
 
-  auto opt = std::make_shared<RunOptions>();
-  auto* run =
-      bt->add_subcommand("run", "Run a tree made of built-in nodes, ticking without sleeping");
-  run->add_option("FILE", opt->file, "BehaviorTree.CPP v4 XML file")->required();
-  run->add_option("--max-ticks", opt->max_ticks,
-                  "stop after N ticks of the root, re-ticks after a wake-up included (default "
-                  "1000)")
-      ->check(CLI::PositiveNumber);
-  run->add_flag("--json", opt->json, "print {status, ticks, blackboard} as one JSON document");
-  run->add_flag("--exactly-once", opt->exactly_once,
-                "tick the root exactly once per iteration (BT.CPP tickExactlyOnce) instead of "
-                "tickOnce, which re-ticks at once when a node asked to be woken up");
-  run->add_option("--log-json", opt->log_json, "write every status transition as JSON lines");
-  run->add_option("--btlog", opt->btlog, "write a Groot2 FileLogger2 .btlog file");
-  run->add_option("--groot2", opt->groot2_port,
-                  "serve the Groot2 live monitor on this port (REP) and the next (PUB)");
-  run->add_option("--groot2-bind", opt->groot2_bind,
-                  "address the Groot2 monitor listens on (default 127.0.0.1; '*' = every "
-                  "interface: Groot2's breakpoints can then change the tree from the network)");
-  run->add_option("--period-ms", opt->period_ms,
-                  "sleep between ticks (to watch a run in Groot2; default 0)");
-  run->callback([opt] { runFile(*opt); });
+  if (auto* run =
+          commands.add(bt, "run", "Run a tree made of built-in nodes, ticking without sleeping")) {
+    auto opt = std::make_shared<RunOptions>();
+    run->add_option("FILE", opt->file, "BehaviorTree.CPP v4 XML file")->required();
+    run->add_option("--max-ticks", opt->max_ticks,
+                    "stop after N ticks of the root, re-ticks after a wake-up included (default "
+                    "1000)")
+        ->check(CLI::PositiveNumber);
+    run->add_flag("--json", opt->json, "print {status, ticks, blackboard} as one JSON document");
+    run->add_flag("--exactly-once", opt->exactly_once,
+                  "tick the root exactly once per iteration (BT.CPP tickExactlyOnce) instead of "
+                  "tickOnce, which re-ticks at once when a node asked to be woken up");
+    run->add_option("--log-json", opt->log_json, "write every status transition as JSON lines");
+    run->add_option("--btlog", opt->btlog, "write a Groot2 FileLogger2 .btlog file");
+    run->add_option("--groot2", opt->groot2_port,
+                    "serve the Groot2 live monitor on this port (REP) and the next (PUB)");
+    run->add_option("--groot2-bind", opt->groot2_bind,
+                    "address the Groot2 monitor listens on (default 127.0.0.1; '*' = every "
+                    "interface: Groot2's breakpoints can then change the tree from the network)");
+    run->add_option("--period-ms", opt->period_ms,
+                    "sleep between ticks (to watch a run in Groot2; default 0)");
+    run->callback([opt] { runFile(*opt); });
+  }
 
-  auto* nodes =
-      bt->add_subcommand("nodes", "Print the TreeNodesModel XML of every registered node");
-  nodes->callback([] {
-    BehaviorTreeFactory factory;
-    register_palette(factory);
-    std::cout << writeTreeNodesModelXML(factory, true);
-  });
+  if (auto* nodes =
+          commands.add(bt, "nodes", "Print the TreeNodesModel XML of every registered node")) {
+    nodes->callback([] {
+      BehaviorTreeFactory factory;
+      register_palette(factory);
+      std::cout << writeTreeNodesModelXML(factory, true);
+    });
+  }
 
-  auto* b = bench.add_subcommand("bt", "Tick cost per node and load time of a 1,000-node tree");
-  auto json = std::make_shared<bool>(false);
-  auto samples = std::make_shared<size_t>(2000);
-  b->add_flag("--json", *json, "JSON output");
-  b->add_option("--samples", *samples, "samples per measurement");
-  b->callback([json, samples] { benchBt(*json, *samples); });
+  if (auto* b = commands.add(commands.bench(), "bt",
+                             "Tick cost per node and load time of a 1,000-node tree")) {
+    auto json = std::make_shared<bool>(false);
+    auto samples = std::make_shared<size_t>(2000);
+    b->add_flag("--json", *json, "JSON output");
+    b->add_option("--samples", *samples, "samples per measurement");
+    b->callback([json, samples] { benchBt(*json, *samples); });
+  }
 }
 
 }  // namespace airet::app
