@@ -81,7 +81,12 @@ if(AIRET_BUILD_BENCH)
   target_link_libraries(airet_ros_bench PRIVATE airet_msgs_cpp PkgConfig::AIRET_ROS_DEPS
                                                 CLI11::CLI11 nlohmann_json::nlohmann_json
                                                 airet_build_flags)
-  add_dependencies(airet_ros_bench airet_ros)
+  add_dependencies(airet_ros_bench airet_ros airet_ros_echo)
+  # The control: a bare roscpp service of the same type, timed by the same client.
+  add_executable(airet_ros_echo echo_main.cpp)
+  set_target_properties(airet_ros_echo PROPERTIES CXX_STANDARD 17)
+  target_include_directories(airet_ros_echo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(airet_ros_echo PRIVATE airet_rosbridge CLI11::CLI11 airet_build_flags)
 endif()
 
 if(AIRET_BUILD_TESTS)
