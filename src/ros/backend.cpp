@@ -55,6 +55,7 @@ BackendOptions backend_options_from(XmlRpc::XmlRpcValue& tree, const std::string
   };
   get("skill_namespace", o.skill_namespace);
   get("fault_topic", o.fault_topic);
+  get("repair_topic", o.repair_topic);
   get("perception_topic", o.perception_topic);
   get("frame_id", o.frame_id);
   get("server_wait_s", o.server_wait_s);
@@ -114,6 +115,13 @@ struct RosBackend::Impl {
           ++faults_received;
           wake_locked();
         });
+    repairs = nh.subscribe<std_msgs::String>(
+        options.repair_topic, 100, [this](const std_msgs::String::ConstPtr& m) {
+          std::lock_guard lock(mutex);
+          fault_signals.push_back({m->data, "recovered", 1.0, now()});
+          ++repairs_received;
+          wake_locked();
+        });
     perception = nh.subscribe<airet_msgs::Perception>(
         options.perception_topic, 100, [this](const airet_msgs::Perception::ConstPtr& m) {
           std::lock_guard lock(mutex);
@@ -122,6 +130,7 @@ struct RosBackend::Impl {
                 seen.value != 0, seen.confidence};
           perception_stamp = std::max(perception_stamp, m->stamp.toSec());
           faults_counted = std::max(faults_counted, m->faults_published);
+          repairs_counted = std::max(repairs_counted, m->repairs_published);
           if (held > 0) wake_locked();
         });
     spinner = std::make_unique<::ros::AsyncSpinner>(1, &queue);
@@ -139,7 +148,8 @@ struct RosBackend::Impl {
 
   // Has perception caught up with a result stamped `stamp` (robot time)? Under `mutex`.
   bool caught_up(double stamp) const {
-    return perception_stamp >= stamp && faults_received >= faults_counted;
+    return perception_stamp >= stamp && faults_received >= faults_counted &&
+           repairs_received >= repairs_counted;
   }
 
   SkillBinding binding(const std::string& skill) const {
@@ -190,7 +200,7 @@ struct RosBackend::Impl {
   ::ros::NodeHandle nh;
   ::ros::CallbackQueue queue;
   std::unique_ptr<::ros::AsyncSpinner> spinner;
-  ::ros::Subscriber faults, perception;
+  ::ros::Subscriber faults, repairs, perception;
   std::map<std::string, std::unique_ptr<SkillClient>> skill_clients;
   std::map<std::string, std::unique_ptr<MoveClient>> move_clients;
   std::map<std::string, skills::SkillId> busy;  // client → the skill it runs
@@ -206,6 +216,8 @@ struct RosBackend::Impl {
   double perception_stamp = -1;            // the latest Perception message's stamp
   std::uint32_t faults_counted = 0;        // faults_published in the latest Perception
   std::uint32_t faults_received = 0;       // messages received on the fault topic
+  std::uint32_t repairs_counted = 0;       // repairs_published in the latest Perception
+  std::uint32_t repairs_received = 0;      // messages received on the repair topic
   mutable int held = 0;                    // ended skills waiting for perception
 };
 

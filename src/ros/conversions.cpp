@@ -57,6 +57,46 @@ std::vector<airet_msgs::CandidateAction> actions_from_json(const nlohmann::order
   return out;
 }
 
+std::vector<airet_msgs::CandidateAction> actions_from_answer(ReasonAnswer&& answer) {
+  std::vector<airet_msgs::CandidateAction> out(answer.actions.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    auto& a = answer.actions[i];
+    auto& m = out[i];
+    m.id = std::move(a.id);
+    m.action_type = std::move(a.action_type);
+    m.arm = std::move(a.arm);
+    m.side = std::move(a.side);
+    m.gripper = std::move(a.gripper);
+    m.gripper_type = std::move(a.gripper_type);
+    m.feasible = a.feasible;
+    m.decidable = a.decidable;
+    m.prior = a.prior;
+    m.reliability = a.reliability;
+    m.violations.resize(a.violations.size());
+    for (std::size_t j = 0; j < a.violations.size(); ++j) {
+      auto& v = a.violations[j];
+      auto& mv = m.violations[j];
+      mv.constraint = std::move(v.constraint);
+      mv.kind = std::move(v.kind);
+      mv.subject = std::move(v.subject);
+      mv.has_value = v.has_value;
+      mv.value = v.value;
+      mv.has_limit = v.has_limit;
+      mv.limit = v.limit;
+      mv.message = std::move(v.message);
+      mv.missing = std::move(v.missing);
+    }
+    m.factors.resize(a.factors.size());
+    for (std::size_t j = 0; j < a.factors.size(); ++j) {
+      auto& f = a.factors[j];
+      m.factors[j].node = std::move(f.node);
+      m.factors[j].value = f.value;
+      m.factors[j].parent = std::move(f.parent);
+    }
+  }
+  return out;
+}
+
 const airet_msgs::CandidateAction* best_action(
     const std::vector<airet_msgs::CandidateAction>& actions) {
   const airet_msgs::CandidateAction* best = nullptr;

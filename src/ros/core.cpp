@@ -5,6 +5,7 @@
 #include <future>
 #include <mutex>
 #include <optional>
+#include <utility>
 
 #include "airet/agent/agent.hpp"
 #include "airet/agent/port_check.hpp"
@@ -116,7 +117,7 @@ struct Core::Impl {
     return *checks;
   }
 
-  std::mutex mutex;  // one caller at a time (core.hpp)
+  std::recursive_mutex mutex;  // one caller at a time (core.hpp); run_if_free's `run` re-enters
   kn::KnowledgeBase kb;
   reasoner::Reasoner reasoner;
   std::function<void(const KnowledgeUpdate&)> callback;
@@ -133,8 +134,9 @@ Core::Core(const CoreOptions& options, std::shared_ptr<Preloaded> preloaded)
 }
 Core::~Core() = default;
 
-nlohmann::ordered_json Core::reason(const ReasonQuery& q) {
-  std::lock_guard lock(impl_->mutex);
+namespace {
+
+reasoner::Query to_query(const ReasonQuery& q) {
   const auto task = reasoner::parse_task(q.task);
   if (!task)
     throw reasoner::QueryError("task '" + q.task + "' is not pick, place or move", q.task,
@@ -146,12 +148,62 @@ nlohmann::ordered_json Core::reason(const ReasonQuery& q) {
   if (!q.target.empty()) query.target = q.target;
   for (const auto& c : q.working) query.evidence.push_back({c, true});
   for (const auto& c : q.failed) query.evidence.push_back({c, false});
-  const auto answer = impl_->reasoner.reason(query);
+  return query;
+}
+
+}  // namespace
+
+nlohmann::ordered_json Core::reason(const ReasonQuery& q) {
+  std::lock_guard lock(impl_->mutex);
+  const auto answer = impl_->reasoner.reason(to_query(q));
   auto doc = reasoner::to_json(answer);
   doc["elapsed_us"] = answer.elapsed_us;  // unrounded: the node reports it
   for (std::size_t i = 0; i < answer.actions.size(); ++i)
     doc["actions"][i]["reliability"] = answer.actions[i].reliability;
   return doc;
+}
+
+ReasonAnswer Core::reason_answer(const ReasonQuery& q) {
+  std::lock_guard lock(impl_->mutex);
+  auto answer = impl_->reasoner.reason(to_query(q));
+  ReasonAnswer out;
+  out.robot = std::move(answer.query.robot);
+  out.task = std::string(reasoner::to_string(answer.query.task));
+  out.object = std::move(answer.query.object);
+  out.target = answer.query.target.value_or("");
+  out.idle_prior = answer.idle_prior;
+  out.elapsed_us = answer.elapsed_us;
+  out.actions.reserve(answer.actions.size());
+  for (auto& a : answer.actions) {
+    ReasonAction m;
+    m.id = std::move(a.id);
+    m.action_type = std::move(a.action_type);
+    m.arm = std::move(a.arm);
+    m.side = std::move(a.side);
+    m.gripper = std::move(a.gripper);
+    m.gripper_type = std::move(a.gripper_type);
+    m.feasible = a.feasible;
+    m.decidable = a.decidable;
+    m.prior = a.prior;
+    m.reliability = a.reliability;
+    m.violations.reserve(a.violations.size());
+    for (auto& v : a.violations)
+      m.violations.push_back({std::move(v.constraint), std::move(v.kind), std::move(v.subject),
+                              v.value.has_value(), v.limit.has_value(), v.value.value_or(0.0),
+                              v.limit.value_or(0.0), std::move(v.message), std::move(v.missing)});
+    m.factors.reserve(a.factors.size());
+    for (auto& f : a.factors)
+      m.factors.push_back({std::move(f.node), f.value, std::move(f.parent)});
+    out.actions.push_back(std::move(m));
+  }
+  return out;
+}
+
+bool Core::run_if_free(const std::function<void()>& run) {
+  std::unique_lock lock(impl_->mutex, std::try_to_lock);
+  if (!lock.owns_lock()) return false;
+  run();
+  return true;
 }
 
 std::uint64_t Core::report_fault(const std::string& component, bool out_of_service,
@@ -165,9 +217,9 @@ std::uint64_t Core::report_fault(const std::string& component, bool out_of_servi
   return impl_->kb.version();
 }
 
-std::uint64_t Core::report_repair(const std::string& component) {
+std::uint64_t Core::report_repair(const std::string& component, const std::string& cause) {
   std::lock_guard lock(impl_->mutex);
-  impl_->cause = "report_repair";
+  impl_->cause = cause;
   impl_->reasoner.report_repair(component);
   return impl_->kb.version();
 }
@@ -248,6 +300,54 @@ std::string action_line(const agent::ExecutedAction& a) {
   return line;
 }
 
+std::string text_of(const nlohmann::ordered_json& j, const char* key) {
+  const auto it = j.find(key);
+  return it == j.end() || !it->is_string() ? std::string() : it->get<std::string>();
+}
+
+// The decisions among the log's events [from, end), as MissionProgress::decisions describes
+// them; `reasoned` is the latest "reason" event's data (kept across calls).
+std::vector<nlohmann::ordered_json> decisions_in(const std::vector<agent::Event>& events,
+                                                 std::size_t from,
+                                                 nlohmann::ordered_json& reasoned) {
+  using J = nlohmann::ordered_json;
+  std::vector<J> out;
+  for (std::size_t i = from; i < events.size(); ++i) {
+    const auto& e = events[i];
+    if (e.kind == "reason") {
+      reasoned = e.data;
+      continue;
+    }
+    if (e.kind != "decision") continue;
+    J d = {{"time", e.time},
+           {"task", text_of(reasoned, "task")},
+           {"object", text_of(reasoned, "object")},
+           {"target", text_of(reasoned, "target")}};
+    if (e.data.contains("chosen")) {  // the selector's choice
+      const std::string chosen = text_of(e.data, "chosen");
+      double prior = 0;
+      if (const auto a = e.data.find("actions"); a != e.data.end())
+        for (const auto& x : *a)
+          if (text_of(x, "action") == chosen && x.contains("E")) prior = x["E"].get<double>();
+      d["status"] = text_of(e.data, "status");
+      d["chosen"] = chosen;
+      d["chosen_prior"] = prior;
+      d["reason"] = text_of(e.data, "reason");
+    } else if (text_of(e.data, "outcome") == "declined") {  // the robot stays idle
+      d["status"] = "FAILURE";
+      d["chosen"] = "";
+      d["chosen_prior"] = 0.0;
+      d["reason"] = e.message;
+    } else {
+      continue;  // a retry verdict: no choice of action (it is in the report's events)
+    }
+    const auto answer = reasoned.find("answer");
+    d["answer"] = answer == reasoned.end() ? J(nullptr) : *answer;
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 }  // namespace
 
 MissionReport Core::run_mission(const MissionRequest& request, skills::RobotBackend& backend,
@@ -274,12 +374,16 @@ MissionReport Core::run_mission(const MissionRequest& request, skills::RobotBack
   MissionReport report;
   bt::NodeStatus status = bt::NodeStatus::RUNNING;
   bool cancelled = false;
+  std::size_t events_seen = 0;
+  nlohmann::ordered_json reasoned = nlohmann::ordered_json::object();
   for (;;) {
     lock.lock();
     im.cause = "mission";
     status = agent.tick();
     lock.unlock();
     MissionProgress p;
+    p.decisions = decisions_in(agent.log().events(), events_seen, reasoned);
+    events_seen = agent.log().events().size();
     p.status = bt::toStr(status);
     p.ticks = static_cast<std::uint32_t>(agent.ticks());
     p.elapsed_s = backend.now() - started;

@@ -3,10 +3,12 @@
 // call or a crash.
 #include "airet/ros/node.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <actionlib/server/simple_action_server.h>
@@ -18,10 +20,13 @@
 #include <airet_msgs/ReportRepair.h>
 #include <airet_msgs/RunMissionAction.h>
 #include <airet_msgs/SetKnowledge.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
 #include "conversions.hpp"
+#include "inline_queue.hpp"
+#include "trace.hpp"
 
 namespace airet::ros {
 
@@ -56,12 +61,16 @@ struct AiretNode::Impl {
         options(options_),
         started(std::chrono::steady_clock::now()),
         core(options.core, std::move(preloaded)),
-        loaded(std::chrono::steady_clock::now()) {
+        loaded(std::chrono::steady_clock::now()),
+        inline_queue(&reason_queue,
+                     [this](const std::function<void()>& run) { return core.run_if_free(run); }),
+        trace(options.trace.empty() ? 0 : std::size_t{1} << 20) {
     decisions = nh.advertise<airet_msgs::Decision>(options.decision_topic, options.queue_size);
     changes =
         nh.advertise<airet_msgs::KnowledgeChange>(options.knowledge_topic, options.queue_size);
     core.on_update([this](const KnowledgeUpdate& u) { publish_change(u); });
     faults = nh.subscribe(options.fault_topic, options.queue_size, &Impl::on_fault, this);
+    repairs = nh.subscribe(options.repair_topic, options.queue_size, &Impl::on_repair, this);
     services.push_back(nh.advertiseService("report_fault", &Impl::on_report_fault, this));
     services.push_back(nh.advertiseService("report_repair", &Impl::on_report_repair, this));
     services.push_back(nh.advertiseService("get_knowledge", &Impl::on_get_knowledge, this));
@@ -70,23 +79,51 @@ struct AiretNode::Impl {
     missions = std::make_unique<MissionServer>(
         nh, "run_mission", [this](const auto& goal) { run_mission(goal); }, false);
     missions->start();
-    // Last: clients wait for ~reason to know that the node is ready.
-    services.push_back(nh.advertiseService("reason", &Impl::on_reason, this));
+    // Last: clients wait for ~reason to know that the node is ready. Its calls do not wait for
+    // the spinner (docs/ros.md, "Measurements"): "inline" answers on the thread that read the
+    // request (roscpp's poll thread) when the core is free, else on the node's reason thread;
+    // "thread" always on the reason thread; "global" on the spinner with everything else.
+    ::ros::AdvertiseServiceOptions reason;
+    reason.init<airet_msgs::Reason::Request, airet_msgs::Reason::Response>(
+        "reason", [this](airet_msgs::Reason::Request& req, airet_msgs::Reason::Response& res) {
+          return on_reason(req, res);
+        });
+    if (options.reason_queue == "inline") reason.callback_queue = &inline_queue;
+    if (options.reason_queue == "thread") reason.callback_queue = &reason_queue;
+    if (options.reason_queue != "global")
+      reason_thread = std::thread([this] {
+        while (!stopping) reason_queue.callAvailable(::ros::WallDuration(0.1));
+      });
+    services.push_back(nh.advertiseService(reason));
     advertised = std::chrono::steady_clock::now();
   }
 
+  ~Impl() {
+    stopping = true;
+    if (reason_thread.joinable()) reason_thread.join();
+    if (!options.trace.empty() && !trace.write(options.trace))
+      ROS_ERROR_STREAM("airet: cannot write the trace " << options.trace);
+  }
+
+  // Nothing here waits, logs or builds a JSON document when the query is good: the answer's
+  // fields are moved into the response, and a Decision is copied only for a subscriber.
   bool on_reason(airet_msgs::Reason::Request& req, airet_msgs::Reason::Response& res) {
-    return answer(
+    const auto entered = options.trace.empty() ? 0 : CallTrace::now();
+    answer(
         res,
         [&] {
-          const auto doc =
-              core.reason({req.robot, req.task, req.object, req.target, req.working, req.failed});
-          res.actions = actions_from_json(doc);
-          res.idle_prior = doc.at("idle").at("prior").get<double>();
-          res.elapsed_us = doc.at("elapsed_us").get<double>();
-          publish_decision(doc, res.actions);
+          auto a = core.reason_answer(
+              {req.robot, req.task, req.object, req.target, req.working, req.failed});
+          res.idle_prior = a.idle_prior;
+          res.elapsed_us = a.elapsed_us;
+          Asked query{std::move(a.robot), std::move(a.task), std::move(a.object),
+                      std::move(a.target)};
+          res.actions = actions_from_answer(std::move(a));
+          publish_decision(query, res.actions, res.idle_prior);
         },
         &res.error_kind);
+    if (entered != 0) trace.record(entered, CallTrace::now());
+    return true;
   }
 
   bool on_report_fault(airet_msgs::ReportFault::Request& req,
@@ -133,6 +170,17 @@ struct AiretNode::Impl {
     }
   }
 
+  // A repair (or a recovery) reported on the repair topic: the component is healthy again.
+  void on_repair(const std_msgs::String::ConstPtr& msg) {
+    try {
+      const auto version = core.report_repair(msg->data, "repair_topic");
+      ROS_INFO_STREAM("airet: repair reported: " << msg->data << " (knowledge version " << version
+                                                 << ")");
+    } catch (const std::exception& e) {
+      ROS_ERROR_STREAM("airet: repair report '" << msg->data << "' refused: " << e.what());
+    }
+  }
+
   void publish_change(const KnowledgeUpdate& u) {
     airet_msgs::KnowledgeChange m;
     m.stamp = ::ros::Time::now();
@@ -171,6 +219,7 @@ struct AiretNode::Impl {
         f.status.elapsed_s = p.elapsed_s;
         f.status.last_action = p.last_action;
         missions->publishFeedback(f);
+        for (const auto& d : p.decisions) publish_mission_decision(request.robot, d);
         return !missions->isPreemptRequested() && ::ros::ok();
       });
       result.ok = true;
@@ -195,23 +244,46 @@ struct AiretNode::Impl {
       missions->setSucceeded(result);
   }
 
-  void publish_decision(const nlohmann::ordered_json& doc,
-                        const std::vector<airet_msgs::CandidateAction>& actions) {
+  struct Asked {  // the query as the answer names it
+    std::string robot, task, object, target;
+  };
+
+  void publish_decision(const Asked& q, const std::vector<airet_msgs::CandidateAction>& actions,
+                        double idle_prior) {
     if (decisions.getNumSubscribers() == 0) return;  // nobody listens: spare the copy
     airet_msgs::Decision m;
     m.stamp = ::ros::Time::now();
     m.source = "reason";
-    const auto& q = doc.at("query");
-    m.robot = q.at("robot").get<std::string>();
-    m.task = q.at("task").get<std::string>();
-    m.object = q.at("object").get<std::string>();
-    m.target = q.at("target").is_null() ? "" : q.at("target").get<std::string>();
+    m.robot = q.robot;
+    m.task = q.task;
+    m.object = q.object;
+    m.target = q.target;
     if (const auto* best = best_action(actions)) {
       m.chosen = best->id;
       m.chosen_prior = best->prior;
     }
     m.actions = actions;
-    m.idle_prior = doc.at("idle").at("prior").get<double>();
+    m.idle_prior = idle_prior;
+    decisions.publish(m);
+  }
+
+  // A decision of a mission's agent (MissionProgress::decisions in core.hpp).
+  void publish_mission_decision(const std::string& robot, const nlohmann::ordered_json& d) {
+    airet_msgs::Decision m;
+    m.stamp = ::ros::Time::now();
+    m.source = "mission";
+    m.robot = robot;
+    m.task = d.value("task", "");
+    m.object = d.value("object", "");
+    m.target = d.value("target", "");
+    m.chosen = d.value("chosen", "");
+    m.chosen_prior = d.value("chosen_prior", 0.0);
+    m.status = d.value("status", "");
+    m.reason = d.value("reason", "");
+    if (const auto a = d.find("answer"); a != d.end() && a->is_object()) {
+      m.actions = actions_from_json(*a);
+      m.idle_prior = a->at("idle").at("prior").get<double>();
+    }
     decisions.publish(m);
   }
 
@@ -220,9 +292,16 @@ struct AiretNode::Impl {
   std::chrono::steady_clock::time_point started;
   Core core;
   std::chrono::steady_clock::time_point loaded, advertised;
+  // The reason service's queues (made before the services: a service removes its callbacks
+  // from them when it is unadvertised) and the thread that serves reason_queue.
+  ::ros::CallbackQueue reason_queue;
+  InlineQueue inline_queue;
+  std::atomic<bool> stopping{false};
+  std::thread reason_thread;
+  CallTrace trace;  // of the Reason calls (~trace)
   ::ros::Publisher decisions;
   ::ros::Publisher changes;
-  ::ros::Subscriber faults;
+  ::ros::Subscriber faults, repairs;
   std::vector<::ros::ServiceServer> services;
   std::unique_ptr<RosBackend> backend;      // made for the first mission, kept for the next ones
   std::unique_ptr<MissionServer> missions;  // last: stopped first

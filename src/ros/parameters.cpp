@@ -111,10 +111,13 @@ NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
   get("learning", o.core.learning);
   get("learning_strength", o.core.learning_strength);
   get("fault_topic", o.fault_topic);
+  get("repair_topic", o.repair_topic);
   get("decision_topic", o.decision_topic);
   get("knowledge_topic", o.knowledge_topic);
   get("queue_size", o.queue_size);
   get("tick_period_s", o.tick_period_s);
+  get("reason_queue", o.reason_queue);
+  get("trace", o.trace);
   if (tree.getType() == XmlRpcValue::TypeStruct && tree.hasMember("robot"))
     o.robot = backend_options_from(tree["robot"], nh.resolveName("robot"), o.robot);
   require_in_unit_interval(nh, "infeasible_prior", o.core.infeasible_prior, false);
@@ -126,6 +129,10 @@ NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
     throw airet::Error(nh.resolveName("queue_size") + ": must be >= 1", "parameter");
   if (!(o.tick_period_s > 0))
     throw airet::Error(nh.resolveName("tick_period_s") + ": must be > 0", "parameter");
+  if (o.reason_queue != "inline" && o.reason_queue != "thread" && o.reason_queue != "global")
+    throw airet::Error(nh.resolveName("reason_queue") + ": '" + o.reason_queue +
+                           "' is not inline, thread or global",
+                       "parameter");
 
   // The values in force, written back in one call (the ~robot/... tree as it was given).
   const auto journal = update_journal(o.core);
@@ -137,10 +144,12 @@ NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
   tree["learning"] = o.core.learning;
   tree["learning_strength"] = o.core.learning_strength;
   tree["fault_topic"] = o.fault_topic;
+  tree["repair_topic"] = o.repair_topic;
   tree["decision_topic"] = o.decision_topic;
   tree["knowledge_topic"] = o.knowledge_topic;
   tree["queue_size"] = o.queue_size;
   tree["tick_period_s"] = o.tick_period_s;
+  tree["reason_queue"] = o.reason_queue;
   nh.setParam(nh.getNamespace(), tree);
   return o;
 }

@@ -58,6 +58,7 @@ SimRobotOptions read_sim_parameters(::ros::NodeHandle& nh, SimRobotOptions o) {
   read(nh, "move_base_action", o.move_base_action);
   read(nh, "perception_topic", o.perception_topic);
   read(nh, "fault_topic", o.fault_topic);
+  read(nh, "repair_topic", o.repair_topic);
   if (o.world.empty())
     throw airet::Error(nh.resolveName("world") + ": no world file given (--world FILE)",
                        "parameter");
@@ -91,6 +92,7 @@ struct SimRobot::Impl {
         options.perception_topic, 100,
         [this](const ::ros::SingleSubscriberPublisher& pub) { pub.publish(full_state()); });
     faults = nh.advertise<std_msgs::String>(options.fault_topic, 100);
+    repairs = nh.advertise<std_msgs::String>(options.repair_topic, 100);
     if (options.publish_clock) clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     for (const char* name : kSkillNames) {
       const std::string skill = name;
@@ -174,6 +176,7 @@ struct SimRobot::Impl {
     m.stamp = time_now();
     for (const auto& q : queries) m.observations.push_back(q.message);
     m.faults_published = faults_published;
+    m.repairs_published = repairs_published;
     return m;
   }
 
@@ -194,18 +197,24 @@ struct SimRobot::Impl {
     if (!paused) sim.advance(options.step_s);
     publish_clock();
     for (const auto& f : sim.poll_fault_signals()) {
-      if (f.kind != "failed") continue;  // the fault topic carries failures (thesis)
       std_msgs::String m;
       m.data = f.component;
-      faults.publish(m);
-      ++faults_published;
-      ROS_INFO_STREAM("airet_ros_sim: fault detection reports " << f.component << " at "
-                                                                << sim.now() << " s");
+      if (f.kind == "failed") {  // the fault topic carries failures (thesis)
+        faults.publish(m);
+        ++faults_published;
+        ROS_INFO_STREAM("airet_ros_sim: fault detection reports " << f.component << " at "
+                                                                  << sim.now() << " s");
+      } else if (f.kind == "recovered") {  // back in service: the repair topic
+        repairs.publish(m);
+        ++repairs_published;
+        ROS_INFO_STREAM("airet_ros_sim: " << f.component << " recovered at " << sim.now() << " s");
+      }  // "overheated" is transient: the knowledge does not change (agent/strategy.cpp)
     }
     airet_msgs::Perception m;
     m.stamp = time_now();
     m.observations = observe_all();
     m.faults_published = faults_published;
+    m.repairs_published = repairs_published;
     perception.publish(m);
     for (auto it = goals.begin(); it != goals.end();) {
       const auto status = sim.status(it->id);
@@ -312,8 +321,9 @@ struct SimRobot::Impl {
   bool paused = true;
   std::vector<Query> queries;
   std::uint32_t faults_published = 0;
+  std::uint32_t repairs_published = 0;
   std::list<Goal> goals;
-  ::ros::Publisher perception, faults, clock;
+  ::ros::Publisher perception, faults, repairs, clock;
   std::vector<std::unique_ptr<SkillServer>> skill_servers;
   std::unique_ptr<MoveServer> move_server;
   ::ros::WallTimer timer;

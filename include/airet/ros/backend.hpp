@@ -5,14 +5,15 @@
 //               "idle" is the backend's own (it waits)
 //   perception  the latest airet_msgs/Observation per (predicate, subject, argument), from the
 //               airet_msgs/Perception messages on a topic
-//   faults      std_msgs/String component names on the fault topic
+//   faults      std_msgs/String component names on the fault topic (signal "failed") and on
+//               the repair topic (signal "recovered": repaired, or back after a shutdown)
 //   time        ROS time (the wall clock, or /clock when /use_sim_time is set); wait() sleeps
 //               while the callbacks run on the backend's own thread, and returns early when a
 //               skill ends or a fault arrives
 // A skill that ended is reported as ended only once perception has caught up with its end (a
 // Perception message stamped at or after the result's stamp, and every fault report that message
 // counts received), or after sync_timeout_s without one: so the agent never decides on
-// perception or fault reports older than the outcome it reacts to (docs/ros.md).
+// perception or fault (and repair) reports older than the outcome it reacts to (docs/ros.md).
 // C++17 (see core.hpp). One skill at a time per action client: a second one started while the
 // first runs fails with cause busy. Not thread-safe: one thread (the agent's) calls it.
 #include <array>
@@ -38,6 +39,7 @@ struct BackendOptions {
   std::map<std::string, SkillBinding> skills;
   std::string skill_namespace = "/airet_robot";
   std::string fault_topic = "/airet/faults";
+  std::string repair_topic = "/airet/repairs";
   std::string perception_topic = "/airet_robot/perception";
   std::string frame_id = "map";
   // move targets by name: x, y (m), yaw (rad) in frame_id. A name not listed is sent as the pose
@@ -48,7 +50,7 @@ struct BackendOptions {
 };
 
 // Options with the parameters under `nh` (e.g. ~robot) over `defaults`: skills/<name>/action,
-// skills/<name>/type, skill_namespace, fault_topic, perception_topic, frame_id,
+// skills/<name>/type, skill_namespace, fault_topic, repair_topic, perception_topic, frame_id,
 // locations/<name> ([x, y, yaw]), server_wait_s, sync_timeout_s.
 BackendOptions read_backend_parameters(::ros::NodeHandle& nh, BackendOptions defaults);
 

@@ -6,7 +6,8 @@
 // the C++20 core only through this header (docs/ros.md, "Build").
 //
 // Thread safety: every member function may be called from any thread; they take turns (one
-// mutex). A mission holds it only while its tree ticks, so services answer between ticks.
+// recursive mutex). A mission holds it only while its tree ticks, so services answer between
+// ticks.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -49,6 +50,38 @@ struct ReasonQuery {
   std::vector<std::string> failed;
 };
 
+// The reasoner's answer as plain fields (reasoner::Answer without the C++20 headers): the
+// node fills its airet_msgs/Reason response from it without a JSON document in between (a
+// document per call cost more than the reasoning itself). Empty strings stand for the JSON's
+// nulls.
+struct ReasonViolation {
+  std::string constraint, kind, subject;
+  bool has_value = false, has_limit = false;
+  double value = 0, limit = 0;
+  std::string message, missing;
+};
+
+struct ReasonFactor {
+  std::string node;
+  double value = 0;
+  std::string parent;
+};
+
+struct ReasonAction {
+  std::string id, action_type, arm, side, gripper, gripper_type;
+  bool feasible = false, decidable = true;
+  double prior = 0, reliability = 0;
+  std::vector<ReasonViolation> violations;
+  std::vector<ReasonFactor> factors;
+};
+
+struct ReasonAnswer {
+  std::string robot, task, object, target;  // the query, names as local names
+  std::vector<ReasonAction> actions;
+  double idle_prior = 1.0;
+  double elapsed_us = 0;  // inside the reasoner
+};
+
 struct FactText {
   std::string subject, property, value;  // prefixed names, Turtle literals
   bool inferred = false;
@@ -59,7 +92,8 @@ struct KnowledgeUpdate {
   std::string subject;               // local name
   std::vector<std::string> added;    // "property value"
   std::vector<std::string> removed;  // "property value"
-  std::string cause;  // fault_topic | report_fault | report_repair | set_knowledge | mission
+  // fault_topic | repair_topic | report_fault | report_repair | set_knowledge | mission
+  std::string cause;
 };
 
 // A behaviour tree for the Airet agent (agent room), run with this core's knowledge and reasoner
@@ -77,6 +111,12 @@ struct MissionProgress {
   std::uint32_t ticks = 0;
   double elapsed_s = 0;     // backend time since the mission started
   std::string last_action;  // the last skill executed, "pick left fail PickServo…"; "" none yet
+  // The agent's decisions since the previous progress call, oldest first: each a choice of the
+  // selector or a decline (the robot stays idle), as a Decision message carries it:
+  // {"time","task","object","target","status","chosen","chosen_prior","reason","answer"} with
+  // "answer" the Reason answer the decision was made on (the `reason --json` document, null
+  // when the tree reasoned nothing yet).
+  std::vector<nlohmann::ordered_json> decisions;
 };
 
 struct MissionReport {
@@ -107,11 +147,14 @@ class Core {
   // The `airet reason --json` document (ARCHITECTURE.md), each action with its "reliability"
   // too. Throws airet::Error (kind "query") for an unknown name or task.
   nlohmann::ordered_json reason(const ReasonQuery& query);
+  // The same answer as plain fields (no JSON document is built).
+  ReasonAnswer reason_answer(const ReasonQuery& query);
   // Journalled updates; each returns the knowledge version after it. Throw airet::Error.
   // `cause` is told to on_update's callback.
   std::uint64_t report_fault(const std::string& component, bool out_of_service = false,
                              const std::string& cause = "report_fault");
-  std::uint64_t report_repair(const std::string& component);
+  std::uint64_t report_repair(const std::string& component,
+                              const std::string& cause = "report_repair");
   // As `airet kb set` (add: keep the other values; remove: remove this value). Returns whether
   // anything changed. Refused (airet::Error kind "knowledge", nothing written) when the update
   // would make `airet kb check` report an error it does not report now, as `kb set` and
@@ -121,6 +164,10 @@ class Core {
   std::vector<FactText> facts(const std::string& subject, const std::string& property) const;
   std::uint64_t version() const;
   std::string journal() const;  // "" when none
+
+  // Runs `run` with the core's turn and returns true when no other thread has the turn now;
+  // else returns false at once, without running it. `run` may call the core.
+  bool run_if_free(const std::function<void()>& run);
 
   // Called after every update with the asserted facts it added and removed (on the thread that
   // made the update, with the core's turn held: do not call the core from it).

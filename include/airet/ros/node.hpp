@@ -1,12 +1,14 @@
 #pragma once
 // The airet_ros node: one knowledge base and one reasoner served over ROS 1 (docs/ros.md).
 //   services  ~reason ~report_fault ~report_repair ~get_knowledge ~set_knowledge (airet_msgs)
-//   topic in  ~faults (std_msgs/String: a component name, as fault detection publishes it)
+//   topic in  ~faults (std_msgs/String: a component name, as fault detection publishes it),
+//             ~repairs (std_msgs/String: a component repaired or recovered: healthy again)
 //   topics out ~decisions (airet_msgs/Decision), ~knowledge_changes (airet_msgs/KnowledgeChange)
 //   action    ~run_mission (airet_msgs/RunMissionAction): a tree run by the Airet agent with this
 //             node's reasoner on the ROS robot backend (parameters ~robot/..., backend.hpp)
 // Every knowledge update is journalled, so a restarted node starts where the last one stopped.
-// Callbacks run on the thread that spins the node handle's queue. C++17 (see core.hpp).
+// Callbacks run on the thread that spins the node handle's queue, except ~reason's (reason_queue
+// below). C++17 (see core.hpp).
 #include <memory>
 #include <string>
 
@@ -20,11 +22,17 @@ namespace airet::ros {
 struct NodeOptions {
   CoreOptions core;
   std::string fault_topic = "faults";
+  std::string repair_topic = "repairs";
   std::string decision_topic = "decisions";
   std::string knowledge_topic = "knowledge_changes";
   int queue_size = 10;
   BackendOptions robot;        // the robot missions drive (parameters ~robot/...)
   double tick_period_s = 0.5;  // of a mission when no skill ends sooner
+  // Where ~reason's calls run: "inline" (on roscpp's thread that read the request, when the core
+  // is free; else on the node's reason thread), "thread" (the reason thread), "global" (the
+  // spinner, with every other callback).
+  std::string reason_queue = "inline";
+  std::string trace;  // file: each Reason call's callback entry and exit (ns), written at exit
 };
 
 // The options with every parameter found in the node's private namespace put over `defaults`;

@@ -7,6 +7,8 @@
 //             <move_base_action> (move_base_msgs/MoveBaseAction: a location by frame or position)
 //   topics    <perception_topic> (airet_msgs/Perception: what changed, every step),
 //             <fault_topic> (std_msgs/String: the component fault detection reports),
+//             <repair_topic> (std_msgs/String: a component back in service, e.g. a gripper
+//             whose overheating shutdown ended: the simulator's "recovered" signal),
 //             /clock (rosgraph_msgs/Clock: 1 s + the simulated time, for nodes with
 //             /use_sim_time; ROS time 0 would mean "no time yet")
 // Simulated time advances `step_s` per step, `rate` times faster than the wall clock. It stands
@@ -33,6 +35,7 @@ struct SimRobotOptions {
   std::string move_base_action = "/move_base";
   std::string perception_topic = "/airet_robot/perception";
   std::string fault_topic = "/airet/faults";
+  std::string repair_topic = "/airet/repairs";
 };
 
 // The options with the parameters found under `nh` (the node's private namespace) over

@@ -11,3 +11,6 @@ string chosen         # the feasible action with the highest prior (reason) or t
 float64 chosen_prior
 airet_msgs/CandidateAction[] actions
 float64 idle_prior
+string status         # mission: the selector's status, RUNNING | SUCCESS | FAILURE (a decline:
+                      # the robot stays idle); reason: empty
+string reason         # mission: why, as the mission's story tells it; reason: empty

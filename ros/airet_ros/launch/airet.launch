@@ -17,9 +17,11 @@
     <param name="learning" value="false"/>
     <param name="learning_strength" type="double" value="20.0"/>
     <param name="fault_topic" value="faults"/>
+    <param name="repair_topic" value="repairs"/>
     <param name="decision_topic" value="decisions"/>
     <param name="knowledge_topic" value="knowledge_changes"/>
     <param name="queue_size" value="10"/>
     <param name="tick_period_s" type="double" value="0.5"/>
+    <param name="reason_queue" value="inline"/>
   </node>
 </launch>
