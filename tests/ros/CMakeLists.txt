@@ -16,7 +16,8 @@ function(airet_ros_test name)
                                              AIRET_ROS_NODE="$<TARGET_FILE:airet_ros>"
                                              AIRET_ROS_SIM="$<TARGET_FILE:airet_ros_sim>"
                                              AIRET_ROS_SETUP="${AIRET_ROS_PREFIX}/setup.bash")
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests
+                                             ${PROJECT_SOURCE_DIR}/src/ros)
   add_dependencies(${name} airet_ros airet_ros_sim)
 endfunction()
 

@@ -103,6 +103,7 @@ class RosBackendTest : public ::testing::Test {
     o.skills["move"] = {"/test_robot/move_base", "move_base_msgs/MoveBaseAction"};
     o.locations["Shelf1"] = {1.5, 2.0, 0.0};
     o.fault_topic = "/test_robot/faults";
+    o.repair_topic = "/test_robot/repairs";
     o.perception_topic = "/test_robot/perception";
     o.server_wait_s = 0.5;
     o.sync_timeout_s = 30;  // the sync test publishes perception itself, however slowly
@@ -217,6 +218,32 @@ TEST_F(RosBackendTest, EndedSkillWaitsForPerceptionToCatchUp) {
   faults.publish(fault);
   EXPECT_EQ(finish(id).state, sk::SkillState::succeeded);
   EXPECT_EQ(backend.poll_fault_signals().size(), 1u);  // seen with the outcome, not after it
+}
+
+// A repair or recovery on the repair topic is the agent's "recovered" signal (the strategy then
+// reports the repair, as in process), and it counts in the perception sync as fault reports do.
+TEST_F(RosBackendTest, RepairsFromTheRepairTopicAndTheirSync) {
+  ros::NodeHandle nh;
+  auto repairs = nh.advertise<std_msgs::String>("/test_robot/repairs", 1);
+  auto seen = nh.advertise<airet_msgs::Perception>("/test_robot/perception", 10);
+  ASSERT_TRUE(
+      eventually([&] { return repairs.getNumSubscribers() > 0 && seen.getNumSubscribers() > 0; }));
+  const auto id = backend.start(sk::SkillRequest("pick").with("object", "Stamped"));
+  ASSERT_TRUE(eventually([&] { return robot.picks().size() == 1; }));
+  airet_msgs::Perception batch;
+  batch.stamp = ros::Time(1000.0);
+  batch.repairs_published = 1;  // a repair report not received yet
+  seen.publish(batch);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(backend.status(id).state, sk::SkillState::running);
+  std_msgs::String repaired;
+  repaired.data = "ServoGripLeftTiago1";
+  repairs.publish(repaired);
+  EXPECT_EQ(finish(id).state, sk::SkillState::succeeded);
+  const auto signals = backend.poll_fault_signals();
+  ASSERT_EQ(signals.size(), 1u);
+  EXPECT_EQ(signals[0].component, "ServoGripLeftTiago1");
+  EXPECT_EQ(signals[0].kind, "recovered");
 }
 
 // The backend robot's own skill "idle" waits without any server; move_base goes to /move_base.

@@ -6,9 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <actionlib/client/simple_action_client.h>
+#include <airet_msgs/Decision.h>
 #include <airet_msgs/KnowledgeChange.h>
+#include <airet_msgs/Perception.h>
 #include <airet_msgs/Reason.h>
 #include <airet_msgs/RunMissionAction.h>
+#include <airet_msgs/SkillAction.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <nlohmann/json.hpp>
@@ -16,6 +19,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -133,6 +138,19 @@ TEST_F(RosMission, Case4BOverRosEqualsTheInProcessRun) {
         changed.push_back(m->subject + " (" + m->cause + ")");
       });
 
+  std::vector<airet_msgs::Decision> decided;
+  auto decision_sub = nh.subscribe<airet_msgs::Decision>(
+      "/airet/decisions", 100, [&](const airet_msgs::Decision::ConstPtr& m) {
+        std::lock_guard lock(mutex);
+        decided.push_back(*m);
+      });
+  {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (decision_sub.getNumPublishers() == 0 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_GT(decision_sub.getNumPublishers(), 0u);
+  }
+
   MissionClient client("/airet/run_mission", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(20)));
   airet_msgs::RunMissionGoal goal;
@@ -201,10 +219,60 @@ TEST_F(RosMission, Case4BOverRosEqualsTheInProcessRun) {
     }
   }
 
+  // Each decision of the mission went out on ~decisions (source "mission"), in the report's
+  // order, with the E of the chosen action and the Reason answer it was made on.
+  // (a choice of the selector, or a decline: the robot stays idle; not the retry verdicts).
+  std::vector<json> chosen_in_report;
+  for (const auto& e : ros_run.at("events")) {
+    if (e.value("kind", "") != "decision" || !e.contains("data")) continue;
+    if (e["data"].contains("chosen")) {
+      chosen_in_report.push_back(e["data"]);
+    } else if (e["data"].value("outcome", "") == "declined") {
+      chosen_in_report.push_back(
+          {{"chosen", ""}, {"status", "FAILURE"}, {"reason", e.value("message", "")}});
+    }
+  }
+  ASSERT_GE(chosen_in_report.size(), 3u);
+  {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    for (;;) {
+      {
+        std::lock_guard lock(mutex);
+        if (decided.size() >= chosen_in_report.size()) break;
+      }
+      if (std::chrono::steady_clock::now() > until) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  std::lock_guard lock(mutex);
+  std::vector<airet_msgs::Decision> from_mission;
+  for (const auto& d : decided)
+    if (d.source == "mission") from_mission.push_back(d);
+  ASSERT_EQ(from_mission.size(), chosen_in_report.size());
+  bool left_pick_seen = false;
+  for (std::size_t i = 0; i < from_mission.size(); ++i) {
+    const auto& d = from_mission[i];
+    const auto& r = chosen_in_report[i];
+    EXPECT_EQ(d.robot, "Tiago1");
+    EXPECT_EQ(d.chosen, r.value("chosen", "")) << i;
+    EXPECT_EQ(d.status, r.value("status", "")) << i;
+    EXPECT_EQ(d.reason, r.value("reason", "")) << i;
+    for (const auto& a : r.value("actions", json::array()))
+      if (a.value("action", "") == d.chosen) {
+        EXPECT_DOUBLE_EQ(d.chosen_prior, a.value("E", -1.0)) << i;
+      }
+    if (d.task == "pick") {
+      EXPECT_EQ(d.object, "TomatoBox1") << i;
+      EXPECT_FALSE(d.actions.empty()) << i;  // the Reason answer it was made on
+    }
+    for (const auto& a : d.actions)
+      if (a.id == d.chosen && a.side == "left" && d.task == "pick") left_pick_seen = true;
+  }
+  EXPECT_TRUE(left_pick_seen);  // the first pick: the left arm, before its servomotor is known
+
   // The fault went over the topic, and the knowledge follows: the left arm's E is now ≈ 0.0259,
   // and the right arm, which holds the box, cannot pick it again.
   {
-    std::lock_guard lock(mutex);
     EXPECT_NE(std::find(faults.begin(), faults.end(), "ServomotorLeftTiago1"), faults.end());
     EXPECT_NE(
         std::find_if(changed.begin(), changed.end(),
@@ -224,6 +292,83 @@ TEST_F(RosMission, Case4BOverRosEqualsTheInProcessRun) {
       EXPECT_FALSE(a.feasible) << a.id;
     }
   }
+}
+
+// The simulated robot tells a recovery on its repair topic: a gripper that overheated (shut
+// down mid-grasp) is back after its cooldown, as the simulator's "recovered" signal, counted in
+// its Perception messages (repairs_published) for the backend's sync.
+TEST_F(RosMission, SimulatedRobotPublishesARecoveryOnTheRepairTopic) {
+  using SkillClient = actionlib::SimpleActionClient<airet_msgs::SkillAction>;
+  // The store of the thesis, with a left gripper that shuts down at its first grasp for 1 s.
+  std::string world;
+  {
+    std::ifstream in(kSource + "/worlds/airlab/world.yaml");
+    world.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string hot = "shutdown_at: 4.0, cooldown: 120";
+  const auto at = world.find(hot);
+  ASSERT_NE(at, std::string::npos) << "worlds/airlab/world.yaml changed: adapt this test";
+  world.replace(at, hot.size(), "shutdown_at: 1.0, cooldown: 1.0");
+  const auto file = graph->dir() / "world-hot-gripper.yaml";
+  std::ofstream(file) << world;
+
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::vector<std::string> repaired;
+  std::uint32_t counted = 0;
+  auto repair_sub =
+      nh.subscribe<std_msgs::String>("/hot/repairs", 10, [&](const std_msgs::String::ConstPtr& m) {
+        std::lock_guard lock(mutex);
+        repaired.push_back(m->data);
+      });
+  auto perception_sub = nh.subscribe<airet_msgs::Perception>(
+      "/hot/perception", 100, [&](const airet_msgs::Perception::ConstPtr& m) {
+        std::lock_guard lock(mutex);
+        counted = std::max(counted, m->repairs_published);
+      });
+  // A second simulated robot beside the mission's, on its own names and without /clock.
+  auto& hot_sim = graph->start_process(
+      "hot_sim",
+      {AIRET_ROS_SIM, "--world", file.string(), "--robot", "Tiago1", "--seed", "1", "_rate:=10",
+       "_step_s:=0.1", "_publish_clock:=false", "__name:=hot_sim", "_skill_namespace:=/hot",
+       "_move_base_action:=/hot/move_base", "_perception_topic:=/hot/perception",
+       "_fault_topic:=/hot/faults", "_repair_topic:=/hot/repairs"});
+  SkillClient reach("/hot/move_to_reach", true), pick("/hot/pick", true);
+  ASSERT_TRUE(reach.waitForServer(ros::Duration(20))) << graph->log_of("hot_sim");
+  ASSERT_TRUE(pick.waitForServer(ros::Duration(20))) << graph->log_of("hot_sim");
+  {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (repair_sub.getNumPublishers() == 0 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_GT(repair_sub.getNumPublishers(), 0u);
+  }
+  airet_msgs::SkillGoal goal;
+  goal.skill = "move_to_reach";
+  goal.keys = {"object"};
+  goal.values = {"TomatoBox1"};
+  reach.sendGoal(goal);
+  ASSERT_TRUE(reach.waitForResult(ros::Duration(60))) << graph->log_of("hot_sim");
+  ASSERT_TRUE(reach.getResult()->success) << reach.getResult()->cause;
+  goal.skill = "pick";
+  goal.keys = {"object", "arm"};
+  goal.values = {"TomatoBox1", "LeftArmTiago1"};
+  pick.sendGoal(goal);
+  ASSERT_TRUE(pick.waitForResult(ros::Duration(60))) << graph->log_of("hot_sim");
+  EXPECT_FALSE(pick.getResult()->success);
+  EXPECT_EQ(pick.getResult()->cause, "gripper_overheated");
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  for (;;) {
+    {
+      std::lock_guard lock(mutex);
+      if (!repaired.empty() && counted >= 1) break;
+    }
+    ASSERT_LT(std::chrono::steady_clock::now(), until) << graph->log_of("hot_sim");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::lock_guard lock(mutex);
+  EXPECT_EQ(repaired, std::vector<std::string>{"ServoGripLeftTiago1"});
+  EXPECT_EQ(counted, 1u);
+  EXPECT_FALSE(hot_sim.exited());
 }
 
 TEST_F(RosMission, RunMissionRefusesATreeThatDoesNotLoad) {

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,8 +20,12 @@
 #include <airet_msgs/ReportFault.h>
 #include <airet_msgs/ReportRepair.h>
 #include <airet_msgs/SetKnowledge.h>
+#include <ros/callback_queue.h>
 #include <std_msgs/String.h>
+#include <boost/make_shared.hpp>
 
+#include "airet/ros/core.hpp"
+#include "inline_queue.hpp"
 #include "ros_fixture.hpp"
 
 namespace {
@@ -249,6 +254,132 @@ TEST_F(RosNode, SetKnowledgeRefusesWhatKbCheckWouldReject) {
   ASSERT_TRUE(set.response.ok) << set.response.error;
 }
 
+// A repair (or a recovery: a gripper back after an overheating shutdown) published on ~repairs
+// makes the component healthy again, journalled like a fault from ~faults.
+TEST_F(RosNode, RepairOnTheTopicRestoresTheComponent) {
+  ros::NodeHandle nh;
+  std::mutex m;
+  std::vector<airet_msgs::KnowledgeChange> changes;
+  auto sub = nh.subscribe<airet_msgs::KnowledgeChange>(
+      "/airet/knowledge_changes", 10, [&](const airet_msgs::KnowledgeChange::ConstPtr& c) {
+        std::lock_guard lock(m);
+        changes.push_back(*c);
+      });
+  auto faults = nh.advertise<std_msgs::String>("/airet/faults", 1);
+  auto repairs = nh.advertise<std_msgs::String>("/airet/repairs", 1);
+  ASSERT_TRUE(eventually([&] {
+    return sub.getNumPublishers() > 0 && faults.getNumSubscribers() > 0 &&
+           repairs.getNumSubscribers() > 0;
+  }));
+  const auto changed_by = [&](const char* cause) {
+    return eventually([&] {
+      std::lock_guard lock(m);
+      for (const auto& c : changes)
+        if (c.subject == "ServomotorRightTiago1" && c.cause == cause) return true;
+      return false;
+    });
+  };
+  const auto before = reason("airet", "Tiago1", "pick", "TomatoBox1");
+  ASSERT_TRUE(before.response.ok) << before.response.error;
+  ASSERT_NE(find_side(before, "right"), nullptr);
+
+  std_msgs::String component;
+  component.data = "ServomotorRightTiago1";
+  faults.publish(component);
+  ASSERT_TRUE(changed_by("fault_topic")) << graph->log_of("airet");
+  const auto failed = reason("airet", "Tiago1", "pick", "TomatoBox1");
+  EXPECT_LT(find_side(failed, "right")->prior, 0.1 * find_side(before, "right")->prior);
+
+  repairs.publish(component);
+  ASSERT_TRUE(changed_by("repair_topic")) << graph->log_of("airet");
+  const auto repaired = reason("airet", "Tiago1", "pick", "TomatoBox1");
+  EXPECT_DOUBLE_EQ(find_side(repaired, "right")->prior, find_side(before, "right")->prior);
+
+  std_msgs::String unknown;  // refused with a log line; the node goes on
+  unknown.data = "NoSuchGripper";
+  repairs.publish(unknown);
+  EXPECT_TRUE(eventually([&] {
+    return graph->log_of("airet").find("repair report 'NoSuchGripper' refused") !=
+           std::string::npos;
+  }));
+  EXPECT_TRUE(reason("airet", "Tiago2", "pick", "CerealBox1").response.ok);
+}
+
+// ~reason runs on roscpp's poll thread only when the core is free: a callback the gate refuses
+// goes to the fallback queue (the node's reason thread), and Core::run_if_free refuses while
+// another thread has the core (a mission tick), so the poll thread never waits for it.
+TEST(RosReasonQueue, InlineWhenTheCoreIsFreeElseTheFallbackQueue) {
+  struct Counted : ros::CallbackInterface {
+    explicit Counted(std::thread::id& where) : ran_on(where) {}
+    CallResult call() override {
+      ran_on = std::this_thread::get_id();
+      return Success;
+    }
+    std::thread::id& ran_on;
+  };
+  ros::CallbackQueue fallback;
+  bool free = true;
+  airet::ros::InlineQueue queue(&fallback, [&](const std::function<void()>& run) {
+    if (!free) return false;
+    run();
+    return true;
+  });
+  std::thread::id ran_on;
+  queue.addCallback(boost::make_shared<Counted>(ran_on), 1);
+  EXPECT_EQ(ran_on, std::this_thread::get_id());  // at once, on the adding thread
+  EXPECT_TRUE(fallback.isEmpty());
+  free = false;
+  ran_on = {};
+  queue.addCallback(boost::make_shared<Counted>(ran_on), 1);
+  EXPECT_EQ(ran_on, std::thread::id());  // not run
+  EXPECT_FALSE(fallback.isEmpty());
+  std::thread served([&] { fallback.callAvailable(ros::WallDuration(1.0)); });
+  served.join();
+  EXPECT_NE(ran_on, std::thread::id());
+  EXPECT_NE(ran_on, std::this_thread::get_id());
+  queue.addCallback(boost::make_shared<Counted>(ran_on), 7);
+  queue.removeByID(7);  // what unadvertising does: nothing of 7 is left to run
+  EXPECT_TRUE(fallback.isEmpty());
+
+  airet::ros::CoreOptions options;
+  options.kb = {std::string(AIRET_SOURCE_DIR) + "/ontology/airet.ttl",
+                std::string(AIRET_SOURCE_DIR) + "/ontology/airet-constraints.ttl",
+                std::string(AIRET_SOURCE_DIR) + "/worlds/airlab"};
+  options.journal = "none";
+  airet::ros::Core core(options);
+  std::mutex m;
+  std::condition_variable cv;
+  bool holding = false, release = false;
+  std::thread mission([&] {
+    (void)core.run_if_free([&] {
+      std::unique_lock lock(m);
+      holding = true;
+      cv.notify_all();
+      cv.wait(lock, [&] { return release; });
+    });
+  });
+  {
+    std::unique_lock lock(m);
+    cv.wait(lock, [&] { return holding; });
+  }
+  bool ran = false;
+  EXPECT_FALSE(core.run_if_free([&] { ran = true; }));  // the core is taken: refused at once
+  EXPECT_FALSE(ran);
+  {
+    std::lock_guard lock(m);
+    release = true;
+  }
+  cv.notify_all();
+  mission.join();
+  // Free again, and `run` may call the core (the reason callback does).
+  double prior = 0;
+  EXPECT_TRUE(core.run_if_free([&] {
+    const auto a = core.reason_answer({"Tiago2", "pick", "CerealBox1", "", {}, {}});
+    prior = a.actions.at(0).prior;
+  }));
+  EXPECT_NEAR(prior, 0.876826, 5e-6);
+}
+
 TEST_F(RosNode, BadParameterStopsTheNodeWithStatus1) {
   auto& node = graph->start_node("airet_bad", {"_idle_prior:=2.0"});
   const auto status = node.wait_exit(std::chrono::seconds(20));
@@ -256,6 +387,12 @@ TEST_F(RosNode, BadParameterStopsTheNodeWithStatus1) {
   EXPECT_EQ(*status, 1);
   EXPECT_NE(graph->log_of("airet_bad").find("idle_prior"), std::string::npos)
       << graph->log_of("airet_bad");
+  auto& queue = graph->start_node("airet_bad_queue", {"_reason_queue:=sometimes"});
+  const auto queue_status = queue.wait_exit(std::chrono::seconds(20));
+  ASSERT_TRUE(queue_status.has_value());
+  EXPECT_EQ(*queue_status, 1);
+  EXPECT_NE(graph->log_of("airet_bad_queue").find("reason_queue"), std::string::npos)
+      << graph->log_of("airet_bad_queue");
 }
 
 }  // namespace
