@@ -58,7 +58,7 @@ target_link_libraries(airet_rosbridge PUBLIC airet_ros_core airet::skills airet_
                                              PkgConfig::AIRET_ROS_DEPS
                                       PRIVATE airet_build_flags)
 
-add_executable(airet_ros main.cpp)
+add_executable(airet_ros main.cpp time_slice.cpp)
 set_target_properties(airet_ros PROPERTIES CXX_STANDARD 17)
 target_link_libraries(airet_ros PRIVATE airet_rosbridge CLI11::CLI11 airet_build_flags)
 
@@ -83,7 +83,7 @@ if(AIRET_BUILD_BENCH)
                                                 airet_build_flags)
   add_dependencies(airet_ros_bench airet_ros airet_ros_echo)
   # The control: a bare roscpp service of the same type, timed by the same client.
-  add_executable(airet_ros_echo echo_main.cpp)
+  add_executable(airet_ros_echo echo_main.cpp time_slice.cpp)
   set_target_properties(airet_ros_echo PROPERTIES CXX_STANDARD 17)
   target_include_directories(airet_ros_echo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(airet_ros_echo PRIVATE airet_rosbridge CLI11::CLI11 airet_build_flags)

@@ -5,9 +5,11 @@
 //   airet_ros_bench --node build/bin/airet_ros_echo --kb ... [--calls N]
 // It takes the node's arguments (--kb, ROS arguments such as __name:= and _journal:=) and serves
 // ~reason. Its callback runs as a textbook roscpp service's does: on the global callback queue,
-// spun by ros::spin() in the main thread. With `_trace:=FILE` it writes, at exit, the steady
-// clock (ns) at each callback's entry and exit, one call a line (the bench's --trace lines up
-// with them).
+// spun by ros::spin() in the main thread; `_mode:=thread` runs it on a queue of its own served
+// by a thread of its own, `_mode:=inline` on roscpp's poll thread (inline_queue.hpp), and
+// `_time_slice_us:=100` asks for the node's short time slice (time_slice.hpp). With `_trace:=FILE`
+// it writes, at exit, the steady clock (ns) at each callback's entry and exit, one call a line (the
+// bench's --trace lines up with them).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -23,6 +25,7 @@
 #include "airet/ros/core.hpp"
 #include "conversions.hpp"
 #include "inline_queue.hpp"
+#include "time_slice.hpp"
 #include "trace.hpp"
 
 int main(int argc, char** argv) {
@@ -54,6 +57,11 @@ int main(int argc, char** argv) {
     airet::ros::CallTrace trace(trace_file.empty() ? 0 : 1 << 20);
     std::string mode = "spin";
     nh.getParam("mode", mode);
+    double slice_us = 0;  // as the node's ~time_slice_us; 0: the kernel's default
+    nh.getParam("time_slice_us", slice_us);
+    if (slice_us > 0)
+      if (const auto failed = airet::ros::request_time_slice(slice_us); !failed.empty())
+        std::cerr << "airet_ros_echo: " << failed << '\n';
     ros::AdvertiseServiceOptions o;
     o.init<airet_msgs::Reason::Request, airet_msgs::Reason::Response>(
         "reason", [&](airet_msgs::Reason::Request&, airet_msgs::Reason::Response& res) {

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "airet/ros/node.hpp"
+#include "time_slice.hpp"
 
 int main(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
@@ -54,6 +55,12 @@ int main(int argc, char** argv) {
     defaults.core.journal = journal;
     const auto options = airet::ros::read_parameters(private_nh, defaults);
     const double parameters_ms = ms_since(t);
+    // Before the node's own threads start: they inherit it from this one.
+    if (options.time_slice_us > 0)
+      if (const auto failed = airet::ros::request_time_slice(options.time_slice_us);
+          !failed.empty())
+        ROS_WARN_STREAM("airet: the time slice of " << options.time_slice_us
+                                                    << " us was not set: " << failed);
     airet::ros::AiretNode node(private_nh, options, std::move(preloaded));
     ROS_INFO_STREAM("airet: ready in "
                     << ms_since(started) << " ms (ros::init " << init_ms << ", ros::start "

@@ -118,6 +118,7 @@ NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
   get("tick_period_s", o.tick_period_s);
   get("reason_queue", o.reason_queue);
   get("trace", o.trace);
+  get("time_slice_us", o.time_slice_us);
   if (tree.getType() == XmlRpcValue::TypeStruct && tree.hasMember("robot"))
     o.robot = backend_options_from(tree["robot"], nh.resolveName("robot"), o.robot);
   require_in_unit_interval(nh, "infeasible_prior", o.core.infeasible_prior, false);
@@ -129,6 +130,8 @@ NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
     throw airet::Error(nh.resolveName("queue_size") + ": must be >= 1", "parameter");
   if (!(o.tick_period_s > 0))
     throw airet::Error(nh.resolveName("tick_period_s") + ": must be > 0", "parameter");
+  if (!(o.time_slice_us >= 0))
+    throw airet::Error(nh.resolveName("time_slice_us") + ": must be >= 0", "parameter");
   if (o.reason_queue != "inline" && o.reason_queue != "thread" && o.reason_queue != "global")
     throw airet::Error(nh.resolveName("reason_queue") + ": '" + o.reason_queue +
                            "' is not inline, thread or global",
@@ -150,6 +153,7 @@ NodeOptions read_parameters(::ros::NodeHandle& nh, NodeOptions o) {
   tree["queue_size"] = o.queue_size;
   tree["tick_period_s"] = o.tick_period_s;
   tree["reason_queue"] = o.reason_queue;
+  tree["time_slice_us"] = o.time_slice_us;
   nh.setParam(nh.getNamespace(), tree);
   return o;
 }

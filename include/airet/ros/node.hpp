@@ -33,6 +33,9 @@ struct NodeOptions {
   // spinner, with every other callback).
   std::string reason_queue = "inline";
   std::string trace;  // file: each Reason call's callback entry and exit (ns), written at exit
+  // The time slice the node's threads ask the kernel for (time_slice.hpp; Linux >= 6.12), so
+  // that a request wakes the node at once on a busy machine; 0: the kernel's default.
+  double time_slice_us = 100;
 };
 
 // The options with every parameter found in the node's private namespace put over `defaults`;

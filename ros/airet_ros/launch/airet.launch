@@ -23,5 +23,6 @@
     <param name="queue_size" value="10"/>
     <param name="tick_period_s" type="double" value="0.5"/>
     <param name="reason_queue" value="inline"/>
+    <param name="time_slice_us" type="double" value="100.0"/>
   </node>
 </launch>
