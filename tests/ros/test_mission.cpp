@@ -23,6 +23,7 @@
 #include <iterator>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ros_fixture.hpp"
@@ -165,8 +166,30 @@ TEST_F(RosMission, Case4BOverRosEqualsTheInProcessRun) {
                     ++feedbacks;
                     last_tick = f->status.ticks;
                   });
-  ASSERT_TRUE(client.waitForResult(ros::Duration(180)))
-      << graph->log_of("airet") << graph->log_of("sim");
+  // Reason calls all the while: answered between ticks (inline when the core is free, else on
+  // the node's reason thread), and never holding up the mission.
+  std::atomic<bool> mission_done{false};
+  std::atomic<int> answered{0}, refused{0};
+  std::thread asking([&] {
+    auto reason_client = nh.serviceClient<airet_msgs::Reason>("/airet/reason", true);
+    airet_msgs::Reason q;
+    q.request.robot = "Tiago2";
+    q.request.task = "pick";
+    q.request.object = "CerealBox1";
+    while (!mission_done) {
+      if (reason_client.call(q) && q.response.ok)
+        ++answered;
+      else
+        ++refused;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  const bool finished = client.waitForResult(ros::Duration(180));
+  mission_done = true;
+  asking.join();
+  EXPECT_GT(answered.load(), 10);
+  EXPECT_EQ(refused.load(), 0);
+  ASSERT_TRUE(finished) << graph->log_of("airet") << graph->log_of("sim");
   const auto result = client.getResult();
   ASSERT_TRUE(result->ok) << result->error;
   EXPECT_EQ(result->status, "SUCCESS");
