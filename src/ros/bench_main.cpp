@@ -2,10 +2,11 @@
 // from a client (docs/ros.md, "Measurements"). Needs a running master (ROS_MASTER_URI).
 //   airet_ros_bench --kb ontology --kb worlds/airlab [--calls 2000] [--starts 10]
 //                   [--node EXE] [--node-param NAME=VALUE]... [--trace FILE]
-// Prints one JSON document on stdout. --node build/bin/airet_ros_echo times the control (a bare
-// roscpp service of the same type, echo_main.cpp) with the same client. --trace writes the
-// steady clock (ns) before each persistent call is sent and when the client has its answer, one
-// call a line, to line up with the node's _trace:=FILE.
+// Prints one JSON document on stdout, with the 1-minute load average before and after. --node
+// build/bin/airet_ros_echo times the control (a bare roscpp service of the same type,
+// echo_main.cpp) with the same client. --trace writes the steady clock (ns) before each persistent
+// call is sent and when the client has its answer, one call a line, to line up with the node's
+// _trace:=FILE.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -71,6 +72,14 @@ pid_t start_node(const std::string& exe, const std::vector<std::string>& kb,
   return pid;
 }
 
+// The 1-minute load average (/proc/loadavg), -1 when unknown: timings are read next to it.
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double one = -1;
+  in >> one;
+  return in ? one : -1.0;
+}
+
 void stop_node(pid_t pid) {
   ::kill(pid, SIGINT);
   ::waitpid(pid, nullptr, 0);
@@ -116,6 +125,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  const double load_before = load_average();
   std::vector<double> startup;
   for (std::size_t i = 0; i < starts; ++i) {
     double ms = 0;
@@ -177,7 +187,9 @@ int main(int argc, char** argv) {
                            {"reason_round_trip_ms_new_connection", percentiles(fresh)},
                            {"reason_in_node_ms", percentiles(inside)},
                            {"startup_to_ready_ms", percentiles(startup)},
-                           {"query", "Tiago2 pick CerealBox1"}};
+                           {"query", "Tiago2 pick CerealBox1"},
+                           {"node", node_exe},
+                           {"load_average", {load_before, load_average()}}};
   std::cout << doc.dump(2) << '\n';
   return 0;
 }
