@@ -1,5 +1,6 @@
 #include "time_slice.hpp"
 
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -37,6 +38,8 @@ std::string request_time_slice(double microseconds) {
   std::string failed;
   for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", ec)) {
     const auto tid = std::stoi(task.path().filename().string());
+    // A thread someone made real-time (chrt) or idle/batch keeps its policy.
+    if (::sched_getscheduler(tid) != SCHED_OTHER) continue;
     errno = 0;
     const int nice = ::getpriority(PRIO_PROCESS, static_cast<id_t>(tid));  // kept as it is
     attr.sched_nice = errno == 0 ? nice : 0;

@@ -8,8 +8,9 @@
 
 namespace airet::ros {
 
-// Every thread of this process (and the threads they start later) asks for `microseconds`
-// (the kernel clamps it to 100 us .. 100 ms). Returns "" or what failed (the node goes on).
+// Every SCHED_OTHER thread of this process (and the threads they start later) asks for
+// `microseconds` (the kernel clamps it to 100 us .. 100 ms); a thread with another policy (made
+// real-time with chrt, say) is left as it is. Returns "" or what failed (the node goes on).
 std::string request_time_slice(double microseconds);
 
 }  // namespace airet::ros
