@@ -243,7 +243,7 @@ TEST_F(RosBackendTest, RepairsFromTheRepairTopicAndTheirSync) {
   const auto signals = backend.poll_fault_signals();
   ASSERT_EQ(signals.size(), 1u);
   EXPECT_EQ(signals[0].component, "ServoGripLeftTiago1");
-  EXPECT_EQ(signals[0].kind, "recovered");
+  EXPECT_EQ(signals[0].kind, airet::FaultKind::recovered);
 }
 
 // The backend robot's own skill "idle" waits without any server; move_base goes to /move_base.
