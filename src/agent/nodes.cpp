@@ -55,7 +55,7 @@ class ReasonNode : public bt::SyncActionNode {
     const std::string target = input_or(*this, "target");
     if (context_.strategy == nullptr) throw bt::RuntimeError("Reason: the agent has no strategy");
     auto priors = context_.strategy->priors({robot, task, object, target});
-    if (!last_ || changed(*last_, *priors)) report(*priors);
+    if ((!last_ || changed(*last_, *priors)) && context_.log.listening()) report(*priors);
     last_ = priors;
     setOutput("priors", ActionPriorsPtr(priors));
     return NodeStatus::SUCCESS;
@@ -186,11 +186,12 @@ class DesiredStateNode : public bt::StatefulActionNode {
       selector_ = context_.strategy->make_selector(domain.domain);
 
     inference::Observations observations;
+    const bool listening = context_.log.listening();
     nlohmann::ordered_json observed = nlohmann::ordered_json::object();
     for (const auto& o : domain.observed) {
       const auto seen = backend().observe({o.query, o.subject, o.argument});
       observations[o.predicate] = seen.value;
-      observed[o.predicate] = seen.value;
+      if (listening) observed[o.predicate] = seen.value;
     }
     auto E = detail::habits_of(domain, priors.get());
     for (std::size_t i = 0; i < E.size(); ++i)
@@ -290,6 +291,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     } else {
       return;
     }
+    if (!context_.log.listening()) return;
     Event e;
     e.time = context_.now();
     e.kind = "decision";
@@ -337,18 +339,21 @@ class DesiredStateNode : public bt::StatefulActionNode {
     if (context_.strategy != nullptr && !cancelled && manipulation)
       context_.strategy->on_outcome(b.candidate, success);
 
-    Event e;
-    e.time = context_.now();
-    e.kind = "skill";
-    e.message = fmt::format("{} {}{}{}", a.action_id, success ? "succeeded" : "failed",
-                            a.side.empty() ? "" : " (" + a.side + " arm)",
-                            success ? "" : " because " + a.cause);
-    e.data = to_json(a);
-    context_.log.add(std::move(e));
+    const bool listening = context_.log.listening();
+    if (listening) {
+      Event e;
+      e.time = context_.now();
+      e.kind = "skill";
+      e.message = fmt::format("{} {}{}{}", a.action_id, success ? "succeeded" : "failed",
+                              a.side.empty() ? "" : " (" + a.side + " arm)",
+                              success ? "" : " because " + a.cause);
+      e.data = to_json(a);
+      context_.log.add(std::move(e));
+    }
     if (context_.strategy != nullptr && !cancelled && manipulation) {
       const auto changes = context_.strategy->on_skill_ended(
           {b.task, b.candidate, a.object, a.target, success, a.cause});
-      if (!changes.empty()) {
+      if (!changes.empty() && listening) {
         Event k;
         k.time = context_.now();
         k.kind = "knowledge";
@@ -380,13 +385,15 @@ class DesiredStateNode : public bt::StatefulActionNode {
     a.outcome = "declined";
     a.cause = why;
     a.started_at = a.ended_at = context_.now();
-    Event e;
-    e.time = context_.now();
-    e.kind = "decision";
-    e.message = fmt::format("{} {}: stays idle, the desired state cannot be reached ({})",
-                            spec_.predicate, spec_.object, why);
-    e.data = to_json(a);
-    context_.log.add(std::move(e));
+    if (context_.log.listening()) {
+      Event e;
+      e.time = context_.now();
+      e.kind = "decision";
+      e.message = fmt::format("{} {}: stays idle, the desired state cannot be reached ({})",
+                              spec_.predicate, spec_.object, why);
+      e.data = to_json(a);
+      context_.log.add(std::move(e));
+    }
     context_.log.add_action(std::move(a));
   }
 
@@ -398,6 +405,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     if (decision.status == inference::Status::Failure) return;
     if (decision.status == inference::Status::Running && chosen == last_choice_) return;
     last_choice_ = chosen;
+    if (!context_.log.listening()) return;
     Event e;
     e.time = context_.now();
     e.kind = "decision";
@@ -451,6 +459,10 @@ class UpdateKnowledgeNode : public bt::SyncActionNode {
 
  private:
   void apply(const skills::FaultSignal& signal) {
+    if (!context_.log.listening()) {
+      if (context_.strategy != nullptr) (void)context_.strategy->on_fault(signal);
+      return;
+    }
     Event e;
     e.time = context_.now();
     e.kind = "fault";

@@ -161,11 +161,12 @@ class SimulatedTrial final : public Trial {
     options.on_event = on_event;
     options.keep_events = keep_events;
     agent_ = std::make_unique<agent::Agent>(robot_, *strategy_, std::move(options));
-    agent_->context().log.add(
-        {0.0,
-         "mission",
-         fmt::format("{} mode, robot {}, seed {}", to_string(config.mode), config.robot, seed),
-         {{"mode", to_string(config.mode)}, {"robot", config.robot}, {"seed", seed}}});
+    if (agent_->context().log.listening())
+      agent_->context().log.add(
+          {0.0,
+           "mission",
+           fmt::format("{} mode, robot {}, seed {}", to_string(config.mode), config.robot, seed),
+           {{"mode", to_string(config.mode)}, {"robot", config.robot}, {"seed", seed}}});
   }
 
   bt::NodeStatus tick() override { return agent_->tick(); }
@@ -192,12 +193,14 @@ class SimulatedTrial final : public Trial {
     }
     // Judged against the simulator's truth, which the agent never sees.
     auto& log = agent_->context().log;
-    log.add({sim_.now(),
-             "mission",
-             fmt::format("{} after {:.1f} s simulated, {} ticks{}", result.status, result.sim_time,
-                         result.ticks,
-                         result.irrecoverable ? ", irrecoverable: " + result.damaged.front() : ""),
-             {{"status", result.status}, {"irrecoverable", result.irrecoverable}}});
+    if (log.listening())
+      log.add(
+          {sim_.now(),
+           "mission",
+           fmt::format("{} after {:.1f} s simulated, {} ticks{}", result.status, result.sim_time,
+                       result.ticks,
+                       result.irrecoverable ? ", irrecoverable: " + result.damaged.front() : ""),
+           {{"status", result.status}, {"irrecoverable", result.irrecoverable}}});
     result.actions = log.actions();
     result.events = log.events();
     return result;

@@ -43,6 +43,9 @@ class MissionLog {
   const std::vector<Event>& events() const { return events_; }
   const std::vector<ExecutedAction>& actions() const { return actions_; }
   void set_keep_events(bool keep) { keep_events_ = keep; }
+  // Whether an event added now goes anywhere (kept, or seen by on_event). Nodes skip building
+  // events nobody receives (Monte-Carlo trials after the first keep none).
+  bool listening() const { return keep_events_ || static_cast<bool>(on_event); }
 
  private:
   bool keep_events_ = true;
