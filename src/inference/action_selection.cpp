@@ -79,6 +79,7 @@ ActionSelector::ActionSelector(Domain domain, SelectorOptions options)
     f.mdp.E = f.E_default;
     f.mdp.C = Vector::Zero(2);
     f.mdp.D = Vector::Constant(2, 0.5);
+    f.planner = baseline::FactorPlanner(f.mdp.A, f.mdp.B);
     factors_.push_back(std::move(f));
   }
   reset();
@@ -133,21 +134,23 @@ Decision ActionSelector::decide_baseline(const Goal& goal, const Observations& o
   const Eigen::Index v = goal.desired[0].value ? 0 : 1;
   Decision out;
   // 1-2. Perceive every factor in order; the action MDPs copy each belief as it is returned.
-  std::vector<Vector> D(n);
+  auto& D = baseline_D_;
+  D.resize(n);
   std::vector<Eigen::Index> s(n);
   for (std::size_t k = 0; k < n; ++k) {
     if (options_.baseline_reset_beliefs)
-      for (auto& d : baseline_d_) d = Vector::Constant(2, 0.5);
+      for (auto& d : baseline_d_) d.setConstant(0.5);
     const auto it = obs.find(domain_.predicates[k]);
-    if (it != obs.end())
-      baseline_d_[k] = baseline::perceive(factors_[k].mdp, baseline_d_[k], it->second ? 0 : 1,
-                                          options_.baseline_kappa);
+    if (it != obs.end())  // baseline::perceive(factors_[k].mdp, …), in place
+      factors_[k].planner.perceive(factors_[k].mdp.E, baseline_d_[k], it->second ? 0 : 1,
+                                   options_.baseline_kappa);
     D[k] = baseline_d_[k];
     s[k] = static_cast<Eigen::Index>(argmax(D[k]));
   }
   for (std::size_t k = 0; k < n; ++k) out.belief.push_back(D[k](0));
   // 3. Habits back to their defaults.
-  std::vector<Vector> E(n);
+  auto& E = baseline_E_;
+  E.resize(n);
   for (std::size_t k = 0; k < n; ++k) E[k] = factors_[k].E_default;
   // 4. Retire satisfied pushes.
   for (std::size_t k = 0; k < n; ++k)
@@ -162,13 +165,13 @@ Decision ActionSelector::decide_baseline(const Goal& goal, const Observations& o
   if (!high) baseline_C_[g](v) = 1;
 
   auto active = [&](std::size_t k) { return baseline_C_[k].maxCoeff() > 0; };
-  std::vector<baseline::AipResult> last(n);
+  auto& last = baseline_last_;
+  last.resize(n);
+  baseline_ran_.assign(n, 0);
   auto run_factor = [&](std::size_t k) {
-    baseline::FactorMdp mdp = factors_[k].mdp;
-    mdp.C = baseline_C_[k];
-    mdp.D = D[k];
-    mdp.E = E[k];
-    last[k] = baseline::aip_select_action(mdp);
+    // baseline::aip_select_action(factors_[k].mdp with C, D and E of this call)
+    factors_[k].planner.select(baseline_C_[k], D[k], E[k], std::nullopt, last[k]);
+    baseline_ran_[k] = 1;
     factors_[k].u = last[k].action;
   };
   auto run_active = [&] {
@@ -183,7 +186,7 @@ Decision ActionSelector::decide_baseline(const Goal& goal, const Observations& o
   auto explain = [&](std::size_t k) {
     out.q_pi.assign(domain_.actions.size(), 0.0);
     out.neg_efe.assign(domain_.actions.size(), 0.0);
-    if (last[k].q.size() == 0) return;
+    if (!baseline_ran_[k]) return;
     for (std::size_t l = 0; l < factors_[k].actions.size(); ++l) {
       out.q_pi[factors_[k].actions[l]] = last[k].q(static_cast<Eigen::Index>(l));
       out.neg_efe[factors_[k].actions[l]] = last[k].G(static_cast<Eigen::Index>(l));

@@ -93,6 +93,161 @@ AipResult aip_select_action(const FactorMdp& mdp) {
   return out;
 }
 
+// ---- FactorPlanner ----------------------------------------------------------------------------
+// The two-state path repeats aip_select_action's operations on Eigen's fixed-size types. Element-
+// wise operations, logs and exponentials go through the same packet functions as the dynamic
+// vectors of size 2 did (one SSE packet each), and every sum of two terms is one rounding in
+// either order. The products follow Eigen's matrix-vector kernel, which starts from 0 and adds
+// its result to the destination: (a0 x0 + a1 x1) + 0, so a product that is -0 comes out +0 as
+// before. Vectors with one entry per action keep Eigen's dynamic types (their sums of three and
+// more terms depend on the traversal) and are only reused, not re-allocated.
+
+namespace {
+using V2 = Eigen::Vector2d;
+using M2 = Eigen::Matrix2d;
+
+V2 log2(const V2& x) {
+  return (x.array() + kLogEpsilon).log().matrix();
+}
+V2 softmax2(const V2& x) {
+  const V2 e = (x.array() - x.maxCoeff()).exp().matrix();
+  return e / e.sum();
+}
+V2 product2(const M2& m, const V2& x) {
+  V2 r;
+  for (Eigen::Index i = 0; i < 2; ++i) r(i) = (m(i, 0) * x(0) + m(i, 1) * x(1)) + 0.0;
+  return r;
+}
+V2 norm2(const V2& x) {
+  const double s = x.sum();
+  return s == 0 ? V2::Constant(0.5) : V2(x / s);
+}
+Eigen::Index argmax2(const V2& x) {
+  return x(1) > x(0) ? 1 : 0;
+}
+V2 onehot2(Eigen::Index i) {
+  V2 v = V2::Zero();
+  v(i) = 1;
+  return v;
+}
+}  // namespace
+
+FactorPlanner::FactorPlanner(const Matrix& A, const std::vector<Matrix>& B) : A_(A), B_(B) {
+  two_ = A.rows() == 2 && A.cols() == 2 && !B.empty();
+  for (const Matrix& b : B) two_ = two_ && b.rows() == 2 && b.cols() == 2;
+  if (!two_) return;
+  const Matrix An = norm_columns(A);
+  A2_ = An;
+  lnA2_ = log_matrix(An);
+  for (const Matrix& b : B) {
+    const Matrix bf = norm_columns(b);
+    Bf2_.push_back(bf);
+    lnBf2_.push_back(log_matrix(bf));
+    lnBb2_.push_back(log_matrix(bf.transpose()));  // normalise first, then transpose
+  }
+  x2_.resize(B.size());
+}
+
+void FactorPlanner::select(const Vector& C, const Vector& D, const Vector& E, std::optional<int> o,
+                           AipResult& out) {
+  const bool fits = two_ && C.size() == 2 && D.size() == 2 &&
+                    E.size() == static_cast<Eigen::Index>(B_.size()) && (!o || *o == 0 || *o == 1);
+  if (!fits) {
+    out = aip_select_action(FactorMdp{A_, B_, C, D, E, o});
+    return;
+  }
+  select2(log2(softmax2(V2(C))), V2(D), E, o, out);
+}
+
+// lnC is ln softmax(C); Draw and Eraw are D and E before they are normalised.
+void FactorPlanner::select2(const V2& lnC, const V2& Draw, const Vector& Eraw, std::optional<int> o,
+                            AipResult& out) {
+  const V2 D = norm2(Draw);
+  const Eigen::Index P = Eraw.size();
+  // norm_columns(E) on a one-column matrix, as aip_select_action does.
+  E_.resize(P);
+  {
+    const double s = Eraw.sum();
+    if (s == 0)
+      E_.setConstant(1.0 / static_cast<double>(P));
+    else
+      E_ = Eraw / s;
+  }
+  lnE_ = (E_.array() + kLogEpsilon).log().matrix();
+  const V2 lnD = log2(D);
+  const Eigen::Index s0 = argmax2(D);
+  const Eigen::Index o0 = o ? *o : argmax2(A2_.col(s0));
+  for (auto& xp : x2_) xp = {D, V2::Constant(0.5)};
+  V2 O[2] = {onehot2(o0), V2::Zero()};
+  G_.resize(P);
+  F_.resize(P);
+  for (int t = 0; t < 2; ++t) {
+    if (t == 1) {
+      const Eigen::Index s1 = argmax2(Bf2_[out.action].col(s0));
+      O[1] = onehot2(argmax2(A2_.col(s1)));
+    }
+    G_.setZero();
+    F_.setZero();
+    for (Eigen::Index p = 0; p < P; ++p) {
+      auto& x = x2_[static_cast<std::size_t>(p)];
+      const M2& lnBf = lnBf2_[static_cast<std::size_t>(p)];
+      const M2& lnBb = lnBb2_[static_cast<std::size_t>(p)];
+      for (int sweep = 0; sweep < kSweeps; ++sweep) {
+        double Fp = 0;
+        for (int tau = 0; tau < 2; ++tau) {
+          const V2 qL = tau <= t ? product2(lnA2_, O[tau]) : V2::Zero();
+          V2 px, ptilde;
+          if (tau == 0) {
+            px = lnD + product2(lnBb, x[1]);
+            ptilde = lnD;
+          } else {
+            px = product2(lnBf, x[0]);
+            ptilde = px;
+          }
+          V2& old = x[static_cast<std::size_t>(tau)];
+          const V2 ln_old = log2(old);
+          Fp += old.dot(-ln_old + ptilde - qL);
+          old = softmax2(px + qL);
+        }
+        F_(p) = Fp;
+      }
+      for (int tau = t; tau < 2; ++tau) {
+        const V2 qo = product2(A2_, x[static_cast<std::size_t>(tau)]);
+        const V2 ln_qo = log2(qo);
+        G_(p) += qo.dot(lnC - ln_qo);
+      }
+    }
+    sum_ = lnE_ + G_ + F_;
+    q_ = (sum_.array() - sum_.maxCoeff()).exp().matrix();
+    q_ /= q_.sum();
+    if (t == 0) {
+      out.action = argmax(q_);
+      out.q = q_;
+      out.G = G_;
+      out.F = F_;
+    }
+  }
+  // The model average after t = 1 (the one at t = 0 is overwritten there).
+  M2 X = M2::Zero();
+  for (Eigen::Index p = 0; p < P; ++p)
+    for (int tau = 0; tau < 2; ++tau)
+      X.col(tau) += q_(p) * x2_[static_cast<std::size_t>(p)][static_cast<std::size_t>(tau)];
+  out.X = X;
+}
+
+void FactorPlanner::perceive(const Vector& E, Vector& d, int observation, double kappa) {
+  const bool fits = two_ && d.size() == 2 && E.size() == static_cast<Eigen::Index>(B_.size()) &&
+                    (observation == 0 || observation == 1);
+  if (!fits) {
+    d = baseline::perceive(FactorMdp{A_, B_, Vector::Zero(A_.rows()), d, E, std::nullopt}, d,
+                           observation, kappa);
+    return;
+  }
+  select2(log2(softmax2(V2::Zero())), V2(d), E, observation, scratch_);
+  const V2 dn = norm2(V2(d) + kappa * V2(scratch_.X.col(0)));
+  d = dn;
+}
+
 Vector perceive(const FactorMdp& template_mdp, const Vector& d, int observation, double kappa) {
   FactorMdp copy = template_mdp;
   copy.C = Vector::Zero(template_mdp.A.rows());

@@ -1,6 +1,10 @@
 // The baseline's per-predicate call against reference-baseline.md §7.2 and §7.3.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <random>
+#include <string>
+
 #include "airet/inference/baseline_aip.hpp"
 
 using namespace airet::inference;
@@ -125,4 +129,102 @@ TEST(BaselinePerception, ResetEveryCallGivesTheLatestObservationOnly) {
   const FactorMdp mdp = is_at(v({0, 0}), v({0.5, 0.5}));
   const Vector d = perceive(mdp, v({0.5, 0.5}), 1, 0.2);
   EXPECT_NEAR(d(0), 0.416667, 1e-6);
+}
+
+// ---- FactorPlanner: the same bits as aip_select_action and perceive ---------------------------
+
+namespace {
+
+// Equal as stored doubles, -0 and +0 apart (memcmp of the representation).
+void expect_same_bits(const Matrix& got, const Matrix& want, const char* what) {
+  ASSERT_EQ(got.rows(), want.rows()) << what;
+  ASSERT_EQ(got.cols(), want.cols()) << what;
+  for (Eigen::Index i = 0; i < got.size(); ++i)
+    EXPECT_EQ(std::memcmp(&got.data()[i], &want.data()[i], sizeof(double)), 0)
+        << what << " entry " << i << ": " << got.data()[i] << " vs " << want.data()[i];
+}
+
+void expect_same_result(const AipResult& got, const AipResult& want) {
+  EXPECT_EQ(got.action, want.action);
+  expect_same_bits(got.q, want.q, "q");
+  expect_same_bits(got.G, want.G, "G");
+  expect_same_bits(got.F, want.F, "F");
+  expect_same_bits(got.X, want.X, "X");
+}
+
+// A value the selector produces or a random one, with exact zeros, ones and ties among them.
+double draw(std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> kind(0, 5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  switch (kind(rng)) {
+    case 0:
+      return 0.0;
+    case 1:
+      return 1.0;
+    case 2:
+      return 2.0;
+    case 3:
+      return 1e-16;
+    default:
+      return u(rng);
+  }
+}
+
+}  // namespace
+
+TEST(BaselinePlanner, SameBitsAsTheCallOnTemplatesAndRandomFactors) {
+  std::mt19937_64 rng(20261221);
+  std::vector<FactorMdp> cases;
+  for (const Vector& C : {v({0, 0}), v({1, 0}), v({0, 1}), v({2, 0}), v({2, 1})})
+    for (const Vector& D : {v({0, 1}), v({1, 0}), v({0.5, 0.5}), v({0.4167, 0.5833})}) {
+      cases.push_back(is_holding(C, D));
+      cases.push_back(is_at(C, D));
+      FactorMdp inhibited = is_holding(C, D);
+      inhibited.E = v({1.01, 0, 1});
+      cases.push_back(inhibited);
+    }
+  for (int i = 0; i < 400; ++i) {
+    const int P = 1 + i % 5;  // up to 5 actions: sums over actions of 3 and more terms
+    FactorMdp m;
+    m.A = i % 3 == 0 ? Matrix(Matrix::Identity(2, 2))
+                     : Matrix(Matrix::NullaryExpr(2, 2, [&] { return draw(rng); }));
+    for (int p = 0; p < P; ++p) m.B.push_back(Matrix::NullaryExpr(2, 2, [&] { return draw(rng); }));
+    m.C = Vector::NullaryExpr(2, [&] { return draw(rng); });
+    m.D = Vector::NullaryExpr(2, [&] { return draw(rng); });
+    m.E = Vector::NullaryExpr(P, [&] { return draw(rng); });
+    if (i % 4 == 1) m.o = static_cast<int>(rng() % 2);
+    cases.push_back(m);
+  }
+  AipResult reused;  // one result written again and again, as the selector does
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    SCOPED_TRACE("case " + std::to_string(c));
+    const FactorMdp& m = cases[c];
+    FactorPlanner planner(m.A, m.B);
+    planner.select(m.C, m.D, m.E, m.o, reused);
+    expect_same_result(reused, aip_select_action(m));
+    Vector d = m.D;
+    for (int observation : {0, 1, 1, 0}) {
+      const Vector want = perceive(m, d, observation, 0.2);
+      planner.perceive(m.E, d, observation, 0.2);
+      expect_same_bits(d, want, "perceive");
+    }
+  }
+}
+
+TEST(BaselinePlanner, OtherSizesGiveTheCallsResult) {
+  FactorMdp m;
+  m.A = Matrix::Identity(3, 3);
+  m.B = {Matrix::Identity(3, 3), Matrix::Constant(3, 3, 1.0)};
+  m.C = v({1, 0, 0});
+  m.D = v({0.2, 0.3, 0.5});
+  m.E = v({1.01, 1});
+  FactorPlanner planner(m.A, m.B);
+  AipResult r;
+  planner.select(m.C, m.D, m.E, std::nullopt, r);
+  const AipResult want = aip_select_action(m);
+  expect_same_result(r, want);
+  EXPECT_EQ(r.X.rows(), 3);
+  Vector d = m.D;
+  planner.perceive(m.E, d, 2, 0.2);
+  expect_same_bits(d, perceive(m, m.D, 2, 0.2), "perceive");
 }

@@ -127,11 +127,16 @@ class ActionSelector {
     std::vector<std::size_t> actions;  // domain action per local action (0 = idle)
     baseline::FactorMdp mdp;
     Vector E_default;
-    std::optional<std::size_t> u;  // last local action (persists across calls, §3.4 stale u)
+    std::optional<std::size_t> u;     // last local action (persists across calls, §3.4 stale u)
+    baseline::FactorPlanner planner;  // mdp's A and B, prepared once
   };
   std::vector<BaselineFactor> factors_;
   std::vector<Vector> baseline_C_;
   std::vector<Vector> baseline_d_;
+  // decide_baseline's per-call state, kept so that its storage is reused
+  std::vector<Vector> baseline_D_, baseline_E_;
+  std::vector<baseline::AipResult> baseline_last_;
+  std::vector<char> baseline_ran_;  // baseline_last_[k] is from this call
 };
 
 // --- The planning snapshot, for explanation and sweeps (thesis §4-3, Figures 4-6/4-7) --------

@@ -37,4 +37,37 @@ Vector perceive(const FactorMdp& template_mdp, const Vector& d, int observation,
 // The baseline's norm(): columns divided by their sum, a zero column becomes uniform.
 Matrix norm_columns(const Matrix& m);
 
+// aip_select_action and perceive for one factor whose A and B stay fixed while C, D, E and the
+// observation change from call to call (the selector's per-predicate MDPs). What depends on A
+// and B alone is computed once; a two-state factor (every template's) runs on fixed-size
+// vectors without heap allocation, and `out` keeps its storage between calls. The results are
+// bit for bit those of aip_select_action / perceive (same operations in the same order,
+// tests/inference/test_baseline_aip.cpp); other sizes call aip_select_action itself.
+class FactorPlanner {
+ public:
+  FactorPlanner() = default;
+  FactorPlanner(const Matrix& A, const std::vector<Matrix>& B);
+
+  // aip_select_action({A, B, C, D, E, o}), written into `out`.
+  void select(const Vector& C, const Vector& D, const Vector& E, std::optional<int> o,
+              AipResult& out);
+  // perceive({A, B, C, D, E, -}, d, observation, kappa), written into `d`.
+  void perceive(const Vector& E, Vector& d, int observation, double kappa);
+
+ private:
+  using V2 = Eigen::Vector2d;
+  using M2 = Eigen::Matrix2d;
+  void select2(const V2& lnC, const V2& Draw, const Vector& Eraw, std::optional<int> o,
+               AipResult& out);
+
+  Matrix A_;  // as given (the general path)
+  std::vector<Matrix> B_;
+  bool two_ = false;  // A and every B are 2 x 2, and there is at least one action
+  M2 A2_, lnA2_;      // norm(A) and its log
+  std::vector<M2> Bf2_, lnBf2_, lnBb2_;
+  std::vector<std::array<V2, 2>> x2_;  // per action, the window's beliefs
+  Vector E_, lnE_, G_, F_, sum_, q_;   // per action, reused
+  AipResult scratch_;                  // perceive's result
+};
+
 }  // namespace airet::inference::baseline
