@@ -1,5 +1,7 @@
 #include "airet/inference/baseline_aip.hpp"
 
+#include <cstring>
+
 namespace airet::inference::baseline {
 
 Matrix norm_columns(const Matrix& m) {
@@ -122,6 +124,27 @@ V2 norm2(const V2& x) {
   const double s = x.sum();
   return s == 0 ? V2::Constant(0.5) : V2(x / s);
 }
+// The entry of `recent` whose key has the bits of `key`, or nullptr.
+template <class Entry>
+Entry* find_recent(std::vector<Entry>& recent, const std::vector<double>& key) {
+  for (Entry& e : recent)
+    if (e.key.size() == key.size() &&
+        std::memcmp(e.key.data(), key.data(), key.size() * sizeof(double)) == 0)
+      return &e;
+  return nullptr;
+}
+// Where a new result goes: a new entry while there are fewer than `limit`, else the oldest.
+template <class Entry>
+Entry& slot_for(std::vector<Entry>& recent, std::size_t& next, std::size_t limit) {
+  if (recent.size() < limit) return recent.emplace_back();
+  Entry& e = recent[next];
+  next = (next + 1) % limit;
+  return e;
+}
+void append(std::vector<double>& key, const Vector& v) {
+  key.insert(key.end(), v.data(), v.data() + v.size());
+}
+
 Eigen::Index argmax2(const V2& x) {
   return x(1) > x(0) ? 1 : 0;
 }
@@ -156,7 +179,19 @@ void FactorPlanner::select(const Vector& C, const Vector& D, const Vector& E, st
     out = aip_select_action(FactorMdp{A_, B_, C, D, E, o});
     return;
   }
+  key_.clear();
+  append(key_, C);
+  append(key_, D);
+  append(key_, E);
+  key_.push_back(o ? *o : -1);
+  if (const Recent* r = find_recent(recent_select_, key_)) {
+    out = r->result;
+    return;
+  }
   select2(log2(softmax2(V2(C))), V2(D), E, o, out);
+  Recent& slot = slot_for(recent_select_, next_select_, kRecent);
+  slot.key = key_;
+  slot.result = out;
 }
 
 // lnC is ln softmax(C); Draw and Eraw are D and E before they are normalised.
@@ -243,9 +278,21 @@ void FactorPlanner::perceive(const Vector& E, Vector& d, int observation, double
                            observation, kappa);
     return;
   }
+  key_.clear();
+  append(key_, d);
+  append(key_, E);
+  key_.push_back(observation);
+  key_.push_back(kappa);
+  if (const Recent* r = find_recent(recent_perceive_, key_)) {
+    d = r->d;
+    return;
+  }
   select2(log2(softmax2(V2::Zero())), V2(d), E, observation, scratch_);
   const V2 dn = norm2(V2(d) + kappa * V2(scratch_.X.col(0)));
   d = dn;
+  Recent& slot = slot_for(recent_perceive_, next_perceive_, kRecent);
+  slot.key = key_;
+  slot.d = d;
 }
 
 Vector perceive(const FactorMdp& template_mdp, const Vector& d, int observation, double kappa) {

@@ -211,6 +211,31 @@ TEST(BaselinePlanner, SameBitsAsTheCallOnTemplatesAndRandomFactors) {
   }
 }
 
+TEST(BaselinePlanner, RepeatedInputsGiveTheSameBitsAsBefore) {
+  // One planner asked about 12 inputs in turn, three rounds: more than it keeps (entries are
+  // replaced), and every answer, computed or kept, is the call's.
+  std::vector<FactorMdp> inputs;
+  for (const Vector& C : {v({1, 0}), v({0, 1}), v({2, 0})})
+    for (const Vector& D : {v({0, 1}), v({1, 0}), v({0.5, 0.5}), v({0.4167, 0.5833})})
+      inputs.push_back(is_holding(C, D));
+  inputs[5].E = v({1.01, 0, 1});
+  FactorPlanner planner(inputs[0].A, inputs[0].B);
+  AipResult r;
+  for (int round = 0; round < 3; ++round)
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      SCOPED_TRACE("round " + std::to_string(round) + " input " + std::to_string(i));
+      const FactorMdp& m = inputs[(i * 5 + static_cast<std::size_t>(round)) % inputs.size()];
+      planner.select(m.C, m.D, m.E, std::nullopt, r);
+      expect_same_result(r, aip_select_action(m));
+      for (int observation : {0, 1}) {
+        Vector d = v({0.5, 0.5});  // the belief the selector resets before every perception
+        planner.perceive(m.E, d, observation, round == 2 ? 0.3 : 0.2);
+        expect_same_bits(d, perceive(m, v({0.5, 0.5}), observation, round == 2 ? 0.3 : 0.2),
+                         "perceive");
+      }
+    }
+}
+
 TEST(BaselinePlanner, OtherSizesGiveTheCallsResult) {
   FactorMdp m;
   m.A = Matrix::Identity(3, 3);

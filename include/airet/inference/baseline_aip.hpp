@@ -42,7 +42,9 @@ Matrix norm_columns(const Matrix& m);
 // and B alone is computed once; a two-state factor (every template's) runs on fixed-size
 // vectors without heap allocation, and `out` keeps its storage between calls. The results are
 // bit for bit those of aip_select_action / perceive (same operations in the same order,
-// tests/inference/test_baseline_aip.cpp); other sizes call aip_select_action itself.
+// tests/inference/test_baseline_aip.cpp); other sizes call aip_select_action itself. Both calls
+// are pure functions of their inputs, so the last few inputs and results are kept: a decision
+// loop asks the same (a reset belief observed again, the same preferences) over and over.
 class FactorPlanner {
  public:
   FactorPlanner() = default;
@@ -68,6 +70,15 @@ class FactorPlanner {
   std::vector<std::array<V2, 2>> x2_;  // per action, the window's beliefs
   Vector E_, lnE_, G_, F_, sum_, q_;   // per action, reused
   AipResult scratch_;                  // perceive's result
+  struct Recent {
+    std::vector<double> key;  // the inputs, compared bit for bit
+    AipResult result;         // select's
+    Vector d;                 // perceive's
+  };
+  static constexpr std::size_t kRecent = 8;
+  std::vector<Recent> recent_select_, recent_perceive_;
+  std::size_t next_select_ = 0, next_perceive_ = 0;  // the entry replaced next once full
+  std::vector<double> key_;
 };
 
 }  // namespace airet::inference::baseline
