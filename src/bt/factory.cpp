@@ -608,9 +608,33 @@ Tree BehaviorTreeFactory::Impl::instantiate(const std::string& requested, Blackb
   return tree;
 }
 
+namespace {
+// Set while the one factory that registers the built-ins itself is being made.
+thread_local bool registering_builtins = false;
+}  // namespace
+
+// The built-ins are registered once, in a factory kept for the process's lifetime; every other
+// factory starts from a copy of its registrations (a mission makes a factory per trial).
 BehaviorTreeFactory::BehaviorTreeFactory() : impl_(std::make_unique<Impl>()) {
-  registerBuiltinNodes(*this);
-  for (const auto& [id, m] : impl_->manifests) impl_->builtins.insert(id);
+  if (registering_builtins) {
+    registerBuiltinNodes(*this);
+    for (const auto& [id, m] : impl_->manifests) impl_->builtins.insert(id);
+    return;
+  }
+  static const std::unique_ptr<const BehaviorTreeFactory> builtins = [] {
+    struct Registering {
+      Registering() { registering_builtins = true; }
+      ~Registering() { registering_builtins = false; }
+      Registering(const Registering&) = delete;
+      Registering& operator=(const Registering&) = delete;
+    } registering;
+    return std::make_unique<const BehaviorTreeFactory>();
+  }();
+  const Impl& from = *builtins->impl_;
+  impl_->builders = from.builders;
+  impl_->manifests = from.manifests;
+  impl_->builtins = from.builtins;
+  *impl_->enums = *from.enums;  // each factory has its own enums
 }
 BehaviorTreeFactory::~BehaviorTreeFactory() = default;
 
