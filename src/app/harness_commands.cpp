@@ -129,6 +129,7 @@ void run_mission_command(const RunArgs& args) {
 struct CasesArgs {
   std::string folder;  // default: the bundled scenarios (data_directory()/scenarios)
   std::size_t trials = 1;
+  std::size_t jobs = 0;  // threads for the trials after the first; 0: one per hardware thread
   bool json = false;
   std::vector<std::string> only;
 };
@@ -145,7 +146,8 @@ void run_cases(const CasesArgs& args) {
     if (s.mission.mode == harness::Mode::Airet)
       s.mission.replay = journals_to_replay(s.mission.knowledge, {}, true);
   std::vector<harness::ScenarioOutcome> outcomes;
-  for (const auto& s : scenarios) outcomes.push_back(harness::run_scenario(s, args.trials));
+  for (const auto& s : scenarios)
+    outcomes.push_back(harness::run_scenario(s, args.trials, args.jobs));
   if (args.json)
     std::cout << harness::cases_json(outcomes).dump(2) << '\n';
   else {  // the thesis's scenarios are judged against Table 6-1, a user's against their `expect`
@@ -255,6 +257,11 @@ void add_harness_commands(CLI::App& app, CLI::App& bench) {
   cases->add_option("--trials", cases_args->trials, "seeded trials per scenario")
       ->capture_default_str();
   cases->add_option("--only", cases_args->only, "scenario ids to run, e.g. 1-A 4-B");
+  cases
+      ->add_option("--jobs", cases_args->jobs,
+                   "threads for the trials (0: one per hardware thread; the result is the same)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{0}, std::size_t{256}));
   cases->add_flag("--json", cases_args->json, "print one JSON document");
   cases->callback([cases_args] { run_cases(*cases_args); });
 

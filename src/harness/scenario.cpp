@@ -1,9 +1,13 @@
 #include "airet/harness/scenario.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -268,17 +272,77 @@ std::vector<Scenario> load_scenarios(const fs::path& folder) {
   return out;
 }
 
-ScenarioOutcome run_scenario(const Scenario& scenario, std::size_t trials) {
+namespace {
+
+struct Counts {
+  std::size_t successes = 0, irrecoverable = 0;
+  void add(const MissionResult& r) {
+    successes += r.success ? 1 : 0;
+    irrecoverable += r.irrecoverable ? 1 : 0;
+  }
+};
+
+// Trials 1 … trials-1 (the first is run, with its events, by the caller). Each trial has its own
+// simulator, knowledge base (restored from the mission's snapshot), reasoner and tree, and reads
+// the mission only, so trials on different threads give what they give one after the other; the
+// counts are sums. A trial that throws stops the others; the error of the lowest trial is thrown,
+// the one a sequential run meets first.
+Counts run_other_trials(const Mission& mission, std::uint64_t seed, std::size_t trials,
+                        std::size_t jobs) {
+  Counts total;
+  if (trials <= 1) return total;
+  std::size_t workers = jobs != 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
+  workers = std::min(workers, trials - 1);
+  if (mission.config().journal) workers = 1;  // the trials would write one journal
+  if (workers <= 1) {
+    for (std::size_t i = 1; i < trials; ++i) total.add(mission.run(seed + i, {}, false));
+    return total;
+  }
+  std::atomic<std::size_t> next{1};
+  std::atomic<bool> stop{false};
+  std::vector<Counts> counts(workers);
+  std::vector<std::pair<std::size_t, std::exception_ptr>> errors(workers);
+  auto work = [&](std::size_t w) {
+    while (!stop) {
+      const std::size_t i = next++;
+      if (i >= trials) return;
+      try {
+        counts[w].add(mission.run(seed + i, {}, false));
+      } catch (...) {
+        errors[w] = {i, std::current_exception()};
+        stop = true;
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (auto& t : threads) t.join();
+  const std::pair<std::size_t, std::exception_ptr>* first = nullptr;
+  for (const auto& e : errors)
+    if (e.second && (!first || e.first < first->first)) first = &e;
+  if (first) std::rethrow_exception(first->second);
+  for (const Counts& c : counts) {
+    total.successes += c.successes;
+    total.irrecoverable += c.irrecoverable;
+  }
+  return total;
+}
+
+}  // namespace
+
+ScenarioOutcome run_scenario(const Scenario& scenario, std::size_t trials, std::size_t jobs) {
   ScenarioOutcome o;
   o.scenario = &scenario;
   const Mission mission(scenario.mission);
   o.trials = std::max<std::size_t>(trials, 1);
-  for (std::size_t i = 0; i < o.trials; ++i) {
-    auto r = mission.run(scenario.seed + i, {}, i == 0);
-    if (r.success) ++o.successes;
-    if (r.irrecoverable) ++o.irrecoverable;
-    if (i == 0) o.first = std::move(r);
-  }
+  o.first = mission.run(scenario.seed, {}, true);
+  Counts counts;
+  counts.add(o.first);
+  const Counts others = run_other_trials(mission, scenario.seed, o.trials, jobs);
+  o.successes = counts.successes + others.successes;
+  o.irrecoverable = counts.irrecoverable + others.irrecoverable;
   o.success_rate = static_cast<double>(o.successes) / static_cast<double>(o.trials);
 
   const auto& e = scenario.expect;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "airet/harness/scenario.hpp"
 #include "support/run_cli.hpp"
@@ -26,6 +27,24 @@ std::vector<ExecutedAction> picks(const airet::harness::MissionResult& r) {
   for (const auto& a : r.actions)
     if (a.task == "pick") out.push_back(a);
   return out;
+}
+
+TEST(CaseStudies, TrialsOnThreadsGiveTheSameOutcome) {
+  // 4-B's trials differ (a fault that may or may not come), 1-A's tip the box: the counts and
+  // the first trial are the same one after the other and on three threads.
+  for (const char* id : {"1-A", "4-B"}) {
+    const auto scenario = load_scenario(source_path(std::string("scenarios/") + id + ".yaml"));
+    const auto one = run_scenario(scenario, 13, 1);
+    const auto three = run_scenario(scenario, 13, 3);
+    EXPECT_EQ(one.trials, 13u);
+    EXPECT_EQ(three.trials, 13u);
+    EXPECT_EQ(one.successes, three.successes) << id;
+    EXPECT_EQ(one.irrecoverable, three.irrecoverable) << id;
+    EXPECT_EQ(airet::harness::to_json(one.first).dump(),
+              airet::harness::to_json(three.first).dump())
+        << id;
+    EXPECT_EQ(one.first.events.size(), three.first.events.size()) << id;
+  }
 }
 
 TEST(CaseStudies, EveryScenarioMatchesTable6_1) {

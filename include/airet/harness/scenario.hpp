@@ -53,7 +53,9 @@ struct ScenarioOutcome {
 };
 
 // Runs `trials` seeded trials (seeds seed, seed+1, …) and compares the first with the expectation.
-ScenarioOutcome run_scenario(const Scenario& scenario, std::size_t trials);
+// The trials after the first run on `jobs` threads (0: one per hardware thread); they are
+// independent, so the outcome is the same for any number of threads.
+ScenarioOutcome run_scenario(const Scenario& scenario, std::size_t trials, std::size_t jobs = 1);
 
 // The `airet cases --json` document (ARCHITECTURE/issue contract).
 nlohmann::ordered_json cases_json(const std::vector<ScenarioOutcome>& outcomes);
