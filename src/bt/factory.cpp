@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -72,9 +74,49 @@ struct TreeExtent {
 }  // namespace
 
 struct BehaviorTreeFactory::Impl {
+  // The built-ins, registered once per process and shared, read only, by every factory.
+  struct Builtins {
+    std::map<std::string, NodeBuilder> builders;
+    std::map<std::string, TreeNodeManifest> manifests;
+    std::set<std::string> ids;
+  };
+  std::shared_ptr<const Builtins> base;  // null in the factory that registers the built-ins
+  // What was registered on this factory (the built-ins themselves in that one factory).
   std::map<std::string, NodeBuilder> builders;
   std::map<std::string, TreeNodeManifest> manifests;
-  std::set<std::string> builtins;
+  std::set<std::string> builtins;  // the built-ins' ids in that factory
+  // manifests() with the built-ins: made when asked for, forgotten when a registration changes.
+  mutable std::mutex all_mutex;
+  mutable std::optional<std::map<std::string, TreeNodeManifest>> all_manifests;
+
+  const TreeNodeManifest* find_manifest(const std::string& id) const {
+    if (auto it = manifests.find(id); it != manifests.end()) return &it->second;
+    if (base)
+      if (auto it = base->manifests.find(id); it != base->manifests.end()) return &it->second;
+    return nullptr;
+  }
+  const NodeBuilder& builder(const std::string& id) const {
+    if (auto it = builders.find(id); it != builders.end()) return it->second;
+    if (base) return base->builders.at(id);
+    return builders.at(id);  // throws std::out_of_range, as before
+  }
+  bool has_builder(const std::string& id) const {
+    return builders.count(id) != 0 || (base && base->builders.count(id) != 0);
+  }
+  const std::set<std::string>& builtin_ids() const { return base ? base->ids : builtins; }
+  void registrations_changed() {
+    std::lock_guard<std::mutex> lock(all_mutex);
+    all_manifests.reset();
+  }
+  const std::map<std::string, TreeNodeManifest>& every_manifest() const {
+    if (!base) return manifests;
+    std::lock_guard<std::mutex> lock(all_mutex);
+    if (!all_manifests) {
+      all_manifests = base->manifests;
+      for (const auto& [id, m] : manifests) all_manifests->insert_or_assign(id, m);
+    }
+    return *all_manifests;
+  }
   std::shared_ptr<ScriptingEnums> enums = std::make_shared<ScriptingEnums>();
   std::map<std::string, LoadedTree> trees;
   std::map<std::string, TreeNodeManifest> subtree_models;
@@ -284,9 +326,9 @@ void BehaviorTreeFactory::Impl::validateNode(const tinyxml2::XMLElement* el,
     }
     return;
   }
-  auto mit = manifests.find(id);
-  if (mit == manifests.end()) fail(file, line, "unknown node ID \"" + id + "\"");
-  const TreeNodeManifest& m = mit->second;
+  const TreeNodeManifest* found = find_manifest(id);
+  if (found == nullptr) fail(file, line, "unknown node ID \"" + id + "\"");
+  const TreeNodeManifest& m = *found;
   // As in BT.CPP, the element of an explicit form (<Condition ID="AlwaysSuccess"/>) does not
   // have to match the registered kind: the ID decides.
   size_t lo = 0, hi = 0;
@@ -412,7 +454,7 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
   const int line = el->GetLineNum();
   std::string instance_name = el->Attribute("name") ? el->Attribute("name") : id;
   if (id == "SubTree" && !el->Attribute("name")) instance_name = el->Attribute("ID");
-  const TreeNodeManifest& m = manifests.at(id);
+  const TreeNodeManifest& m = tree.manifests_.at(id);
   if (tree.owned_.size() >= max_nodes)
     fail(file, line, "the tree has more than " + std::to_string(max_nodes) + " nodes (maximum)");
   NodeConfig config;
@@ -438,7 +480,7 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
   try {
     if (id == "SubTree") {
       for (auto& [k, v] : remap) config.input_ports[k] = v;
-      node = builders.at(id)(instance_name, config);
+      node = builder(id)(instance_name, config);
       static_cast<SubTreeNode*>(node.get())->setSubtreeID(el->Attribute("ID"));
     } else {
       for (const auto& [port_name, info] : m.ports) {
@@ -479,7 +521,7 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
             isBlackboardPointer(info.defaultValueString()))
           config.output_ports[k] = info.defaultValueString();
       }
-      node = builders.at(id)(instance_name, config);
+      node = builder(id)(instance_name, config);
     }
     node->setRegistrationID(id);
     node->setContext(tree.context_);
@@ -602,7 +644,8 @@ Tree BehaviorTreeFactory::Impl::instantiate(const std::string& requested, Blackb
   std::map<std::string, TreeExtent> memo;
   measure(id, 0, stack, memo);
   Tree tree;
-  tree.manifests_ = manifests;
+  if (base) tree.manifests_ = base->manifests;
+  for (const auto& [mid, m] : manifests) tree.manifests_.insert_or_assign(mid, m);
   if (!bb) bb = Blackboard::create();
   createSubtree(tree, id, "", bb, nullptr);
   return tree;
@@ -613,46 +656,53 @@ namespace {
 thread_local bool registering_builtins = false;
 }  // namespace
 
-// The built-ins are registered once, in a factory kept for the process's lifetime; every other
-// factory starts from a copy of its registrations (a mission makes a factory per trial).
+// The built-ins are registered once per process; every factory shares them, read only, and
+// keeps what is registered on it apart (a mission makes a factory per trial).
 BehaviorTreeFactory::BehaviorTreeFactory() : impl_(std::make_unique<Impl>()) {
   if (registering_builtins) {
     registerBuiltinNodes(*this);
     for (const auto& [id, m] : impl_->manifests) impl_->builtins.insert(id);
     return;
   }
-  static const std::unique_ptr<const BehaviorTreeFactory> builtins = [] {
+  static const std::shared_ptr<const Impl::Builtins> builtins = [] {
     struct Registering {
       Registering() { registering_builtins = true; }
       ~Registering() { registering_builtins = false; }
       Registering(const Registering&) = delete;
       Registering& operator=(const Registering&) = delete;
-    } registering;
-    return std::make_unique<const BehaviorTreeFactory>();
+    };
+    std::unique_ptr<BehaviorTreeFactory> factory;
+    {
+      const Registering registering;
+      factory = std::make_unique<BehaviorTreeFactory>();
+    }
+    auto shared = std::make_shared<Impl::Builtins>();
+    shared->builders = std::move(factory->impl_->builders);
+    shared->manifests = std::move(factory->impl_->manifests);
+    shared->ids = std::move(factory->impl_->builtins);
+    return std::shared_ptr<const Impl::Builtins>(std::move(shared));
   }();
-  const Impl& from = *builtins->impl_;
-  impl_->builders = from.builders;
-  impl_->manifests = from.manifests;
-  impl_->builtins = from.builtins;
-  *impl_->enums = *from.enums;  // each factory has its own enums
+  impl_->base = builtins;
 }
 BehaviorTreeFactory::~BehaviorTreeFactory() = default;
 
 void BehaviorTreeFactory::registerBuilder(TreeNodeManifest manifest, NodeBuilder builder) {
   const std::string id = manifest.registration_ID;
-  if (impl_->builders.count(id)) throw LogicError("ID [" + id + "] already registered");
+  if (impl_->has_builder(id)) throw LogicError("ID [" + id + "] already registered");
   if (const std::string bad = badModelName(id); !bad.empty())
     throw LogicError("cannot register a node with " + bad);
   for (const auto& [port, info] : manifest.ports)
     if (!isValidPortDeclaration(port)) throw LogicError(portDeclarationError(id, port));
   impl_->builders[id] = std::move(builder);
   impl_->manifests[id] = std::move(manifest);
+  impl_->registrations_changed();
 }
 
 bool BehaviorTreeFactory::unregisterBuilder(const std::string& id) {
-  if (impl_->builtins.count(id))
+  if (impl_->builtin_ids().count(id))
     throw LogicError("You can not remove the builtin node [" + id + "]");
   impl_->manifests.erase(id);
+  impl_->registrations_changed();
   return impl_->builders.erase(id) > 0;
 }
 
@@ -737,10 +787,10 @@ Tree BehaviorTreeFactory::createTreeFromFile(const std::filesystem::path& path,
 }
 
 const std::map<std::string, TreeNodeManifest>& BehaviorTreeFactory::manifests() const {
-  return impl_->manifests;
+  return impl_->every_manifest();
 }
 const std::set<std::string>& BehaviorTreeFactory::builtinNodes() const {
-  return impl_->builtins;
+  return impl_->builtin_ids();
 }
 const std::map<std::string, TreeNodeManifest>& BehaviorTreeFactory::subtreeModels() const {
   return impl_->subtree_models;
