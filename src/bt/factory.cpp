@@ -77,7 +77,7 @@ struct BehaviorTreeFactory::Impl {
   // The built-ins, registered once per process and shared, read only, by every factory.
   struct Builtins {
     std::map<std::string, NodeBuilder> builders;
-    std::map<std::string, TreeNodeManifest> manifests;
+    std::shared_ptr<const std::map<std::string, TreeNodeManifest>> manifests;  // never null
     std::set<std::string> ids;
   };
   std::shared_ptr<const Builtins> base;  // null in the factory that registers the built-ins
@@ -92,7 +92,7 @@ struct BehaviorTreeFactory::Impl {
   const TreeNodeManifest* find_manifest(const std::string& id) const {
     if (auto it = manifests.find(id); it != manifests.end()) return &it->second;
     if (base)
-      if (auto it = base->manifests.find(id); it != base->manifests.end()) return &it->second;
+      if (auto it = base->manifests->find(id); it != base->manifests->end()) return &it->second;
     return nullptr;
   }
   const NodeBuilder& builder(const std::string& id) const {
@@ -104,6 +104,12 @@ struct BehaviorTreeFactory::Impl {
     return builders.count(id) != 0 || (base && base->builders.count(id) != 0);
   }
   const std::set<std::string>& builtin_ids() const { return base ? base->ids : builtins; }
+  // The manifest of `id` in the tree (its own, else the built-ins'), which outlives its nodes.
+  static const TreeNodeManifest& manifest_in(const Tree& tree, const std::string& id) {
+    if (auto it = tree.manifests_.find(id); it != tree.manifests_.end()) return it->second;
+    if (tree.builtin_manifests_) return tree.builtin_manifests_->at(id);
+    return tree.manifests_.at(id);  // throws std::out_of_range, as before
+  }
   void registrations_changed() {
     std::lock_guard<std::mutex> lock(all_mutex);
     all_manifests.reset();
@@ -112,7 +118,7 @@ struct BehaviorTreeFactory::Impl {
     if (!base) return manifests;
     std::lock_guard<std::mutex> lock(all_mutex);
     if (!all_manifests) {
-      all_manifests = base->manifests;
+      all_manifests = *base->manifests;
       for (const auto& [id, m] : manifests) all_manifests->insert_or_assign(id, m);
     }
     return *all_manifests;
@@ -454,13 +460,13 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
   const int line = el->GetLineNum();
   std::string instance_name = el->Attribute("name") ? el->Attribute("name") : id;
   if (id == "SubTree" && !el->Attribute("name")) instance_name = el->Attribute("ID");
-  const TreeNodeManifest& m = tree.manifests_.at(id);
+  const TreeNodeManifest& m = manifest_in(tree, id);
   if (tree.owned_.size() >= max_nodes)
     fail(file, line, "the tree has more than " + std::to_string(max_nodes) + " nodes (maximum)");
   NodeConfig config;
   config.blackboard = subtree.blackboard;
   config.enums = enums;
-  config.manifest = &tree.manifests_.at(id);
+  config.manifest = &m;
   config.uid = tree.next_uid_++;
   config.path = prefix + instance_name;
   // An unnamed SubTree's path is BT.CPP's ID::uid, unique per instance (Groot2, .btlog).
@@ -644,8 +650,8 @@ Tree BehaviorTreeFactory::Impl::instantiate(const std::string& requested, Blackb
   std::map<std::string, TreeExtent> memo;
   measure(id, 0, stack, memo);
   Tree tree;
-  if (base) tree.manifests_ = base->manifests;
-  for (const auto& [mid, m] : manifests) tree.manifests_.insert_or_assign(mid, m);
+  if (base) tree.builtin_manifests_ = base->manifests;
+  tree.manifests_ = manifests;
   if (!bb) bb = Blackboard::create();
   createSubtree(tree, id, "", bb, nullptr);
   return tree;
@@ -678,7 +684,8 @@ BehaviorTreeFactory::BehaviorTreeFactory() : impl_(std::make_unique<Impl>()) {
     }
     auto shared = std::make_shared<Impl::Builtins>();
     shared->builders = std::move(factory->impl_->builders);
-    shared->manifests = std::move(factory->impl_->manifests);
+    shared->manifests = std::make_shared<const std::map<std::string, TreeNodeManifest>>(
+        std::move(factory->impl_->manifests));
     shared->ids = std::move(factory->impl_->builtins);
     return std::shared_ptr<const Impl::Builtins>(std::move(shared));
   }();
@@ -797,6 +804,17 @@ const std::map<std::string, TreeNodeManifest>& BehaviorTreeFactory::subtreeModel
 }
 
 // ---------------- Tree ----------------
+
+const std::map<std::string, TreeNodeManifest>& Tree::manifests() const {
+  if (!builtin_manifests_) return manifests_;
+  std::lock_guard<std::mutex> lock(*all_manifests_mutex_);
+  if (!all_manifests_) {
+    auto all = std::make_shared<std::map<std::string, TreeNodeManifest>>(*builtin_manifests_);
+    for (const auto& [id, m] : manifests_) all->insert_or_assign(id, m);
+    all_manifests_ = std::move(all);
+  }
+  return *all_manifests_;
+}
 
 Tree::~Tree() {
   if (!subtrees_.empty()) {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -55,7 +56,8 @@ class Tree {
   // Every node, in creation order (uid order).
   std::vector<TreeNode*> nodes() const;
   TreeNode* nodeByUID(uint16_t uid) const;
-  const std::map<std::string, TreeNodeManifest>& manifests() const { return manifests_; }
+  // The manifest of every node type the factory knew when it made the tree.
+  const std::map<std::string, TreeNodeManifest>& manifests() const;
 
   // Status-change observers (used by the loggers); returns an id for removeObserver().
   int addObserver(TreeContext::StatusCallback callback);
@@ -66,7 +68,12 @@ class Tree {
   friend class XMLParser;
   std::vector<std::unique_ptr<TreeNode>> owned_;
   std::vector<std::shared_ptr<Subtree>> subtrees_;
+  // The built-ins' manifests, shared by every tree, and the others' (what manifests() merges,
+  // when first asked, into all_manifests_).
+  std::shared_ptr<const std::map<std::string, TreeNodeManifest>> builtin_manifests_;
   std::map<std::string, TreeNodeManifest> manifests_;
+  mutable std::shared_ptr<const std::map<std::string, TreeNodeManifest>> all_manifests_;
+  std::unique_ptr<std::mutex> all_manifests_mutex_ = std::make_unique<std::mutex>();
   std::shared_ptr<TreeContext> context_ = std::make_shared<TreeContext>();
   uint16_t next_uid_ = 1;
 };
