@@ -85,7 +85,7 @@ struct BehaviorTreeFactory::Impl {
   std::map<std::string, NodeBuilder> builders;
   std::map<std::string, TreeNodeManifest> manifests;
   std::set<std::string> builtins;  // the built-ins' ids in that factory
-  // manifests() with the built-ins: made when asked for, forgotten when a registration changes.
+  // manifests() with the built-ins: made when first asked for.
   mutable std::mutex all_mutex;
   mutable std::optional<std::map<std::string, TreeNodeManifest>> all_manifests;
 
@@ -110,17 +110,20 @@ struct BehaviorTreeFactory::Impl {
     if (tree.builtin_manifests_) return tree.builtin_manifests_->at(id);
     return tree.manifests_.at(id);  // throws std::out_of_range, as before
   }
+  // A merged map already handed out is made again in place, so that a reference to it sees
+  // every registration, as a reference to the factory's own map did.
+  void merge_into(std::map<std::string, TreeNodeManifest>& all) const {
+    all = *base->manifests;
+    for (const auto& [id, m] : manifests) all.insert_or_assign(id, m);
+  }
   void registrations_changed() {
     std::lock_guard<std::mutex> lock(all_mutex);
-    all_manifests.reset();
+    if (all_manifests) merge_into(*all_manifests);
   }
   const std::map<std::string, TreeNodeManifest>& every_manifest() const {
     if (!base) return manifests;
     std::lock_guard<std::mutex> lock(all_mutex);
-    if (!all_manifests) {
-      all_manifests = *base->manifests;
-      for (const auto& [id, m] : manifests) all_manifests->insert_or_assign(id, m);
-    }
+    if (!all_manifests) merge_into(all_manifests.emplace());
     return *all_manifests;
   }
   std::shared_ptr<ScriptingEnums> enums = std::make_shared<ScriptingEnums>();

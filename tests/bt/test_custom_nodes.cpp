@@ -150,3 +150,24 @@ TEST(CustomNodes, PortTypeConflictIsALoadError) {
                            "<MoveArm cycles=\"{x}\"/></Sequence></BehaviorTree></root>"),
       RuntimeError);
 }
+
+TEST(CustomNodes, ManifestsListBuiltInsAndRegistrationsMadeLater) {
+  // Factories share the built-ins; manifests() lists them with the factory's own nodes, and a
+  // reference taken before a registration or removal sees it.
+  BehaviorTreeFactory f;
+  const auto& manifests = f.manifests();
+  EXPECT_TRUE(manifests.contains("Sequence"));
+  EXPECT_FALSE(manifests.contains("Later"));
+  f.registerSimpleAction("Later", [](TreeNode&) { return NodeStatus::SUCCESS; });
+  EXPECT_TRUE(manifests.contains("Later"));
+  EXPECT_TRUE(manifests.contains("Sequence"));
+  EXPECT_THROW(f.registerSimpleAction("Sequence", [](TreeNode&) { return NodeStatus::SUCCESS; }),
+               LogicError);
+  EXPECT_THROW(f.unregisterBuilder("Sequence"), LogicError);
+  EXPECT_TRUE(f.unregisterBuilder("Later"));
+  EXPECT_FALSE(manifests.contains("Later"));
+  BehaviorTreeFactory other;  // another factory does not see this one's nodes
+  f.registerSimpleAction("Mine", [](TreeNode&) { return NodeStatus::SUCCESS; });
+  EXPECT_FALSE(other.manifests().contains("Mine"));
+  EXPECT_EQ(other.builtinNodes(), f.builtinNodes());
+}
