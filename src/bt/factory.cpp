@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -72,9 +74,58 @@ struct TreeExtent {
 }  // namespace
 
 struct BehaviorTreeFactory::Impl {
+  // The built-ins, registered once per process and shared, read only, by every factory.
+  struct Builtins {
+    std::map<std::string, NodeBuilder> builders;
+    std::shared_ptr<const std::map<std::string, TreeNodeManifest>> manifests;  // never null
+    std::set<std::string> ids;
+  };
+  std::shared_ptr<const Builtins> base;  // null in the factory that registers the built-ins
+  // What was registered on this factory (the built-ins themselves in that one factory).
   std::map<std::string, NodeBuilder> builders;
   std::map<std::string, TreeNodeManifest> manifests;
-  std::set<std::string> builtins;
+  std::set<std::string> builtins;  // the built-ins' ids in that factory
+  // manifests() with the built-ins: made when first asked for.
+  mutable std::mutex all_mutex;
+  mutable std::optional<std::map<std::string, TreeNodeManifest>> all_manifests;
+
+  const TreeNodeManifest* find_manifest(const std::string& id) const {
+    if (auto it = manifests.find(id); it != manifests.end()) return &it->second;
+    if (base)
+      if (auto it = base->manifests->find(id); it != base->manifests->end()) return &it->second;
+    return nullptr;
+  }
+  const NodeBuilder& builder(const std::string& id) const {
+    if (auto it = builders.find(id); it != builders.end()) return it->second;
+    if (base) return base->builders.at(id);
+    return builders.at(id);  // throws std::out_of_range, as before
+  }
+  bool has_builder(const std::string& id) const {
+    return builders.count(id) != 0 || (base && base->builders.count(id) != 0);
+  }
+  const std::set<std::string>& builtin_ids() const { return base ? base->ids : builtins; }
+  // The manifest of `id` in the tree (its own, else the built-ins'), which outlives its nodes.
+  static const TreeNodeManifest& manifest_in(const Tree& tree, const std::string& id) {
+    if (auto it = tree.manifests_.find(id); it != tree.manifests_.end()) return it->second;
+    if (tree.builtin_manifests_) return tree.builtin_manifests_->at(id);
+    return tree.manifests_.at(id);  // throws std::out_of_range, as before
+  }
+  // A merged map already handed out is made again in place, so that a reference to it sees
+  // every registration, as a reference to the factory's own map did.
+  void merge_into(std::map<std::string, TreeNodeManifest>& all) const {
+    all = *base->manifests;
+    for (const auto& [id, m] : manifests) all.insert_or_assign(id, m);
+  }
+  void registrations_changed() {
+    std::lock_guard<std::mutex> lock(all_mutex);
+    if (all_manifests) merge_into(*all_manifests);
+  }
+  const std::map<std::string, TreeNodeManifest>& every_manifest() const {
+    if (!base) return manifests;
+    std::lock_guard<std::mutex> lock(all_mutex);
+    if (!all_manifests) merge_into(all_manifests.emplace());
+    return *all_manifests;
+  }
   std::shared_ptr<ScriptingEnums> enums = std::make_shared<ScriptingEnums>();
   std::map<std::string, LoadedTree> trees;
   std::map<std::string, TreeNodeManifest> subtree_models;
@@ -284,9 +335,9 @@ void BehaviorTreeFactory::Impl::validateNode(const tinyxml2::XMLElement* el,
     }
     return;
   }
-  auto mit = manifests.find(id);
-  if (mit == manifests.end()) fail(file, line, "unknown node ID \"" + id + "\"");
-  const TreeNodeManifest& m = mit->second;
+  const TreeNodeManifest* found = find_manifest(id);
+  if (found == nullptr) fail(file, line, "unknown node ID \"" + id + "\"");
+  const TreeNodeManifest& m = *found;
   // As in BT.CPP, the element of an explicit form (<Condition ID="AlwaysSuccess"/>) does not
   // have to match the registered kind: the ID decides.
   size_t lo = 0, hi = 0;
@@ -412,13 +463,13 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
   const int line = el->GetLineNum();
   std::string instance_name = el->Attribute("name") ? el->Attribute("name") : id;
   if (id == "SubTree" && !el->Attribute("name")) instance_name = el->Attribute("ID");
-  const TreeNodeManifest& m = manifests.at(id);
+  const TreeNodeManifest& m = manifest_in(tree, id);
   if (tree.owned_.size() >= max_nodes)
     fail(file, line, "the tree has more than " + std::to_string(max_nodes) + " nodes (maximum)");
   NodeConfig config;
   config.blackboard = subtree.blackboard;
   config.enums = enums;
-  config.manifest = &tree.manifests_.at(id);
+  config.manifest = &m;
   config.uid = tree.next_uid_++;
   config.path = prefix + instance_name;
   // An unnamed SubTree's path is BT.CPP's ID::uid, unique per instance (Groot2, .btlog).
@@ -438,7 +489,7 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
   try {
     if (id == "SubTree") {
       for (auto& [k, v] : remap) config.input_ports[k] = v;
-      node = builders.at(id)(instance_name, config);
+      node = builder(id)(instance_name, config);
       static_cast<SubTreeNode*>(node.get())->setSubtreeID(el->Attribute("ID"));
     } else {
       for (const auto& [port_name, info] : m.ports) {
@@ -479,7 +530,7 @@ TreeNode* BehaviorTreeFactory::Impl::createNode(Tree& tree, Tree::Subtree& subtr
             isBlackboardPointer(info.defaultValueString()))
           config.output_ports[k] = info.defaultValueString();
       }
-      node = builders.at(id)(instance_name, config);
+      node = builder(id)(instance_name, config);
     }
     node->setRegistrationID(id);
     node->setContext(tree.context_);
@@ -602,33 +653,66 @@ Tree BehaviorTreeFactory::Impl::instantiate(const std::string& requested, Blackb
   std::map<std::string, TreeExtent> memo;
   measure(id, 0, stack, memo);
   Tree tree;
+  if (base) tree.builtin_manifests_ = base->manifests;
   tree.manifests_ = manifests;
   if (!bb) bb = Blackboard::create();
   createSubtree(tree, id, "", bb, nullptr);
   return tree;
 }
 
+namespace {
+// Set while the one factory that registers the built-ins itself is being made.
+thread_local bool registering_builtins = false;
+}  // namespace
+
+// The built-ins are registered once per process; every factory shares them, read only, and
+// keeps what is registered on it apart (a mission makes a factory per trial).
 BehaviorTreeFactory::BehaviorTreeFactory() : impl_(std::make_unique<Impl>()) {
-  registerBuiltinNodes(*this);
-  for (const auto& [id, m] : impl_->manifests) impl_->builtins.insert(id);
+  if (registering_builtins) {
+    registerBuiltinNodes(*this);
+    for (const auto& [id, m] : impl_->manifests) impl_->builtins.insert(id);
+    return;
+  }
+  static const std::shared_ptr<const Impl::Builtins> builtins = [] {
+    struct Registering {
+      Registering() { registering_builtins = true; }
+      ~Registering() { registering_builtins = false; }
+      Registering(const Registering&) = delete;
+      Registering& operator=(const Registering&) = delete;
+    };
+    std::unique_ptr<BehaviorTreeFactory> factory;
+    {
+      const Registering registering;
+      factory = std::make_unique<BehaviorTreeFactory>();
+    }
+    auto shared = std::make_shared<Impl::Builtins>();
+    shared->builders = std::move(factory->impl_->builders);
+    shared->manifests = std::make_shared<const std::map<std::string, TreeNodeManifest>>(
+        std::move(factory->impl_->manifests));
+    shared->ids = std::move(factory->impl_->builtins);
+    return std::shared_ptr<const Impl::Builtins>(std::move(shared));
+  }();
+  impl_->base = builtins;
 }
 BehaviorTreeFactory::~BehaviorTreeFactory() = default;
 
 void BehaviorTreeFactory::registerBuilder(TreeNodeManifest manifest, NodeBuilder builder) {
   const std::string id = manifest.registration_ID;
-  if (impl_->builders.count(id)) throw LogicError("ID [" + id + "] already registered");
+  if (impl_->has_builder(id)) throw LogicError("ID [" + id + "] already registered");
   if (const std::string bad = badModelName(id); !bad.empty())
     throw LogicError("cannot register a node with " + bad);
   for (const auto& [port, info] : manifest.ports)
     if (!isValidPortDeclaration(port)) throw LogicError(portDeclarationError(id, port));
   impl_->builders[id] = std::move(builder);
   impl_->manifests[id] = std::move(manifest);
+  impl_->registrations_changed();
 }
 
 bool BehaviorTreeFactory::unregisterBuilder(const std::string& id) {
-  if (impl_->builtins.count(id))
+  if (impl_->builtin_ids().count(id))
     throw LogicError("You can not remove the builtin node [" + id + "]");
   impl_->manifests.erase(id);
+  impl_->registrations_changed();
   return impl_->builders.erase(id) > 0;
 }
 
@@ -713,16 +797,27 @@ Tree BehaviorTreeFactory::createTreeFromFile(const std::filesystem::path& path,
 }
 
 const std::map<std::string, TreeNodeManifest>& BehaviorTreeFactory::manifests() const {
-  return impl_->manifests;
+  return impl_->every_manifest();
 }
 const std::set<std::string>& BehaviorTreeFactory::builtinNodes() const {
-  return impl_->builtins;
+  return impl_->builtin_ids();
 }
 const std::map<std::string, TreeNodeManifest>& BehaviorTreeFactory::subtreeModels() const {
   return impl_->subtree_models;
 }
 
 // ---------------- Tree ----------------
+
+const std::map<std::string, TreeNodeManifest>& Tree::manifests() const {
+  if (!builtin_manifests_) return manifests_;
+  std::lock_guard<std::mutex> lock(*all_manifests_mutex_);
+  if (!all_manifests_) {
+    auto all = std::make_shared<std::map<std::string, TreeNodeManifest>>(*builtin_manifests_);
+    for (const auto& [id, m] : manifests_) all->insert_or_assign(id, m);
+    all_manifests_ = std::move(all);
+  }
+  return *all_manifests_;
+}
 
 Tree::~Tree() {
   if (!subtrees_.empty()) {
