@@ -211,6 +211,9 @@ class Agent:
         self.F = None
         self.latest_belief = None
         self._core = _AgentCore(self)  # validates the model: ValueError naming the array
+        # The step's three engine calls without pybind11's per-call dispatch (same behaviour).
+        self._core_infer_states, self._core_infer_policies, self._core_sample_action = \
+            self._core._fast_methods()
         if save_belief_hist:
             self.qs_hist = []
             self.q_pi_hist = []
@@ -258,7 +261,7 @@ class Agent:
         if self.inference_algo == "MMP":
             qs = self._infer_states_mmp(observation)
         else:
-            qs = self._core.infer_states(self, observation)
+            qs = self._core_infer_states(self, observation)
         if self.save_belief_hist:
             self.qs_hist.append(qs)
         return qs
@@ -306,7 +309,7 @@ class Agent:
                 raise ValueError("infer_policies: call infer_states() first (MMP needs F)")
             result = self._core.infer_policies_mmp(self, self.get_future_qs(), self.F)
         else:
-            result = self._core.infer_policies(self)  # (q_pi, G)
+            result = self._core_infer_policies(self)  # (q_pi, G)
         if self.save_belief_hist:
             self.q_pi_hist.append(result[0])
             if self.inference_algo == "MMP" and len(self.q_pi_hist) > self.inference_horizon:
@@ -326,7 +329,7 @@ class Agent:
                                           self.sampling_mode, self.alpha)
             self.action = action
         else:
-            action = self._core.sample_action(self)
+            action = self._core_sample_action(self)
         self.step_time()
         return action
 

@@ -135,9 +135,13 @@ PyObject* new_vector(py::ssize_t n, int type_num) {
 }
 }  // namespace
 
+py::array_t<double> new_float_vector(py::ssize_t n) {
+  return py::reinterpret_steal<py::array_t<double>>(
+      new_vector(n, py::detail::npy_api::NPY_DOUBLE_));
+}
+
 py::array_t<double> to_numpy(const Vector& v) {
-  auto out = py::reinterpret_steal<py::array_t<double>>(
-      new_vector(v.size(), py::detail::npy_api::NPY_DOUBLE_));
+  auto out = new_float_vector(v.size());
   std::copy(v.data(), v.data() + v.size(), out.mutable_data());
   return out;
 }

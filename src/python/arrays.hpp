@@ -34,6 +34,8 @@ std::vector<Vector> vectors_from_python(const pybind11::handle& obj, const char*
 // (pymdp's actions are float arrays).
 std::vector<int> ints_from_python(const pybind11::handle& obj, const char* name);
 
+// A new uninitialised 1-D float64 array of n entries.
+pybind11::array_t<double> new_float_vector(pybind11::ssize_t n);
 pybind11::array_t<double> to_numpy(const Vector& v);
 pybind11::array_t<double> A_to_numpy(const Matrix& A, int num_obs,
                                      const std::vector<int>& num_states);

@@ -256,7 +256,7 @@ class AgentCore {
       sync(agent, acted ? kReadsB : kReadsD, &obs);
     }
     read_inference_params(agent);
-    const auto prev = current_qs(agent);
+    const auto& prev = current_qs(agent);
     const auto action = current_action(agent);
     const std::vector<inf::Vector> prior =
         action ? inf::predict_states(model_.B, prev, *action) : model_.D;
@@ -284,7 +284,7 @@ class AgentCore {
     // What the policy evaluation reads: A, B, C, E, and pA, pB for their information gain.
     sync(agent, kReadsA | kReadsB | kReadsC | kReadsE |
                     (params_.use_param_info_gain ? kReadsPA | kReadsPB : 0u));
-    const auto qs = current_qs(agent);
+    const auto& qs = current_qs(agent);
     inf::PolicyPosterior post;
     if (policies_.size() >= kReleaseGilPolicies) {
       py::gil_scoped_release release;
@@ -311,7 +311,7 @@ class AgentCore {
     const inf::ActionChoice choice =
         inf::select_action(q_pi_, policies_, model_.num_controls, params_, rng_);
     action_ = choice.action;
-    py::array_t<double> a(static_cast<py::ssize_t>(choice.action.size()));
+    py::array_t<double> a = new_float_vector(static_cast<py::ssize_t>(choice.action.size()));
     for (std::size_t f = 0; f < choice.action.size(); ++f) a.mutable_data()[f] = choice.action[f];
     action_obj_ = a;
     agent.attr(AIRET_NAME("action")) = action_obj_;
@@ -764,6 +764,86 @@ class AgentCore {
   std::atomic<std::thread::id> owner_{};
 };
 
+// The three calls of a step (infer_states, infer_policies, sample_action) as METH_FASTCALL
+// functions bound to one _AgentCore: pybind11's dispatcher (overload resolution, argument casters,
+// a type lookup per call) costs about as much again as the rest of a call's binding. Each function
+// is bound to a capsule that holds the _AgentCore object (a strong reference) and its pointer.
+constexpr const char* kCoreCapsule = "airet._AgentCore";
+
+struct BoundCore {
+  py::object owner;  // the _AgentCore Python object: keeps `core` alive
+  AgentCore* core;
+};
+
+AgentCore& bound_core(PyObject* capsule) {
+  return *static_cast<BoundCore*>(PyCapsule_GetPointer(capsule, kCoreCapsule))->core;
+}
+
+// Runs fn (which returns a new reference) and turns a C++ exception into the Python error pybind11
+// would raise for it.
+template <class F>
+PyObject* guarded(F&& fn) noexcept {
+  try {
+    return std::forward<F>(fn)();
+  } catch (...) {
+    set_python_error(std::current_exception());
+    return nullptr;
+  }
+}
+
+void expect_args(Py_ssize_t nargs, Py_ssize_t n, const char* signature) {
+  if (nargs != n) throw py::type_error(std::string("_AgentCore.") + signature);
+}
+
+PyObject* fast_infer_states(PyObject* capsule, PyObject* const* args, Py_ssize_t nargs) {
+  return guarded([&] {
+    expect_args(nargs, 2, "infer_states(agent, observation)");
+    return bound_core(capsule).infer_states(args[0], args[1]).release().ptr();
+  });
+}
+
+PyObject* fast_infer_policies(PyObject* capsule, PyObject* const* args, Py_ssize_t nargs) {
+  return guarded([&] {
+    expect_args(nargs, 1, "infer_policies(agent)");
+    return bound_core(capsule).infer_policies(args[0]).release().ptr();
+  });
+}
+
+PyObject* fast_sample_action(PyObject* capsule, PyObject* const* args, Py_ssize_t nargs) {
+  return guarded([&] {
+    expect_args(nargs, 1, "sample_action(agent)");
+    return bound_core(capsule).sample_action(args[0]).release().ptr();
+  });
+}
+
+// Static: a PyCFunction keeps a pointer to its PyMethodDef.
+PyMethodDef kFastMethods[] = {
+    {"infer_states", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(fast_infer_states)),
+     METH_FASTCALL, "infer_states(agent, observation) -> qs"},
+    {"infer_policies",
+     reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(fast_infer_policies)),
+     METH_FASTCALL, "infer_policies(agent) -> (q_pi, G)"},
+    {"sample_action",
+     reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(fast_sample_action)), METH_FASTCALL,
+     "sample_action(agent) -> action"},
+};
+
+// (infer_states, infer_policies, sample_action) bound to `self`, an _AgentCore.
+py::tuple fast_methods(const py::object& self) {
+  auto bound = std::make_unique<BoundCore>(BoundCore{self, self.cast<AgentCore*>()});
+  py::capsule capsule(bound.get(), kCoreCapsule, [](PyObject* c) {
+    delete static_cast<BoundCore*>(PyCapsule_GetPointer(c, kCoreCapsule));
+  });
+  bound.release();  // owned by the capsule
+  py::tuple out(std::size(kFastMethods));
+  for (std::size_t i = 0; i < std::size(kFastMethods); ++i) {
+    PyObject* f = PyCFunction_NewEx(&kFastMethods[i], capsule.ptr(), nullptr);
+    if (!f) throw py::error_already_set();
+    PyTuple_SET_ITEM(out.ptr(), static_cast<Py_ssize_t>(i), f);  // steals f
+  }
+  return out;
+}
+
 double thread_cpu_us() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -803,6 +883,9 @@ void bind_inference(py::module_& m) {
       .def("update_A", &AgentCore::update_A)
       .def("update_B", &AgentCore::update_B)
       .def("update_D", &AgentCore::update_D)
+      .def("_fast_methods", &fast_methods,
+           "(infer_states, infer_policies, sample_action) as METH_FASTCALL functions of this core "
+           "(airet.Agent's per-step calls, without pybind11's dispatcher)")
       .def_property_readonly("rebuilds", &AgentCore::rebuilds,
                              "How often the model was (re)read from the agent's arrays");
 

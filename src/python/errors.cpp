@@ -8,6 +8,8 @@
 //   └── airet.TreeError              bt::RuntimeError / bt::LogicError (also RuntimeError)
 //
 #include <exception>
+#include <new>
+#include <stdexcept>
 
 #include "airet/bt/types.hpp"
 #include "airet/error.hpp"
@@ -69,25 +71,63 @@ void bind_errors(py::module_& m) {
   g_tree = make(m, "TreeError", py::make_tuple(py::handle(g_error), py::handle(PyExc_RuntimeError)),
                 "An invalid behaviour tree (FILE:LINE: what) or a runtime misuse of one.");
 
+  // Exceptions that are not the rooms' go on to pybind11's translators (rethrown).
   py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const knowledge::UnknownNameError& e) {
-      raise_with_names(g_unknown_name, e.what(), e.name(), e.suggestions());
-    } catch (const knowledge::KnowledgeError& e) {
-      PyErr_SetString(g_knowledge, e.what());
-    } catch (const reasoner::QueryError& e) {
-      raise_with_names(g_query, e.what(), e.name(), e.suggestions());
-    } catch (const inference::ModelError& e) {
-      PyErr_SetString(g_model, e.what());
-    } catch (const bt::RuntimeError& e) {
-      PyErr_SetString(g_tree, e.what());
-    } catch (const bt::LogicError& e) {
-      PyErr_SetString(g_tree, e.what());
-    } catch (const airet::Error& e) {  // every other room's error
-      PyErr_SetString(g_error, e.what());
-    }
+    if (!set_airet_error(p)) std::rethrow_exception(p);
   });
+}
+
+bool set_airet_error(const std::exception_ptr& p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const knowledge::UnknownNameError& e) {
+    raise_with_names(g_unknown_name, e.what(), e.name(), e.suggestions());
+  } catch (const knowledge::KnowledgeError& e) {
+    PyErr_SetString(g_knowledge, e.what());
+  } catch (const reasoner::QueryError& e) {
+    raise_with_names(g_query, e.what(), e.name(), e.suggestions());
+  } catch (const inference::ModelError& e) {
+    PyErr_SetString(g_model, e.what());
+  } catch (const bt::RuntimeError& e) {
+    PyErr_SetString(g_tree, e.what());
+  } catch (const bt::LogicError& e) {
+    PyErr_SetString(g_tree, e.what());
+  } catch (const airet::Error& e) {  // every other room's error
+    PyErr_SetString(g_error, e.what());
+  } catch (...) {
+    return false;
+  }
+  return true;
+}
+
+void set_python_error(const std::exception_ptr& p) {
+  if (set_airet_error(p)) return;
+  // pybind11's own exceptions, then its default translation of the standard ones.
+  try {
+    std::rethrow_exception(p);
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (const py::builtin_exception& e) {
+    e.set_error();
+  } catch (const std::bad_alloc& e) {
+    PyErr_SetString(PyExc_MemoryError, e.what());
+  } catch (const std::out_of_range& e) {
+    PyErr_SetString(PyExc_IndexError, e.what());
+  } catch (const std::overflow_error& e) {
+    PyErr_SetString(PyExc_OverflowError, e.what());
+  } catch (const std::domain_error& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const std::invalid_argument& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const std::length_error& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const std::range_error& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const std::exception& e) {
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+  } catch (...) {
+    PyErr_SetString(PyExc_RuntimeError, "unknown C++ exception");
+  }
 }
 
 }  // namespace airet::python
