@@ -178,6 +178,73 @@ py::array object_array(const std::vector<py::object>& items) {
   return out;
 }
 
+namespace {
+// Only the caller's reference (the pool's, or the holding object array's) and no weak reference.
+bool sole_reference(PyObject* o) {
+  if (Py_REFCNT(o) != 1) return false;
+  const Py_ssize_t offset = Py_TYPE(o)->tp_weaklistoffset;
+  return offset <= 0 ||
+         *reinterpret_cast<PyObject**>(reinterpret_cast<char*>(o) + offset) == nullptr;
+}
+
+// A writeable 1-D float64 array of n entries that owns its data; its buffer, or nullptr.
+double* float_vector_buffer(PyObject* o, py::ssize_t n) {
+  static const int float64 = py::dtype::of<double>().num();
+  if (!py::isinstance<py::array>(o)) return nullptr;
+  auto a = py::reinterpret_borrow<py::array>(o);
+  if (a.ndim() != 1 || a.shape(0) != n || !(a.flags() & py::array::c_style) || !a.writeable() ||
+      !a.owndata())
+    return nullptr;
+  const py::dtype d = a.dtype();
+  if (d.num() != float64 || d.byteorder() != '=') return nullptr;
+  return static_cast<double*>(a.mutable_data());
+}
+}  // namespace
+
+py::object& ResultPool::slot_for_new() {
+  py::object& slot = slots_[next_];
+  next_ = (next_ + 1) % kSlots;
+  return slot;
+}
+
+py::array_t<double> ResultPool::vector(const double* data, py::ssize_t n) {
+  for (py::object& slot : slots_)
+    if (slot && sole_reference(slot.ptr()))
+      if (double* buffer = float_vector_buffer(slot.ptr(), n)) {
+        std::copy(data, data + n, buffer);
+        return py::reinterpret_borrow<py::array_t<double>>(slot);
+      }
+  auto out = new_float_vector(n);
+  std::copy(data, data + n, out.mutable_data());
+  slot_for_new() = out;
+  return out;
+}
+
+py::array ResultPool::vectors(const std::vector<Vector>& vs) {
+  const auto n = vs.size();
+  for (py::object& slot : slots_) {
+    if (!slot || !sole_reference(slot.ptr())) continue;
+    if (!py::isinstance<py::array>(slot)) continue;
+    const auto a = py::reinterpret_borrow<py::array>(slot);
+    if (a.dtype().kind() != 'O' || a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(n) ||
+        !(a.flags() & py::array::c_style))
+      continue;
+    PyObject* const* items = static_cast<PyObject* const*>(a.data());
+    std::vector<double*> buffers(n);
+    bool fits = true;
+    for (std::size_t i = 0; i < n && fits; ++i)
+      fits = items[i] != nullptr && sole_reference(items[i]) &&
+             (buffers[i] = float_vector_buffer(items[i], vs[i].size())) != nullptr;
+    if (!fits) continue;
+    for (std::size_t i = 0; i < n; ++i)
+      std::copy(vs[i].data(), vs[i].data() + vs[i].size(), buffers[i]);
+    return py::reinterpret_borrow<py::array>(slot);
+  }
+  py::array out = object_array_of(vs);
+  slot_for_new() = out;
+  return out;
+}
+
 py::array object_array_of(const std::vector<Vector>& vs) {
   std::vector<py::object> items;
   items.reserve(vs.size());

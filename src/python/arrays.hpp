@@ -40,6 +40,26 @@ pybind11::array_t<double> to_numpy(const Vector& v);
 pybind11::array_t<double> A_to_numpy(const Matrix& A, int num_obs,
                                      const std::vector<int>& num_states);
 pybind11::array_t<double> B_to_numpy(const std::vector<Matrix>& B);
+// Result arrays made again in place once everyone else has dropped them. An airet.Agent step
+// returns new qs, q_pi, G and action arrays, as pymdp does, and making and freeing numpy arrays was
+// a large part of a step's binding cost. The pool keeps the last kSlots arrays it handed out; one
+// is reused only while the pool holds the one reference to it (and to each of its items) and no
+// weak reference, so no one can see it change. Otherwise a new array is made.
+class ResultPool {
+ public:
+  // A 1-D float64 array holding data[0..n).
+  pybind11::array_t<double> vector(const double* data, pybind11::ssize_t n);
+  pybind11::array_t<double> vector(const Vector& v) { return vector(v.data(), v.size()); }
+  // An object array of 1-D float64 arrays holding vs (pymdp's obj_array of beliefs).
+  pybind11::array vectors(const std::vector<Vector>& vs);
+
+ private:
+  static constexpr std::size_t kSlots = 2;  // the published array and the one before it
+  pybind11::object& slot_for_new();
+  pybind11::object slots_[kSlots];
+  std::size_t next_ = 0;
+};
+
 // An object array holding the given arrays (pymdp's obj_array).
 pybind11::array object_array(const std::vector<pybind11::object>& items);
 pybind11::array object_array_of(const std::vector<Vector>& vs);

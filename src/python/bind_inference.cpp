@@ -263,7 +263,7 @@ class AgentCore {
     inf::StateBelief belief =
         inf::infer_states(inf::log_likelihood(model_, obs), model_.num_states, prior, params_);
     qs_ = std::move(belief.qs);
-    qs_obj_ = object_array_of(qs_);
+    qs_obj_ = qs_pool_.vectors(qs_);
     agent.attr(AIRET_NAME("qs")) = qs_obj_;
     return qs_obj_;
   }
@@ -271,8 +271,8 @@ class AgentCore {
   // The policy posterior as pymdp leaves it: q_pi and G on the agent, and returned as a pair.
   py::tuple publish_policies(const py::handle& agent, const inf::PolicyPosterior& post) {
     q_pi_ = post.q_pi;
-    q_pi_obj_ = to_numpy(post.q_pi);
-    py::object G = to_numpy(post.neg_efe);
+    q_pi_obj_ = q_pi_pool_.vector(post.q_pi);
+    py::object G = G_pool_.vector(post.neg_efe);
     agent.attr(AIRET_NAME("q_pi")) = q_pi_obj_;
     agent.attr(AIRET_NAME("G")) = G;
     return py::make_tuple(q_pi_obj_, G);
@@ -311,9 +311,8 @@ class AgentCore {
     const inf::ActionChoice choice =
         inf::select_action(q_pi_, policies_, model_.num_controls, params_, rng_);
     action_ = choice.action;
-    py::array_t<double> a = new_float_vector(static_cast<py::ssize_t>(choice.action.size()));
-    for (std::size_t f = 0; f < choice.action.size(); ++f) a.mutable_data()[f] = choice.action[f];
-    action_obj_ = a;
+    const std::vector<double> action(choice.action.begin(), choice.action.end());
+    action_obj_ = action_pool_.vector(action.data(), static_cast<py::ssize_t>(action.size()));
     agent.attr(AIRET_NAME("action")) = action_obj_;
     return action_obj_;
   }
@@ -754,6 +753,8 @@ class AgentCore {
   py::object action_obj_;
   inf::Vector q_pi_;
   py::object q_pi_obj_;
+  // The per-step results, made again in place once the caller has dropped them.
+  ResultPool qs_pool_, q_pi_pool_, G_pool_, action_pool_;
   std::size_t rebuilds_ = 0;
   ParsedAttr<double> alpha_, gamma_;
   ParsedAttr<bool> use_utility_, use_states_info_gain_, use_param_info_gain_;

@@ -191,3 +191,46 @@ def test_in_place_edits_take_effect_at_the_next_call_that_reads_them():
     assert agent.qs is not kept
     for q, v in zip(kept, kept_values):
         np.testing.assert_array_equal(q, v)
+
+
+def test_results_the_caller_keeps_never_change():
+    # The engine makes a step's result arrays (qs and its items, q_pi, G, action) again in place
+    # once nobody else holds them: any that the caller keeps, by a variable, an item, a view or
+    # a weak reference, must keep its values while the agent goes on.
+    import weakref
+
+    A, B, _, _, _ = two_factor_model()
+    agent = airet.Agent(A=A, B=B, C=[np.array([0.0, 0.0, 2.0]), np.array([0.0, 1.0])])
+    observations = [[0, 0], [2, 1], [1, 0], [2, 0], [0, 1], [1, 1], [2, 1], [0, 0]]
+    kept, weak, firsts = [], [], []
+    for k, obs in enumerate(observations):
+        qs = agent.infer_states(obs)
+        q_pi, G = agent.infer_policies()
+        action = agent.sample_action()
+        firsts.append(qs[0].copy())
+        if k == 1:  # the arrays themselves
+            kept += [(x, x.copy()) for x in (q_pi, G, action)]
+            kept.append((qs, [q.copy() for q in qs]))
+        elif k == 2:  # only an item of qs, and a view of q_pi
+            kept += [(qs[1], qs[1].copy()), (q_pi[:], q_pi.copy())]
+        elif k == 3:  # weak references only
+            weak += [(weakref.ref(x), x.copy()) for x in (qs[0], q_pi, G, action)]
+            weak.append((weakref.ref(qs), [q.copy() for q in qs]))
+        del qs, q_pi, G, action
+    # The beliefs differ from step to step: an array made again in place would show it.
+    assert not all(np.allclose(firsts[0], f) for f in firsts[1:])
+    for x, values in kept:
+        if isinstance(values, list):
+            for q, v in zip(x, values):
+                np.testing.assert_array_equal(q, v)
+        else:
+            np.testing.assert_array_equal(x, values)
+    for ref, values in weak:
+        x = ref()
+        if x is None:
+            continue  # dropped by the engine: never reused
+        if isinstance(values, list):
+            for q, v in zip(x, values):
+                np.testing.assert_array_equal(q, v)
+        else:
+            np.testing.assert_array_equal(x, values)
