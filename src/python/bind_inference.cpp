@@ -768,8 +768,10 @@ class AgentCore {
 // The three calls of a step (infer_states, infer_policies, sample_action) as METH_FASTCALL
 // functions bound to one _AgentCore: pybind11's dispatcher (overload resolution, argument casters,
 // a type lookup per call) costs about as much again as the rest of a call's binding. Each function
-// is bound to a capsule that holds the _AgentCore object (a strong reference) and its pointer.
-constexpr const char* kCoreCapsule = "airet._AgentCore";
+// is bound to a capsule that holds the _AgentCore object (a strong reference) and its pointer. The
+// capsule is unnamed (PyCapsule_GetPointer then skips a strcmp per call): only these functions,
+// created with it as their bound `self`, ever see it.
+constexpr const char* kCoreCapsule = nullptr;
 
 struct BoundCore {
   py::object owner;  // the _AgentCore Python object: keeps `core` alive
