@@ -124,3 +124,38 @@ def test_a_call_from_inside_a_call_is_an_error_not_a_deadlock():
         assert "inside another method" in str(e)
     else:
         raise AssertionError("the re-entrant call was not refused")
+
+
+def test_a_model_change_waits_for_an_evaluation_in_progress():
+    # 4096 policies (policy_len 6): each evaluation runs for milliseconds with the GIL released.
+    # A thread that assigns another A and calls the engine meanwhile would, without the agent's
+    # lock, rebuild the model (and the evaluator) under the running evaluation: its G would mix
+    # the two models (or read freed memory). With the lock every G is one model's. (With the lock
+    # removed this test failed 5 runs in 5, by a mixed G or a segfault; the two tests above
+    # passed.)
+    A1, B, C = model()
+    A2 = np.ascontiguousarray(A1[[1, 0, 3, 2]])  # outcomes swapped: another normalised model
+    agent = airet.Agent(A=A1, B=B, C=C, policy_len=6)
+    assert len(agent.policies) == 4096
+    agent.infer_states([1])
+    refs = []
+    for a in (A1, A2):
+        ref = airet.Agent(A=A1, B=B, C=C, policy_len=6)
+        ref.infer_states([1])
+        ref.A = a
+        refs.append(ref.infer_policies()[1].copy())
+    assert not np.allclose(refs[0], refs[1])
+
+    def check(G):
+        assert any(np.allclose(G, r, atol=1e-12) for r in refs), "G mixes the two models"
+
+    def evaluate():
+        for _ in range(8):
+            check(agent.infer_policies()[1])
+
+    def swap_models():
+        for k in range(8):
+            agent.A = A2 if k % 2 == 0 else A1  # seen by the next engine call: a rebuild
+            check(agent.infer_policies()[1])
+
+    run_threads([evaluate, evaluate, swap_models])
