@@ -4,7 +4,7 @@ namespace airet::agent {
 
 nlohmann::ordered_json to_json(const ExecutedAction& a) {
   nlohmann::ordered_json j = {{"task", to_string(a.task)},
-                              {"action", a.action_id},
+                              {"action", a.id},
                               {"side", a.side},
                               {"arm", a.arm},
                               {"gripper", a.gripper},

@@ -318,12 +318,9 @@ class DesiredStateNode : public bt::StatefulActionNode {
   void finish_skill(const skills::SkillStatus& status) {
     const auto& b = running_->binding;
     ExecutedAction a;
+    static_cast<reasoner::ActionDescription&>(a) = b.candidate;
+    if (a.id.empty()) a.id = b.request.skill;
     a.task = b.task;
-    a.action_id = b.candidate.id.empty() ? b.request.skill : b.candidate.id;
-    a.arm = b.candidate.arm;
-    a.side = b.candidate.side;
-    a.gripper = b.candidate.gripper;
-    a.gripper_type = b.candidate.gripper_type;
     a.object = spec_.object;
     a.target = spec_.target;
     const bool success = status.state == skills::SkillState::succeeded;
@@ -343,7 +340,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
     Event e;
     e.time = context_.now();
     e.kind = EventKind::skill;
-    e.message = fmt::format("{} {}{}{}", a.action_id, success ? "succeeded" : "failed",
+    e.message = fmt::format("{} {}{}{}", a.id, success ? "succeeded" : "failed",
                             a.side.empty() ? "" : " (" + a.side + " arm)",
                             success ? "" : " because " + a.cause);
     e.data = to_json(a);
@@ -377,7 +374,7 @@ class DesiredStateNode : public bt::StatefulActionNode {
   void decline(const std::string& why) {
     ExecutedAction a;
     a.task = Task::idle;
-    a.action_id = "idle";
+    a.id = "idle";
     a.object = spec_.object;
     a.target = spec_.target;
     a.outcome = Outcome::declined;

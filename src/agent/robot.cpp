@@ -25,7 +25,7 @@ RobotConfiguration configuration_from_knowledge(const knowledge::KnowledgeBase& 
   if (has_arm == knowledge::kNoTerm) return out;  // knowledge without the Airet vocabulary
   for (const knowledge::TermId arm : kb.objects(robot_id, has_arm)) {
     ArmDescription a;
-    a.name = std::string(kb.local_name(arm));
+    a.arm = std::string(kb.local_name(arm));
     if (side != knowledge::kNoTerm) a.side = kb.text(arm, side).value_or("");
     const knowledge::TermId gripper =
         has_gripper != knowledge::kNoTerm ? kb.object(arm, has_gripper) : knowledge::kNoTerm;

@@ -128,11 +128,8 @@ std::shared_ptr<ActionPriors> BaselineStrategy::priors(const TaskRequest& reques
     for (const auto& arm : robot_.arms) {
       if (arm.side != side) continue;
       CandidateAction c;
+      static_cast<reasoner::ArmDescription&>(c) = arm;
       c.id = std::string(to_string(request.task)) + (side == "left" ? "Left" : "Right");
-      c.arm = arm.name;
-      c.side = arm.side;
-      c.gripper = arm.gripper;
-      c.gripper_type = arm.gripper_type;
       priors->candidates.push_back(c);
     }
   }

@@ -26,6 +26,8 @@ py::object name_or_none(const std::string& s) {
   return s.empty() ? py::object(py::none()) : py::object(py::str(s));
 }
 
+// T is the bound class: name it (none_if_empty<rs::Action>) for a field T inherits, else T is
+// deduced as the base, which Python does not know, and the getter fails when it is called.
 template <class T>
 auto none_if_empty(std::string T::*field) {
   return [field](const T& self) { return name_or_none(self.*field); };
@@ -66,11 +68,11 @@ void bind_reasoner(py::module_& m) {
 
   py::class_<rs::Action>(m, "Action", "A candidate action with its prior E")
       .def_readonly("id", &rs::Action::id)
-      .def_property_readonly("action_type", none_if_empty(&rs::Action::action_type))
-      .def_property_readonly("arm", none_if_empty(&rs::Action::arm))
-      .def_property_readonly("side", none_if_empty(&rs::Action::side))
-      .def_property_readonly("gripper", none_if_empty(&rs::Action::gripper))
-      .def_property_readonly("gripper_type", none_if_empty(&rs::Action::gripper_type))
+      .def_property_readonly("action_type", none_if_empty<rs::Action>(&rs::Action::action_type))
+      .def_property_readonly("arm", none_if_empty<rs::Action>(&rs::Action::arm))
+      .def_property_readonly("side", none_if_empty<rs::Action>(&rs::Action::side))
+      .def_property_readonly("gripper", none_if_empty<rs::Action>(&rs::Action::gripper))
+      .def_property_readonly("gripper_type", none_if_empty<rs::Action>(&rs::Action::gripper_type))
       .def_readonly("feasible", &rs::Action::feasible)
       .def_readonly("decidable", &rs::Action::decidable)
       .def_readonly("prior", &rs::Action::prior)

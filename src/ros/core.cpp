@@ -244,8 +244,7 @@ namespace {
 
 std::string action_line(const agent::ExecutedAction& a) {
   std::string line = std::string(to_string(a.task)) + ' ' + (a.side.empty() ? "-" : a.side) + ' ' +
-                     std::string(to_string(a.outcome)) + ' ' +
-                     (a.action_id.empty() ? "-" : a.action_id);
+                     std::string(to_string(a.outcome)) + ' ' + (a.id.empty() ? "-" : a.id);
   return line;
 }
 

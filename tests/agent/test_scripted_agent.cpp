@@ -83,6 +83,14 @@ TEST(ScriptedAgent, BaselinePicksWithTheFirstArmOfItsDeclaredOrder) {
   EXPECT_EQ(arms_of_picks(robot), std::vector<std::string>{"RightArm"});
   ASSERT_EQ(agent.log().actions().size(), 1u);
   EXPECT_EQ(agent.log().actions()[0].outcome, airet::Outcome::success);
+  // The log describes the action with the declared arm's description, whole.
+  const airet::reasoner::ActionDescription& done = agent.log().actions()[0];
+  EXPECT_EQ(done.id, "pickRight");
+  EXPECT_EQ(done.action_type, "");
+  EXPECT_EQ(done.arm, "RightArm");
+  EXPECT_EQ(done.side, "right");
+  EXPECT_EQ(done.gripper, "RightGrip");
+  EXPECT_EQ(done.gripper_type, "ServoElectricGripper");
 }
 
 TEST(ScriptedAgent, TheBackendDecidesWhenTheAgentWakesUp) {
@@ -133,6 +141,33 @@ TEST(ScriptedAgent, AiretChoosesTheGripperTheKnowledgeAllows) {
   ASSERT_EQ(agent.log().actions().size(), 1u);
   EXPECT_EQ(agent.log().actions()[0].gripper_type, "VacuumGripper");
   EXPECT_EQ(agent.log().actions()[0].side, "left");
+}
+
+TEST(ScriptedAgent, TheLogDescribesAnActionAsTheReasonerDid) {
+  AirLab lab;  // case 2-A: the executed action carries the reasoner's description, whole
+  airet::reasoner::Query query;
+  query.robot = "Tiago2";
+  query.task = airet::Task::pick;
+  query.object = "CerealBox1";
+  const auto answer = lab.reasoner.reason(query);
+  const auto chosen = std::find_if(answer.actions.begin(), answer.actions.end(),
+                                   [](const auto& a) { return a.feasible; });
+  ASSERT_NE(chosen, answer.actions.end());
+  ScriptedBackend robot;
+  robot.set_fact({Predicate::is_reachable, "CerealBox1", ""}, true);
+  robot.script("pick", holds("CerealBox1"));
+  airet::agent::AiretStrategy airet(lab.reasoner);
+  Agent agent(robot, airet, pick("Tiago2", "CerealBox1"));
+  EXPECT_EQ(agent.run().status, NodeStatus::SUCCESS);
+  ASSERT_EQ(agent.log().actions().size(), 1u);
+  const airet::reasoner::ActionDescription& done = agent.log().actions()[0];
+  EXPECT_EQ(done.id, chosen->id);
+  EXPECT_EQ(done.action_type, chosen->action_type);
+  EXPECT_FALSE(done.action_type.empty());
+  EXPECT_EQ(done.arm, chosen->arm);
+  EXPECT_EQ(done.side, chosen->side);
+  EXPECT_EQ(done.gripper, chosen->gripper);
+  EXPECT_EQ(done.gripper_type, chosen->gripper_type);
 }
 
 TEST(ScriptedAgent, AiretDeclinesAnIllPosedTaskWithoutTouchingTheRobot) {

@@ -111,7 +111,7 @@ TEST(CaseStudies, SameSeedSameRun) {
   const auto b = run("3-A");
   ASSERT_EQ(a.first.actions.size(), b.first.actions.size());
   for (std::size_t i = 0; i < a.first.actions.size(); ++i) {
-    EXPECT_EQ(a.first.actions[i].action_id, b.first.actions[i].action_id);
+    EXPECT_EQ(a.first.actions[i].id, b.first.actions[i].id);
     EXPECT_EQ(a.first.actions[i].outcome, b.first.actions[i].outcome);
     EXPECT_DOUBLE_EQ(a.first.actions[i].ended_at, b.first.actions[i].ended_at);
   }

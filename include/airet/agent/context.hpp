@@ -10,16 +10,16 @@
 #include <nlohmann/json.hpp>
 
 #include "airet/agent/strategy.hpp"
+#include "airet/reasoner/reasoner.hpp"
 #include "airet/skills/backend.hpp"
 #include "airet/vocabulary.hpp"
 
 namespace airet::agent {
 
-// One skill execution, as the case-study table lists it.
-struct ExecutedAction {
+// One skill execution, as the case-study table lists it: the candidate's description (id is the
+// skill's name when the candidate has none, "idle" for a declined task) and how it went.
+struct ExecutedAction : reasoner::ActionDescription {
   Task task = Task::idle;
-  std::string action_id;
-  std::string arm, side, gripper, gripper_type;
   std::string object, target;
   Outcome outcome = Outcome::fail;  // declined: idle chosen, the task is rejected
   std::string cause;                // the backend's failure cause, or why idle was chosen

@@ -9,14 +9,11 @@
 
 namespace airet::agent {
 
-struct CandidateAction {
-  std::string id;            // the action individual (Airet) or "<task><Side>" (baseline)
-  std::string action_type;   // e.g. "PickVacBox"; empty in baseline mode
-  std::string arm;           // arm individual, empty for a move
-  std::string side;          // "left" | "right" | ""
-  std::string gripper;       // gripper individual
-  std::string gripper_type;  // "VacuumGripper", "ServoElectricGripper", ...
-  double prior = 1.0;        // E as the engine receives it
+// An action the agent may choose. Its description (reasoner::ActionDescription) is the reasoner's
+// in Airet mode; in baseline mode, id is "<task><Side>", action_type is empty and the arm fields
+// are the declared arm's.
+struct CandidateAction : reasoner::ActionDescription {
+  double prior = 1.0;  // E as the engine receives it
   bool feasible = true;
   std::string why;  // first violation message, or "" when feasible
 };

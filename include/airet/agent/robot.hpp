@@ -7,15 +7,12 @@
 #include <vector>
 
 #include "airet/knowledge/knowledge_base.hpp"
+#include "airet/reasoner/reasoner.hpp"
 
 namespace airet::agent {
 
-struct ArmDescription {
-  std::string name;
-  std::string side;  // "left" | "right"
-  std::string gripper;
-  std::string gripper_type;  // ontology class name: "ServoElectricGripper", "VacuumGripper"
-};
+// An arm (its local name, side "left" | "right"), its gripper and the gripper's ontology class.
+using reasoner::ArmDescription;
 
 struct RobotConfiguration {
   std::string robot;  // the robot individual, e.g. "Tiago1"

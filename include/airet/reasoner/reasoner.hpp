@@ -60,17 +60,28 @@ struct Factor {
   std::string parent;  // the first node (or the action) that depends on it
 };
 
-struct Action {
+// An arm and its gripper, as the knowledge states them (all empty for what no arm does: a move,
+// idle). The agent's picture of the robot is a list of them (agent::RobotConfiguration).
+struct ArmDescription {
+  std::string arm;           // the arm individual's local name
+  std::string side;          // "left" | "right" | ""
+  std::string gripper;       // the gripper individual's local name
+  std::string gripper_type;  // the gripper's most specific Gripper class, e.g. "VacuumGripper"
+};
+
+// What an action is, stated once: the reasoner's answer (Action), a candidate the agent decides
+// over (agent::CandidateAction) and a line of the mission log (agent::ExecutedAction) extend it,
+// and whatever passes an action on copies the description as a whole.
+struct ActionDescription : ArmDescription {
   std::string id;           // the action individual's local name; empty when no action type fits
   std::string action_type;  // e.g. "PickVacBox"; empty when no action type fits
-  std::string arm;          // empty for a move
-  std::string side;         // "left" | "right" | ""
-  std::string gripper;
-  std::string gripper_type;  // the gripper's most specific class
-  bool feasible = false;     // every constraint decided and satisfied
-  bool decidable = true;     // false: a constraint lacked a property (see violations[].missing)
-  double prior = 0;          // exactly what the engine receives: E, or infeasible_prior
-  double reliability = 0;    // E from the network alone, whatever the constraints say
+};
+
+struct Action : ActionDescription {
+  bool feasible = false;   // every constraint decided and satisfied
+  bool decidable = true;   // false: a constraint lacked a property (see violations[].missing)
+  double prior = 0;        // exactly what the engine receives: E, or infeasible_prior
+  double reliability = 0;  // E from the network alone, whatever the constraints say
   std::vector<Violation> violations;
   std::vector<Factor> factors;
 };
