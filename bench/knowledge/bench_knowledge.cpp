@@ -2,7 +2,10 @@
 // 100,000-triple store (< 0.3 s), typed point lookup (< 100 ns).
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include "airet/knowledge/knowledge.hpp"
 #include "airet/testkit/synthetic.hpp"
@@ -13,12 +16,13 @@ namespace {
 
 std::vector<std::filesystem::path> airlab_store() {
   const std::filesystem::path root = AIRET_SOURCE_DIR;
-  return {root / "ontology" / "airet.ttl", root / "worlds" / "airlab"};
+  return {root / "ontology" / "airet.ttl", root / "ontology" / "airet-constraints.ttl",
+          root / "worlds" / "airlab"};
 }
 
 void BM_LoadAirlabStore(benchmark::State& state) {
   const auto paths = airlab_store();
-  if (!std::filesystem::exists(paths[1])) {
+  if (!std::filesystem::exists(paths[2])) {
     state.SkipWithError("worlds/airlab not found");
     return;
   }
@@ -45,6 +49,39 @@ void BM_LoadGeneratedStore(benchmark::State& state) {
   state.counters["inferred_triples"] = static_cast<double>(inferred);
 }
 BENCHMARK(BM_LoadGeneratedStore)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// What `airet bench kb` measures, in one place for callgrind: a store-shaped Turtle file
+// (ontology/airet.ttl followed by generated robots, parts, priors and products) loaded end to end
+// from the file (read, parse, index, entailment).
+void BM_LoadStoreShapedFile(benchmark::State& state) {
+  const std::filesystem::path root = AIRET_SOURCE_DIR;
+  std::string tbox;
+  {
+    std::ifstream in(root / "ontology" / "airet.ttl", std::ios::binary);
+    tbox.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() /
+      ("airet-bench-store-" + std::to_string(::getpid()) + "-" + std::to_string(n) + ".ttl");
+  std::ofstream(file, std::ios::binary) << airet::testkit::synthetic_airlab_store_turtle(n, tbox);
+  std::size_t asserted = 0;
+  for (auto _ : state) {
+    auto kb = kn::KnowledgeBase::load({file});
+    asserted = kb.stats().asserted_triples;
+    benchmark::DoNotOptimize(kb);
+  }
+  std::filesystem::remove(file);
+  state.counters["asserted_triples"] = static_cast<double>(asserted);
+  state.counters["triples_per_s"] =
+      benchmark::Counter(static_cast<double>(asserted) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LoadStoreShapedFile)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 struct Lookup {
   kn::KnowledgeBase kb;

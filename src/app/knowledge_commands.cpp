@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -556,9 +557,29 @@ void add_bench(CLI::App& bench) {
         5, 1));
     const kn::TermId width = big.require("airet:width");
     const kn::TermId part = big.require("airet:hasPart");
+    // The generator writes individuals lab:I0 .. lab:I(n-1), n depending on the size (the TBox
+    // comes first, so a small store has few): n by bisection, then subjects spread over them.
+    auto individual = [&](std::size_t i) { return big.resolve("lab:I" + std::to_string(i)); };
+    std::size_t individuals = 0;
+    if (individual(0) != kn::kNoTerm) {
+      std::size_t lo = 1, hi = 2;  // individual(lo - 1) exists
+      while (individual(hi - 1) != kn::kNoTerm) hi *= 2;
+      while (lo < hi) {  // the first missing index lies in [lo, hi)
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (individual(mid) != kn::kNoTerm)
+          lo = mid + 1;
+        else
+          hi = mid;
+      }
+      individuals = lo;
+    }
+    if (individuals == 0)
+      throw std::runtime_error(fmt::format(
+          "bench kb: the generated {}-triple store holds no individual (use --triples of at least "
+          "2000)",
+          *triples));
     std::vector<kn::TermId> subjects;
-    for (std::size_t i = 0; i < 1024; ++i)
-      subjects.push_back(big.require("lab:I" + std::to_string((i * 7) % (*triples / 6 + 1))));
+    for (std::size_t i = 0; i < 1024; ++i) subjects.push_back(individual((i * 7) % individuals));
     std::size_t at = 0;
     double sink = 0;
     results.push_back(measure(
@@ -569,7 +590,9 @@ void add_bench(CLI::App& bench) {
         [&] { sink += static_cast<double>(big.objects(subjects[at++ & 1023], part).size()); }, 2000,
         100, 1000));
     results.push_back(measure(
-        "kb: resolve local name", [&] { sink += big.resolve("I4242"); }, 2000, 100, 100));
+        "kb: resolve local name",
+        [&, local = "I" + std::to_string(individuals / 2)] { sink += big.resolve(local); }, 2000,
+        100, 100));
     kn::TermId s = subjects[0];
     double w = 0.5;
     results.push_back(measure(
