@@ -63,7 +63,7 @@ void Impl::rebuild_schema() {
   std::unordered_map<TermId, std::vector<TermId>> class_edges, property_edges;
   ranges.clear();
   for (const auto& [t, f] : facts) {
-    if (!(f & kAsserted)) continue;
+    if (!(f.flags() & kAsserted)) continue;
     if (t.predicate == wk.rdfs_subclass) {
       add_edge(class_edges, t.subject, t.object);
     } else if (t.predicate == wk.owl_equivalent_class) {
@@ -285,11 +285,11 @@ std::unordered_set<TermId> Impl::materialise_all(bool report_changes) {
   FactTable before;
   std::vector<Triple> inferred_only;
   for (const auto& [t, f] : facts) {
-    if (f == kInferred) inferred_only.push_back(t);
-    if (report_changes && (f & kInferred)) before.try_emplace(t, 1);
+    if (f.flags() == kInferred) inferred_only.push_back(t);
+    if (report_changes && (f.flags() & kInferred)) before.try_emplace(t, FactBits(1));
   }
   for (const auto& t : inferred_only) erase(t);
-  for (auto& [t, f] : facts.write()) f = kAsserted;
+  for (auto& [t, f] : facts.write()) f.set_flags(kAsserted);
   inferred_count = 0;
 
   rebuild_schema();
@@ -312,7 +312,7 @@ std::unordered_set<TermId> Impl::materialise_all(bool report_changes) {
   std::unordered_set<TermId> changed;
   if (report_changes) {
     for (const auto& [t, f] : facts)
-      if ((f & kInferred) && !before.count(t)) changed.insert(t.subject);
+      if ((f.flags() & kInferred) && !before.count(t)) changed.insert(t.subject);
     for (const auto& [t, unused] : before) {
       (void)unused;
       if (!(flags(t) & kInferred)) changed.insert(t.subject);

@@ -213,8 +213,25 @@ struct Subscriber {
   ChangeCallback callback;
 };
 
-using FactTable = FlatMap<Triple, std::uint8_t, TripleHash>;
-using LocationTable = FlatMap<Triple, CompactLocation, TripleHash>;
+// What the fact table keeps per triple, in the 4 bytes the 12-byte key leaves free in a 16-byte
+// slot: the kAsserted/kInferred bits and, for a triple read from a file, the index of its
+// location in Impl::locations (0: none). No second table keyed by triple for provenance.
+struct FactBits {
+  std::uint32_t word = 0;
+  FactBits() = default;
+  explicit FactBits(std::uint8_t flags) : word(flags) {}
+  [[nodiscard]] std::uint8_t flags() const { return static_cast<std::uint8_t>(word & 3U); }
+  [[nodiscard]] std::uint32_t location() const { return word >> 2; }
+  void set_flags(std::uint8_t flags) { word = (word & ~3U) | flags; }
+  void add_flags(std::uint8_t flags) { word |= flags; }
+  void set_location(std::uint32_t index) { word = (word & 3U) | (index << 2); }
+  static constexpr std::uint32_t kMaxLocation = (std::uint32_t{1} << 30) - 1;
+};
+
+using FactTable = FlatMap<Triple, FactBits, TripleHash>;
+// Locations of asserted triples read from a file, indexed by FactBits::location(); [0] unused.
+// Only appended to (an erased triple leaves its entry behind).
+using LocationList = std::vector<CompactLocation>;
 using IdIndex = IdListMap<IdHash>;
 
 struct Impl {
@@ -225,10 +242,10 @@ struct Impl {
 
   // ---- triples: flat tables (flat_tables.hpp), no heap node per triple
   // (copy-on-write: a snapshot and the knowledge bases restored from it share them)
-  Cow<FactTable> facts;             // triple -> kAsserted | kInferred
+  Cow<FactTable> facts;             // triple -> kAsserted | kInferred, location index
   Cow<IdIndex> sp_index, po_index;  // (s,p) -> objects, (p,o) -> subjects
   Cow<IdIndex> subject_predicates;  // s -> predicates with a non-empty (s,p) list
-  Cow<LocationTable> locations;     // asserted triples read from a file
+  Cow<LocationList> locations;      // of asserted triples read from a file (FactBits)
   std::size_t asserted_count = 0;
   std::size_t inferred_count = 0;
 
@@ -286,11 +303,16 @@ struct Impl {
   bool is_literal(TermId id) const { return terms[id].kind == TermKind::Literal; }
 
   // triples: low-level index maintenance
-  bool insert(const Triple& t, std::uint8_t flag);  // true if the triple is new to the graph
+  bool insert(const Triple& t, std::uint8_t flag) {  // true if the triple is new to the graph
+    return add_flag(t, flag).second == 0;
+  }
+  // Adds flag to the triple (inserting it when absent); returns its entry (valid until the fact
+  // table changes) and its flags before.
+  std::pair<FactBits*, std::uint8_t> add_flag(const Triple& t, std::uint8_t flag);
   void erase(const Triple& t);
   std::uint8_t flags(const Triple& t) const {
-    const std::uint8_t* f = facts.find_value(t);
-    return f ? *f : std::uint8_t{0};
+    const FactBits* f = facts.find_value(t);
+    return f ? f->flags() : std::uint8_t{0};
   }
   const IdList* objects(TermId s, TermId p) const { return sp_index.find_list(pair_key(s, p)); }
   const IdList* subjects(TermId p, TermId o) const { return po_index.find_list(pair_key(p, o)); }

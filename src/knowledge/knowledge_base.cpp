@@ -246,13 +246,14 @@ void Impl::reserve(std::size_t more_triples) {
   sp_index.reserve(sp_index.size() + more_triples);
   po_index.reserve(po_index.size() + more_triples);
   subject_predicates.reserve(subject_predicates.size() + more_triples / 4);
-  locations.reserve(locations.size() + more_triples);
+  locations.write().reserve(locations.get().size() + more_triples);
   terms.reserve(more_triples / 2);
 }
 
 void Impl::compact_indexes() {
   facts.write().shrink_to_fit();
-  locations.write().shrink_to_fit();
+  if (locations.get().capacity() > locations.get().size() + locations.get().size() / 8)
+    locations.write().shrink_to_fit();
   sp_index.write().compact();
   po_index.write().compact();
   subject_predicates.write().compact();
@@ -293,16 +294,16 @@ TermId Impl::find_iri(std::string_view iri) const {
   return terms.find(TermKind::Iri, iri, kNoTerm, {}, text_hash(iri));
 }
 
-bool Impl::insert(const Triple& t, std::uint8_t flag) {
-  auto [f, fresh] = facts.try_emplace(t, flag);
+std::pair<FactBits*, std::uint8_t> Impl::add_flag(const Triple& t, std::uint8_t flag) {
+  auto [f, fresh] = facts.try_emplace(t, FactBits(flag));
   if (!fresh) {
-    const std::uint8_t before = *f;
-    *f |= flag;
+    const std::uint8_t before = f->flags();
+    f->add_flags(flag);
     if (!(before & kAsserted) && (flag & kAsserted)) {
       ++asserted_count;
       if (before & kInferred) --inferred_count;  // counted once, as asserted
     }
-    return false;
+    return {f, before};
   }
   if (flag & kAsserted)
     ++asserted_count;
@@ -311,13 +312,13 @@ bool Impl::insert(const Triple& t, std::uint8_t flag) {
   if (sp_index.append(pair_key(t.subject, t.predicate), t.object))
     subject_predicates.append(t.subject, t.predicate);
   po_index.append(pair_key(t.predicate, t.object), t.subject);
-  return true;
+  return {f, std::uint8_t{0}};
 }
 
 void Impl::erase(const Triple& t) {
-  const std::uint8_t* f = facts.find_value(t);
+  const FactBits* f = facts.find_value(t);
   if (!f) return;
-  if (*f & kAsserted)
+  if (f->flags() & kAsserted)
     --asserted_count;
   else
     --inferred_count;
@@ -328,16 +329,25 @@ void Impl::erase(const Triple& t) {
 }
 
 bool Impl::assert_triple(const Triple& t, CompactLocation where) {
-  const std::uint8_t before = flags(t);
-  insert(t, kAsserted);
-  if (where.file != 0) locations.try_emplace(t, where);
+  auto [f, before] = add_flag(t, kAsserted);
+  // The first location read is kept (as for a triple asserted twice).
+  if (where.file != 0 && f->location() == 0) {
+    LocationList& list = locations.write();
+    if (list.empty()) list.emplace_back();  // [0]: no location
+    if (list.size() <= FactBits::kMaxLocation) {
+      f->set_location(static_cast<std::uint32_t>(list.size()));
+      list.push_back(where);
+    }
+  }
   return !(before & kAsserted);
 }
 
 std::optional<SourceLocation> Impl::location_of(const Triple& t) const {
-  auto it = locations.find(t);
-  if (it == locations.end() || it->second.file == 0) return std::nullopt;
-  return SourceLocation{files[it->second.file - 1].string(), it->second.line};
+  const FactBits* f = facts.find_value(t);
+  if (!f || f->location() == 0) return std::nullopt;
+  const CompactLocation& at = locations.get()[f->location()];
+  if (at.file == 0) return std::nullopt;
+  return SourceLocation{files[at.file - 1].string(), at.line};
 }
 
 std::string Impl::where(const Triple& t) const {
@@ -637,7 +647,7 @@ std::optional<Origin> KnowledgeBase::origin(const Triple& triple) const {
 }
 void KnowledgeBase::for_each_fact(const std::function<void(const Fact&)>& fn) const {
   for (const auto& [t, f] : impl_->facts)
-    fn({t, (f & detail::kAsserted) ? Origin::Asserted : Origin::Inferred});
+    fn({t, (f.flags() & detail::kAsserted) ? Origin::Asserted : Origin::Inferred});
 }
 
 bool KnowledgeBase::is_instance_of(TermId individual, TermId cls) const {

@@ -130,8 +130,7 @@ TermId parse_term(Impl& impl, std::string_view& s) {
 }
 
 void remove_asserted(Impl& impl, const Triple& t) {
-  impl.erase(t);
-  impl.locations.erase(t);
+  impl.erase(t);  // its location entry goes with the fact
 }
 
 std::vector<Triple> asserted_values(const Impl& impl, TermId s, TermId p) {
@@ -418,7 +417,7 @@ std::optional<fs::path> KnowledgeBase::journal_path() const {
 void KnowledgeBase::save_turtle(const fs::path& path) const {
   std::string out;
   for (const auto& [t, f] : impl_->facts) {
-    if (!(f & detail::kAsserted)) continue;
+    if (!(f.flags() & detail::kAsserted)) continue;
     out += detail::ntriples_term(*impl_, t.subject) + " " +
            detail::ntriples_term(*impl_, t.predicate) + " " +
            detail::ntriples_term(*impl_, t.object) + " .\n";

@@ -42,7 +42,7 @@ struct Checker {
   std::vector<Triple> asserted() const {
     std::vector<Triple> v;
     for (const auto& [t, f] : impl.facts)
-      if (f & detail::kAsserted) v.push_back(t);
+      if (f.flags() & detail::kAsserted) v.push_back(t);
     return v;
   }
 
