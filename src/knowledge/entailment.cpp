@@ -152,7 +152,7 @@ bool Impl::derivable(const Triple& t) const {
         if (present({o, p, s})) return true;
     if (sc.symmetric.count(q) && present({o, q, s})) return true;
     if (sc.transitive.count(q))
-      if (const auto* mids = objects(s, q))
+      if (const auto mids = objects(s, q))
         for (TermId z : *mids)
           if (z != o && present({z, q, o})) return true;
   }
@@ -186,11 +186,11 @@ void Impl::retract(const std::vector<Triple>& removed, std::unordered_set<TermId
         for (TermId q : *inv) consider({o, q, s});
       if (sc.symmetric.count(p)) consider({o, p, s});
       if (sc.transitive.count(p)) {
-        if (const auto* next = objects(o, p)) {
+        if (const auto next = objects(o, p)) {
           scratch.assign(next->begin(), next->end());
           for (TermId z : scratch) consider({s, p, z});
         }
-        if (const auto* prev = subjects(p, s)) {
+        if (const auto prev = subjects(p, s)) {
           scratch.assign(prev->begin(), prev->end());
           for (TermId w : scratch) consider({w, p, o});
         }
@@ -263,11 +263,11 @@ void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId
       if (rules & kRuleSymmetric) derive({o, p, s});
     }
     if (resource_object && (rules & kRuleTransitive)) {
-      if (const auto* next = objects(o, p)) {
+      if (const auto next = objects(o, p)) {
         scratch.assign(next->begin(), next->end());
         for (TermId z : scratch) derive({s, p, z});
       }
-      if (const auto* prev = subjects(p, s)) {
+      if (const auto prev = subjects(p, s)) {
         scratch.assign(prev->begin(), prev->end());
         for (TermId w : scratch) derive({w, p, o});
       }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -179,12 +180,12 @@ class FlatMap {
   std::size_t mask_ = 0;  // slots_.size() - 1 (0 when empty)
 };
 
-// A list of ids living in an IdPool: what objects(s, p) and subjects(p, o) return. It iterates
-// like a std::vector<TermId> and converts to std::span.
-struct IdList {
-  std::uint32_t* items = nullptr;
+// A read-only view of the ids of one key: what objects(s, p) and subjects(p, o) return. It
+// iterates like a std::vector<TermId>, tests false when empty, and stays valid until the map it
+// came from changes.
+struct IdView {
+  const std::uint32_t* items = nullptr;
   std::uint32_t count = 0;
-  std::uint32_t capacity = 0;
 
   [[nodiscard]] const std::uint32_t* begin() const { return items; }
   [[nodiscard]] const std::uint32_t* end() const { return items + count; }
@@ -193,91 +194,81 @@ struct IdList {
   [[nodiscard]] bool empty() const { return count == 0; }
   [[nodiscard]] std::uint32_t front() const { return items[0]; }
   std::uint32_t operator[](std::size_t i) const { return items[i]; }
+  explicit operator bool() const { return count != 0; }
+  // Pointer-like use (`if (const auto v = objects(s, p)) for (TermId o : *v)`).
+  const IdView* operator->() const { return this; }
+  const IdView& operator*() const { return *this; }
 };
 
-// Memory for IdLists: bump allocation in large blocks that never move (so an IdList's pointer
-// stays valid while other lists grow), power-of-two size classes with free lists for lists that
-// outgrow their place.
+// The list of one key as the map slot holds it, 8 bytes: one id is kept in the slot itself (most
+// (p, o) keys have a single subject, and most (s, p) keys a single object), longer lists live in
+// the pool at an offset. While loading, a pooled list has a power-of-two capacity; once laid out
+// afresh (compact(), copies) its capacity is its size, which the top bit of `bits` records.
+struct IdList {
+  std::uint32_t at = 0;    // count == 1: the id; count >= 2: offset of the items in the pool
+  std::uint32_t bits = 0;  // count (low 31 bits), exact-capacity flag (bit 31)
+
+  static constexpr std::uint32_t kExact = std::uint32_t{1} << 31;
+  [[nodiscard]] std::uint32_t count() const { return bits & ~kExact; }
+  [[nodiscard]] bool exact() const { return (bits & kExact) != 0; }
+  [[nodiscard]] std::uint32_t capacity() const {
+    const std::uint32_t n = count();
+    return n < 2 ? n : exact() ? n : std::bit_ceil(n);
+  }
+};
+
+// Memory for pooled IdLists: one growable array addressed by offsets (so it may move while it
+// grows), power-of-two size classes with free lists for lists that outgrow their place (the
+// free-list link is written into the freed items).
 class IdPool {
  public:
-  IdPool() = default;
-  IdPool(const IdPool&) = delete;
-  IdPool& operator=(const IdPool&) = delete;
-  IdPool(IdPool&&) noexcept = default;
-  IdPool& operator=(IdPool&&) noexcept = default;
-
-  void push_back(IdList& list, std::uint32_t id) {
-    if (list.count == list.capacity) grow(list);
-    list.items[list.count++] = id;
+  [[nodiscard]] std::uint32_t* at(std::uint32_t offset) { return items_.data() + offset; }
+  [[nodiscard]] const std::uint32_t* at(std::uint32_t offset) const {
+    return items_.data() + offset;
   }
-  // Removes the first occurrence of id, keeping the order of the rest.
-  static void erase_value(IdList& list, std::uint32_t id) {
-    std::uint32_t* at = std::find(list.items, list.items + list.count, id);
-    if (at == list.items + list.count) return;
-    std::memmove(at, at + 1, static_cast<std::size_t>(list.items + list.count - at - 1) * 4);
-    --list.count;
-  }
-  // One exact-size block for `total` ids; used when every list is laid out afresh.
-  std::uint32_t* allocate_exact(std::size_t total) {
-    if (total == 0) return nullptr;
-    blocks_.push_back(std::make_unique_for_overwrite<std::uint32_t[]>(total));
-    return blocks_.back().get();
-  }
-  std::uint32_t* allocate(std::size_t n) {
-    if (n > kBlock / 4) {
-      blocks_.push_back(std::make_unique_for_overwrite<std::uint32_t[]>(n));
-      return blocks_.back().get();
+  // Offset of room for `n` ids (n a power of two >= 2, or any n when `exact`).
+  std::uint32_t allocate(std::uint32_t n, bool exact = false) {
+    if (!exact) {
+      const auto cls = static_cast<unsigned>(std::countr_zero(n));
+      if (cls < free_.size() && free_[cls] != kNone) {
+        const std::uint32_t out = free_[cls];
+        free_[cls] = items_[out];
+        return out;
+      }
     }
-    if (left_ < n) {
-      blocks_.push_back(std::make_unique_for_overwrite<std::uint32_t[]>(kBlock));
-      bump_ = blocks_.back().get();
-      left_ = kBlock;
-    }
-    std::uint32_t* out = bump_;
-    bump_ += n;
-    left_ -= n;
+    const auto out = static_cast<std::uint32_t>(items_.size());
+    if (items_.size() + n > kMaxItems) throw std::length_error("knowledge index pool full");
+    items_.resize(items_.size() + n);
     return out;
   }
-  void clear() {
-    blocks_.clear();
-    bump_ = nullptr;
-    left_ = 0;
-    free_.fill(nullptr);
+  // Gives back room of a power-of-two capacity >= 2 (exact-size room is left unused).
+  void release(std::uint32_t offset, std::uint32_t capacity) {
+    if (capacity < 2 || !std::has_single_bit(capacity)) return;
+    const auto cls = static_cast<unsigned>(std::countr_zero(capacity));
+    if (cls >= free_.size()) return;
+    items_[offset] = free_[cls];
+    free_[cls] = offset;
   }
+  void reserve(std::size_t n) { items_.reserve(n); }
+  void clear() {
+    items_ = {};
+    free_.fill(kNone);
+  }
+  [[nodiscard]] std::size_t size() const { return items_.size(); }
 
  private:
-  static constexpr std::size_t kBlock = std::size_t{1} << 16;  // ids per block (256 KiB)
-
-  void grow(IdList& list) {
-    const std::uint32_t capacity = std::bit_ceil(std::max<std::uint32_t>(2, list.count + 1));
-    const unsigned cls = static_cast<unsigned>(std::countr_zero(capacity));
-    std::uint32_t* fresh = nullptr;
-    if (cls < free_.size() && free_[cls]) {
-      fresh = free_[cls];
-      std::memcpy(&free_[cls], fresh, sizeof(std::uint32_t*));
-    } else {
-      fresh = allocate(capacity);
-    }
-    if (list.count) std::memcpy(fresh, list.items, list.count * 4);
-    release(list.items, list.capacity);
-    list.items = fresh;
-    list.capacity = capacity;
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+  static constexpr std::size_t kMaxItems = std::size_t{1} << 32;
+  std::vector<std::uint32_t> items_;
+  std::array<std::uint32_t, 32> free_ = make_free();
+  static std::array<std::uint32_t, 32> make_free() {
+    std::array<std::uint32_t, 32> a{};
+    a.fill(kNone);
+    return a;
   }
-  void release(std::uint32_t* items, std::uint32_t capacity) {
-    if (capacity < 2) return;  // too small to hold a free-list link: left unused
-    const unsigned cls = static_cast<unsigned>(std::bit_width(capacity) - 1);
-    if (cls >= free_.size()) return;
-    std::memcpy(items, &free_[cls], sizeof(std::uint32_t*));
-    free_[cls] = items;
-  }
-
-  std::vector<std::unique_ptr<std::uint32_t[]>> blocks_;
-  std::uint32_t* bump_ = nullptr;
-  std::size_t left_ = 0;
-  std::array<std::uint32_t*, 40> free_{};
 };
 
-// key -> IdList, the lists in one IdPool. An empty list counts as absent.
+// key -> list of ids, the longer lists in one IdPool. An empty list counts as absent.
 // Keys are two 32-bit ids (high: subject or predicate, low: predicate or object). A 64-bit filter
 // per high id records which low ids (mod 64) it has ever had a list for, so that a lookup of an
 // absent key (most of the reasoner's: "has this part a health?") usually ends after one load
@@ -290,24 +281,25 @@ class IdListMap {
   IdListMap() = default;
   IdListMap(IdListMap&&) noexcept = default;
   IdListMap& operator=(IdListMap&&) noexcept = default;
-  // Copies lay every list out contiguously (capacity = size) in one block.
+  // Copies lay every list out contiguously (capacity = size).
   IdListMap(const IdListMap& other) { assign_compact(other); }
   IdListMap& operator=(const IdListMap& other) {
     if (this != &other) assign_compact(other);
     return *this;
   }
 
-  // nullptr when the key has no (or an empty) list.
-  [[nodiscard]] const IdList* find_list(std::uint64_t key) const {
+  // Empty when the key has no (or an empty) list.
+  [[nodiscard]] IdView find_list(std::uint64_t key) const {
     const std::uint64_t high = key >> 32;
-    if (high >= filter_.size() || !(filter_[high] & filter_bit(key))) return nullptr;
+    if (high >= filter_.size() || !(filter_[high] & filter_bit(key))) return {};
     const IdList* l = map_.find_value(key);
-    return l && l->count ? l : nullptr;
+    return l ? view(*l) : IdView{};
   }
-  // Map-like lookup for callers that iterate it->second.
-  [[nodiscard]] typename Map::const_iterator find(std::uint64_t key) const {
-    auto it = map_.find(key);
-    return it != map_.end() && it->second.count ? it : map_.end();
+  // The ids of a list held by this map (a slot of begin()..end()).
+  [[nodiscard]] IdView view(const IdList& l) const {
+    const std::uint32_t n = l.count();
+    if (n == 0) return {};
+    return {n == 1 ? &l.at : pool_.at(l.at), n};
   }
   [[nodiscard]] typename Map::const_iterator end() const { return map_.end(); }
   [[nodiscard]] typename Map::const_iterator begin() const { return map_.begin(); }
@@ -318,16 +310,59 @@ class IdListMap {
     if (high >= filter_.size()) filter_.resize(std::max<std::size_t>(high + 1, filter_.size() * 2));
     filter_[high] |= filter_bit(key);
     IdList& l = map_[key];
-    const bool first = l.count == 0;
-    pool_.push_back(l, id);
-    return first;
+    const std::uint32_t n = l.count();
+    if (n == 0) {
+      l.at = id;
+      l.bits = 1;
+      return true;
+    }
+    if (n == 1) {
+      const std::uint32_t room = pool_.allocate(2);
+      std::uint32_t* items = pool_.at(room);
+      items[0] = l.at;
+      items[1] = id;
+      l.at = room;
+      l.bits = 2;
+      return false;
+    }
+    const std::uint32_t capacity = l.capacity();
+    if (n == capacity) {
+      const std::uint32_t room = pool_.allocate(std::bit_ceil(n + 1));
+      std::memcpy(pool_.at(room), pool_.at(l.at), std::size_t{n} * 4);
+      pool_.release(l.at, l.exact() ? 0 : capacity);
+      l.at = room;
+    }
+    pool_.at(l.at)[n] = id;
+    l.bits = n + 1;  // a relocated or power-of-two list: not exact
+    return false;
   }
-  // Removes id from the list of key; returns true if the list became empty.
+  // Removes the first occurrence of id from the list of key (keeping the order of the rest);
+  // returns true if the list became empty.
   bool remove(std::uint64_t key, std::uint32_t id) {
     IdList* l = map_.find_value(key);
     if (!l) return false;
-    IdPool::erase_value(*l, id);
-    return l->count == 0;
+    const std::uint32_t n = l->count();
+    if (n == 0) return false;
+    if (n == 1) {
+      if (l->at != id) return false;
+      l->bits = 0;
+      return true;
+    }
+    std::uint32_t* items = pool_.at(l->at);
+    std::uint32_t* hit = std::find(items, items + n, id);
+    if (hit == items + n) return false;
+    std::memmove(hit, hit + 1, static_cast<std::size_t>(items + n - hit - 1) * 4);
+    if (n == 2) {  // one left: back into the slot
+      const std::uint32_t last = items[0];
+      pool_.release(l->at, l->exact() ? 0 : l->capacity());
+      l->at = last;
+      l->bits = 1;
+    } else {
+      // capacity() may now read less than the room holds (bit_ceil(n - 1), or n - 1 when
+      // exact): never more, so the room is at worst relocated early or recycled as smaller.
+      l->bits = (l->bits & IdList::kExact) | (n - 1);
+    }
+    return false;
   }
   void reserve(std::size_t keys) { map_.reserve(keys); }
   void clear() {
@@ -351,13 +386,16 @@ class IdListMap {
     filter_ = other.filter_;
     pool_.clear();
     std::size_t total = 0;
-    for (const auto& [key, list] : map_) total += list.count;
-    std::uint32_t* at = pool_.allocate_exact(total);
+    for (const auto& [key, list] : map_)
+      if (list.count() >= 2) total += list.count();
+    pool_.reserve(total);
     for (auto& [key, list] : map_) {
-      if (list.count) std::memcpy(at, list.items, list.count * 4);
-      list.items = at;
-      list.capacity = list.count;
-      at += list.count;
+      const std::uint32_t n = list.count();
+      if (n < 2) continue;
+      const std::uint32_t room = pool_.allocate(n, true);
+      std::memcpy(pool_.at(room), other.pool_.at(list.at), std::size_t{n} * 4);
+      list.at = room;
+      list.bits = n | IdList::kExact;
     }
   }
 

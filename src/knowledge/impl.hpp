@@ -314,8 +314,9 @@ struct Impl {
     const FactBits* f = facts.find_value(t);
     return f ? f->flags() : std::uint8_t{0};
   }
-  const IdList* objects(TermId s, TermId p) const { return sp_index.find_list(pair_key(s, p)); }
-  const IdList* subjects(TermId p, TermId o) const { return po_index.find_list(pair_key(p, o)); }
+  IdView objects(TermId s, TermId p) const { return sp_index.find_list(pair_key(s, p)); }
+  IdView subjects(TermId p, TermId o) const { return po_index.find_list(pair_key(p, o)); }
+  IdView predicates_of(TermId s) const { return subject_predicates.find_list(s); }
   // Lays the index lists out contiguously and fits the tables after a bulk load.
   void compact_indexes();
 

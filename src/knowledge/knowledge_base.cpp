@@ -497,10 +497,8 @@ std::optional<std::string> KnowledgeBase::prefix_iri(std::string_view prefix) co
 namespace {
 
 bool described(const Impl& impl, TermId id) {
-  auto it = impl.subject_predicates.find(id);
-  if (it == impl.subject_predicates.end()) return false;
-  for (TermId p : it->second)
-    if (const auto* objs = impl.objects(id, p))
+  for (TermId p : impl.predicates_of(id))
+    if (const auto objs = impl.objects(id, p))
       for (TermId o : *objs)
         if (impl.flags({id, p, o}) & detail::kAsserted) return true;
   return false;
@@ -611,22 +609,20 @@ TermId KnowledgeBase::require(std::string_view name) const {
 // ---- queries --------------------------------------------------------------------------------
 
 std::span<const TermId> KnowledgeBase::objects(TermId subject, TermId predicate) const {
-  const auto* v = impl_->objects(subject, predicate);
-  return v ? std::span<const TermId>(v->data(), v->size()) : std::span<const TermId>();
+  const auto v = impl_->objects(subject, predicate);
+  return v ? std::span<const TermId>(v.data(), v.size()) : std::span<const TermId>();
 }
 std::span<const TermId> KnowledgeBase::subjects(TermId predicate, TermId object) const {
-  const auto* v = impl_->subjects(predicate, object);
-  return v ? std::span<const TermId>(v->data(), v->size()) : std::span<const TermId>();
+  const auto v = impl_->subjects(predicate, object);
+  return v ? std::span<const TermId>(v.data(), v.size()) : std::span<const TermId>();
 }
 TermId KnowledgeBase::object(TermId subject, TermId predicate) const {
-  const auto* v = impl_->objects(subject, predicate);
-  return v && !v->empty() ? v->front() : kNoTerm;
+  const auto v = impl_->objects(subject, predicate);
+  return v ? v.front() : kNoTerm;
 }
 std::vector<Fact> KnowledgeBase::facts_about(TermId subject) const {
   std::vector<Fact> out;
-  auto it = impl_->subject_predicates.find(subject);
-  if (it == impl_->subject_predicates.end()) return out;
-  for (TermId p : it->second)
+  for (TermId p : impl_->predicates_of(subject))
     for (TermId o : objects(subject, p)) {
       const Triple t{subject, p, o};
       out.push_back(
@@ -737,7 +733,7 @@ namespace {
 
 // The single value of (s, p), or kNoTerm; several distinct values are an error.
 TermId single_value(const Impl& impl, TermId s, TermId p) {
-  const auto* objs = impl.objects(s, p);
+  const auto objs = impl.objects(s, p);
   if (!objs || objs->empty()) return kNoTerm;
   if (objs->size() > 1) {
     // Equal numbers written differently ("0.2" and "0.20"^^xsd:double) are not a conflict.

@@ -135,7 +135,7 @@ void remove_asserted(Impl& impl, const Triple& t) {
 
 std::vector<Triple> asserted_values(const Impl& impl, TermId s, TermId p) {
   std::vector<Triple> out;
-  if (const auto* objs = impl.objects(s, p))
+  if (const auto objs = impl.objects(s, p))
     for (TermId o : *objs)
       if (impl.flags({s, p, o}) & detail::kAsserted) out.push_back({s, p, o});
   return out;

@@ -89,7 +89,7 @@ struct Checker {
       auto range_it = impl.ranges.find(t.predicate);
       // Ranges that are datatypes are kept out of impl.ranges only if literal; look them up here.
       (void)range_it;
-      if (const auto* ranges = impl.objects(t.predicate, impl.wk.rdfs_range)) {
+      if (const auto ranges = impl.objects(t.predicate, impl.wk.rdfs_range)) {
         for (TermId r : *ranges) {
           const Term& range = impl.term(r);
           if (range.kind != TermKind::Iri) continue;
