@@ -17,8 +17,10 @@
 namespace airet::knowledge::detail {
 
 // Open addressing, linear probing, backward-shift deletion (no tombstones). The key value K{}
-// marks an empty slot and is never stored. Slots are {first, second} so that
-// `for (auto& [key, value] : map)` reads like a std::unordered_map.
+// marks an empty slot and is never stored. The table has any size (not only powers of two): a
+// hash is mapped to a slot by a multiply-shift of its 64 bits, so a table fitted after a bulk
+// load is about 80 % full whatever the number of entries, instead of 40-80 %. Slots are {first,
+// second} so that `for (auto& [key, value] : map)` reads like a std::unordered_map.
 template <class K, class V, class Hash>
 class FlatMap {
  public:
@@ -54,14 +56,14 @@ class FlatMap {
   FlatMap(const FlatMap&) = default;
   FlatMap& operator=(const FlatMap&) = default;
   FlatMap(FlatMap&& other) noexcept
-      : slots_(std::move(other.slots_)), size_(other.size_), mask_(other.mask_) {
+      : slots_(std::move(other.slots_)), size_(other.size_), capacity_(other.capacity_) {
     other.clear();
   }
   FlatMap& operator=(FlatMap&& other) noexcept {
     if (this != &other) {
       slots_ = std::move(other.slots_);
       size_ = other.size_;
-      mask_ = other.mask_;
+      capacity_ = other.capacity_;
       other.clear();
     }
     return *this;
@@ -79,26 +81,26 @@ class FlatMap {
   void clear() {
     slots_.clear();
     size_ = 0;
-    mask_ = 0;
+    capacity_ = 0;
   }
   void reserve(std::size_t n) {
-    if (n * 5 > slots_.size() * 4) rehash(std::bit_ceil(std::max<std::size_t>(16, n * 5 / 4 + 1)));
+    if (n * 5 > slots_.size() * 4) rehash(std::max<std::size_t>(16, n * 5 / 4 + 1));
   }
 
-  // Smallest power-of-two table that holds the entries within the load limit (after a bulk load
-  // whose reservations overshot).
+  // The smallest table that holds the entries within the load limit (after a bulk load whose
+  // reservations overshot).
   void shrink_to_fit() {
-    const std::size_t want = std::bit_ceil(std::max<std::size_t>(16, size_ * 5 / 4 + 1));
+    const std::size_t want = std::max<std::size_t>(16, size_ * 5 / 4 + 1);
     if (want < slots_.size()) rehash(want);
   }
 
-  // The hot path of every query: the mask is a member (no division by the slot size) and the
-  // probe reads the slot array through one pointer.
+  // The hot path of every query: the capacity is a member (no division by the slot size) and
+  // the probe reads the slot array through one pointer.
   V* find_value(const K& key) {
     if (size_ == 0) [[unlikely]]
       return nullptr;
     Slot* const slots = slots_.data();
-    for (std::size_t i = Hash{}(key)&mask_;; i = (i + 1) & mask_) {
+    for (std::size_t i = home(key);; i = next(i)) {
       Slot& s = slots[i];
       if (s.first == key) [[likely]]
         return &s.second;
@@ -121,7 +123,7 @@ class FlatMap {
   // Inserts {key, value} if absent; returns the stored value and whether it was inserted.
   std::pair<V*, bool> try_emplace(const K& key, const V& value = V{}) {
     if ((size_ + 1) * 5 > slots_.size() * 4) rehash(std::max<std::size_t>(16, slots_.size() * 2));
-    for (std::size_t i = home(key);; i = (i + 1) & mask()) {
+    for (std::size_t i = home(key);; i = next(i)) {
       Slot& s = slots_[i];
       if (s.first == key) return {&s.second, false};
       if (s.first == K{}) {
@@ -143,15 +145,19 @@ class FlatMap {
   void erase(iterator it) { erase_slot(static_cast<std::size_t>(&*it - slots_.data())); }
 
  private:
-  std::size_t mask() const { return mask_; }
-  std::size_t home(const K& key) const { return Hash{}(key)&mask_; }
+  // The top 32 bits of the hash scaled to the capacity (below 2^32 slots).
+  std::size_t home(const K& key) const {
+    const auto h = static_cast<std::uint64_t>(Hash{}(key));
+    return static_cast<std::size_t>(((h >> 32) * capacity_) >> 32);
+  }
+  std::size_t next(std::size_t i) const { return i + 1 == capacity_ ? 0 : i + 1; }
   Slot* slot_of(V* v) {
     return reinterpret_cast<Slot*>(reinterpret_cast<char*>(v) - offsetof(Slot, second));
   }
   void erase_slot(std::size_t i) {
     // Backward shift: move later members of the probe run into the hole when their home slot
     // allows it, so that lookups never need tombstones.
-    for (std::size_t j = (i + 1) & mask();; j = (j + 1) & mask()) {
+    for (std::size_t j = next(i);; j = next(j)) {
       if (slots_[j].first == K{}) break;
       const std::size_t k = home(slots_[j].first);
       const bool movable = (i <= j) ? (k <= i || k > j) : (k <= i && k > j);
@@ -166,18 +172,18 @@ class FlatMap {
   void rehash(std::size_t capacity) {
     std::vector<Slot> old(capacity);
     old.swap(slots_);
-    mask_ = capacity - 1;
+    capacity_ = capacity;
     for (const Slot& s : old) {
       if (s.first == K{}) continue;
       std::size_t i = home(s.first);
-      while (!(slots_[i].first == K{})) i = (i + 1) & mask();
+      while (!(slots_[i].first == K{})) i = next(i);
       slots_[i] = s;
     }
   }
 
   std::vector<Slot> slots_;
   std::size_t size_ = 0;
-  std::size_t mask_ = 0;  // slots_.size() - 1 (0 when empty)
+  std::size_t capacity_ = 0;  // slots_.size()
 };
 
 // A read-only view of the ids of one key: what objects(s, p) and subjects(p, o) return. It

@@ -251,6 +251,7 @@ void Impl::reserve(std::size_t more_triples) {
 }
 
 void Impl::compact_indexes() {
+
   facts.write().shrink_to_fit();
   if (locations.get().capacity() > locations.get().size() + locations.get().size() / 8)
     locations.write().shrink_to_fit();
