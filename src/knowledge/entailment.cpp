@@ -283,13 +283,15 @@ std::unordered_set<TermId> Impl::materialise_all(bool report_changes) {
   const auto start = std::chrono::steady_clock::now();
   // Remember what was inferred to report which subjects changed.
   FactTable before;
-  std::vector<Triple> inferred_only;
-  for (const auto& [t, f] : facts) {
-    if (f.flags() == kInferred) inferred_only.push_back(t);
-    if (report_changes && (f.flags() & kInferred)) before.try_emplace(t, FactBits(1));
+  if (inferred_count > 0) {  // (a first load has nothing inferred yet)
+    std::vector<Triple> inferred_only;
+    for_each_triple([&](const Triple& t) {
+      if (!facts.find_value(t)) inferred_only.push_back(t);
+    });
+    if (report_changes)
+      for (const Triple& t : inferred_only) before.try_emplace(t, FactBits(1));
+    for (const auto& t : inferred_only) erase(t);
   }
-  for (const auto& t : inferred_only) erase(t);
-  for (auto& [t, f] : facts.write()) f.set_flags(kAsserted);
   inferred_count = 0;
 
   rebuild_schema();
@@ -305,17 +307,17 @@ std::unordered_set<TermId> Impl::materialise_all(bool report_changes) {
     for (TermId d : supers) insert({c, wk.rdfs_subclass, d}, kInferred);
   for (const auto& [p, supers] : sc.property_supers)
     for (TermId q : supers) insert({p, wk.rdfs_subproperty, q}, kInferred);
-  // A triple both asserted and entailed keeps the inferred bit for the change report below.
   materialise_from(std::move(queue), nullptr);
   compact_indexes();
 
   std::unordered_set<TermId> changed;
   if (report_changes) {
-    for (const auto& [t, f] : facts)
-      if ((f.flags() & kInferred) && !before.count(t)) changed.insert(t.subject);
+    for_each_triple([&](const Triple& t) {
+      if (!facts.find_value(t) && !before.count(t)) changed.insert(t.subject);
+    });
     for (const auto& [t, unused] : before) {
       (void)unused;
-      if (!(flags(t) & kInferred)) changed.insert(t.subject);
+      if (flags(t) != kInferred) changed.insert(t.subject);
     }
   }
   entailment_ms =

@@ -242,7 +242,11 @@ struct Impl {
 
   // ---- triples: flat tables (flat_tables.hpp), no heap node per triple
   // (copy-on-write: a snapshot and the knowledge bases restored from it share them)
-  Cow<FactTable> facts;             // triple -> kAsserted | kInferred, location index
+  // The graph is the (s,p) lists: every triple, asserted or entailed, is one id in sp_index and
+  // one in po_index. The fact table holds the asserted triples only (with their location), so
+  // the entailed ones, about two thirds of a store, cost no slot there: a triple in the lists
+  // but not in the table is inferred.
+  Cow<FactTable> facts;             // asserted triple -> kAsserted, location index
   Cow<IdIndex> sp_index, po_index;  // (s,p) -> objects, (p,o) -> subjects
   Cow<IdIndex> subject_predicates;  // s -> predicates with a non-empty (s,p) list
   Cow<LocationList> locations;      // of asserted triples read from a file (FactBits)
@@ -306,13 +310,35 @@ struct Impl {
   bool insert(const Triple& t, std::uint8_t flag) {  // true if the triple is new to the graph
     return add_flag(t, flag).second == 0;
   }
-  // Adds flag to the triple (inserting it when absent); returns its entry (valid until the fact
-  // table changes) and its flags before.
+  // Adds the triple as asserted (kAsserted) or entailed (kInferred); an asserted triple stays
+  // asserted. Returns its fact-table entry (asserted only; valid until the table changes) and
+  // its flags before (0: new to the graph; adding kInferred to a present triple reads kInferred
+  // whether or not it is asserted).
   std::pair<FactBits*, std::uint8_t> add_flag(const Triple& t, std::uint8_t flag);
   void erase(const Triple& t);
+  // In the graph (asserted or entailed): one scan of the shorter of its two lists.
+  bool contains(const Triple& t) const {
+    const IdView objs = objects(t.subject, t.predicate);
+    if (objs.size() <= 16) return std::find(objs.begin(), objs.end(), t.object) != objs.end();
+    const IdView subs = subjects(t.predicate, t.object);
+    if (subs.size() < objs.size())
+      return std::find(subs.begin(), subs.end(), t.subject) != subs.end();
+    return std::find(objs.begin(), objs.end(), t.object) != objs.end();
+  }
+  // kAsserted, kInferred (entailed only) or 0 (absent).
   std::uint8_t flags(const Triple& t) const {
-    const FactBits* f = facts.find_value(t);
-    return f ? f->flags() : std::uint8_t{0};
+    if (!contains(t)) return 0;
+    return facts.find_value(t) ? kAsserted : kInferred;
+  }
+  // Every triple of the graph (asserted or entailed), in index order.
+  template <class Fn>
+  void for_each_triple(Fn&& fn) const {
+    const IdIndex& sp = sp_index.get();
+    for (const auto& [key, list] : sp) {
+      const auto s = static_cast<TermId>(key >> 32);
+      const auto p = static_cast<TermId>(key & 0xFFFFFFFFU);
+      for (TermId o : sp.view(list)) fn(Triple{s, p, o});
+    }
   }
   IdView objects(TermId s, TermId p) const { return sp_index.find_list(pair_key(s, p)); }
   IdView subjects(TermId p, TermId o) const { return po_index.find_list(pair_key(p, o)); }

@@ -242,7 +242,7 @@ void Impl::copy_state_from(const Impl& other) {
 
 void Impl::reserve(std::size_t more_triples) {
   // Entailment roughly doubles the graph; reserving avoids rehashing while loading.
-  facts.reserve(facts.size() + 2 * more_triples);
+  facts.reserve(facts.size() + more_triples);  // asserted triples only
   sp_index.reserve(sp_index.size() + more_triples);
   po_index.reserve(po_index.size() + more_triples);
   subject_predicates.reserve(subject_predicates.size() + more_triples / 4);
@@ -251,7 +251,6 @@ void Impl::reserve(std::size_t more_triples) {
 }
 
 void Impl::compact_indexes() {
-
   facts.write().shrink_to_fit();
   if (locations.get().capacity() > locations.get().size() + locations.get().size() / 8)
     locations.write().shrink_to_fit();
@@ -296,20 +295,20 @@ TermId Impl::find_iri(std::string_view iri) const {
 }
 
 std::pair<FactBits*, std::uint8_t> Impl::add_flag(const Triple& t, std::uint8_t flag) {
-  auto [f, fresh] = facts.try_emplace(t, FactBits(flag));
-  if (!fresh) {
-    const std::uint8_t before = f->flags();
-    f->add_flags(flag);
-    if (!(before & kAsserted) && (flag & kAsserted)) {
-      ++asserted_count;
-      if (before & kInferred) --inferred_count;  // counted once, as asserted
-    }
-    return {f, before};
-  }
-  if (flag & kAsserted)
+  FactBits* f = nullptr;
+  if (flag & kAsserted) {
+    auto [entry, fresh] = facts.try_emplace(t, FactBits(kAsserted));
+    f = entry;
+    if (!fresh) return {f, kAsserted};
     ++asserted_count;
-  else
+    if (contains(t)) {  // was entailed: now counted once, as asserted
+      --inferred_count;
+      return {f, kInferred};
+    }
+  } else {
+    if (contains(t)) return {nullptr, kInferred};  // (or asserted: not looked up)
     ++inferred_count;
+  }
   if (sp_index.append(pair_key(t.subject, t.predicate), t.object))
     subject_predicates.append(t.subject, t.predicate);
   po_index.append(pair_key(t.predicate, t.object), t.subject);
@@ -317,20 +316,20 @@ std::pair<FactBits*, std::uint8_t> Impl::add_flag(const Triple& t, std::uint8_t 
 }
 
 void Impl::erase(const Triple& t) {
-  const FactBits* f = facts.find_value(t);
-  if (!f) return;
-  if (f->flags() & kAsserted)
+  if (!contains(t)) return;
+  if (facts.find_value(t)) {
     --asserted_count;
-  else
+    facts.erase(t);
+  } else {
     --inferred_count;
-  facts.erase(t);
+  }
   if (sp_index.remove(pair_key(t.subject, t.predicate), t.object))
     subject_predicates.remove(t.subject, t.predicate);
   po_index.remove(pair_key(t.predicate, t.object), t.subject);
 }
 
 bool Impl::assert_triple(const Triple& t, CompactLocation where) {
-  auto [f, before] = add_flag(t, kAsserted);
+  auto [f, before] = add_flag(t, kAsserted);  // f: the asserted triple's entry
   // The first location read is kept (as for a triple asserted twice).
   if (where.file != 0 && f->location() == 0) {
     LocationList& list = locations.write();
@@ -643,8 +642,9 @@ std::optional<Origin> KnowledgeBase::origin(const Triple& triple) const {
   return (f & detail::kAsserted) ? Origin::Asserted : Origin::Inferred;
 }
 void KnowledgeBase::for_each_fact(const std::function<void(const Fact&)>& fn) const {
-  for (const auto& [t, f] : impl_->facts)
-    fn({t, (f.flags() & detail::kAsserted) ? Origin::Asserted : Origin::Inferred});
+  impl_->for_each_triple([&](const Triple& t) {
+    fn({t, impl_->facts.find_value(t) ? Origin::Asserted : Origin::Inferred});
+  });
 }
 
 bool KnowledgeBase::is_instance_of(TermId individual, TermId cls) const {
@@ -888,8 +888,7 @@ Stats KnowledgeBase::stats() const {
   s.load_ms = impl_->load_ms;
   s.entailment_ms = impl_->entailment_ms;
   std::unordered_set<TermId> classes, properties, individuals;
-  for (const auto& [t, f] : impl_->facts) {
-    (void)f;
+  impl_->for_each_triple([&](const Triple& t) {
     if (impl_->term(t.predicate).kind == TermKind::Iri &&
         !builtin_iri(impl_->term(t.predicate).text))
       properties.insert(t.predicate);
@@ -908,7 +907,7 @@ Stats KnowledgeBase::stats() const {
         individuals.insert(t.subject);
       }
     }
-  }
+  });
   s.classes = classes.size();
   s.properties = properties.size();
   s.individuals = individuals.size();
