@@ -80,6 +80,7 @@ void BM_LoadStoreShapedFile(benchmark::State& state) {
 BENCHMARK(BM_LoadStoreShapedFile)
     ->Arg(10000)
     ->Arg(100000)
+    ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 

@@ -298,10 +298,8 @@ std::unordered_set<TermId> Impl::materialise_all(bool report_changes) {
   const Schema& sc = *schema;
   std::vector<Triple> queue;
   queue.reserve(facts.size());
-  for (const auto& [t, f] : facts) {
-    (void)f;
-    queue.push_back(t);
-  }
+  // Every triple left is asserted; in index order, a subject's triples come together.
+  for_each_triple([&](const Triple& t) { queue.push_back(t); });
   // Schema closure as triples, so that queries on rdfs:subClassOf see the hierarchy.
   for (const auto& [c, supers] : sc.class_supers)
     for (TermId d : supers) insert({c, wk.rdfs_subclass, d}, kInferred);

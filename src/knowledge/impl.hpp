@@ -38,6 +38,14 @@ struct IdHash {
   }
 };
 
+// For (s,p) keys: the slot depends on the subject only, so the few keys of one subject (its
+// predicates) sit side by side in the table (loading and entailment touch a subject's keys
+// together: one or two cache lines instead of one miss per key). A subject has few predicates,
+// so the runs stay short.
+struct SubjectHash {
+  std::size_t operator()(std::uint64_t k) const noexcept { return IdHash{}(k >> 32); }
+};
+
 inline constexpr std::uint8_t kAsserted = 1;
 inline constexpr std::uint8_t kInferred = 2;
 
@@ -233,6 +241,7 @@ using FactTable = FlatMap<Triple, FactBits, TripleHash>;
 // Only appended to (an erased triple leaves its entry behind).
 using LocationList = std::vector<CompactLocation>;
 using IdIndex = IdListMap<IdHash>;
+using SubjectIndex = IdListMap<SubjectHash>;
 
 struct Impl {
   // ---- terms
@@ -247,7 +256,8 @@ struct Impl {
   // the entailed ones, about two thirds of a store, cost no slot there: a triple in the lists
   // but not in the table is inferred.
   Cow<FactTable> facts;             // asserted triple -> kAsserted, location index
-  Cow<IdIndex> sp_index, po_index;  // (s,p) -> objects, (p,o) -> subjects
+  Cow<SubjectIndex> sp_index;       // (s,p) -> objects
+  Cow<IdIndex> po_index;            // (p,o) -> subjects
   Cow<IdIndex> subject_predicates;  // s -> predicates with a non-empty (s,p) list
   Cow<LocationList> locations;      // of asserted triples read from a file (FactBits)
   std::size_t asserted_count = 0;
@@ -333,7 +343,7 @@ struct Impl {
   // Every triple of the graph (asserted or entailed), in index order.
   template <class Fn>
   void for_each_triple(Fn&& fn) const {
-    const IdIndex& sp = sp_index.get();
+    const SubjectIndex& sp = sp_index.get();
     for (const auto& [key, list] : sp) {
       const auto s = static_cast<TermId>(key >> 32);
       const auto p = static_cast<TermId>(key & 0xFFFFFFFFU);

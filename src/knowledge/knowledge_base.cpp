@@ -242,8 +242,8 @@ void Impl::copy_state_from(const Impl& other) {
 
 void Impl::reserve(std::size_t more_triples) {
   // Entailment roughly doubles the graph; reserving avoids rehashing while loading.
-  facts.reserve(facts.size() + more_triples);  // asserted triples only
-  sp_index.reserve(sp_index.size() + more_triples);
+  facts.reserve(facts.size() + more_triples);                // asserted triples only
+  sp_index.reserve(sp_index.size() + more_triples * 5 / 4);  // entailment adds (s,p) keys
   po_index.reserve(po_index.size() + more_triples);
   subject_predicates.reserve(subject_predicates.size() + more_triples / 4);
   locations.write().reserve(locations.get().size() + more_triples);
