@@ -247,8 +247,14 @@ void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId
     queue.pop_back();
     const TermId s = t.subject, p = t.predicate, o = t.object;
     if (p == wk.rdf_type) {
+      // A type derived here needs no work of its own: the only rule on types is this one, and
+      // the closed superclasses of a superclass D of o are among o's (and o itself), all
+      // derived by this loop. (Queueing them made a deep hierarchy quadratic per individual.)
       if (sc.rules_of(o) & kRuleClassSupers)
-        for (TermId d : sc.class_supers.find(o)->second) derive({s, p, d});
+        for (TermId d : sc.class_supers.find(o)->second) {
+          const Triple x{s, p, d};
+          if (!is_literal(s) && insert(x, kInferred) && changed) changed->insert(s);
+        }
       continue;
     }
     const std::uint8_t rules = sc.rules_of(p);

@@ -29,21 +29,36 @@ struct TripleHash {
   }
 };
 
+// MurmurHash3's 64-bit finaliser.
+inline std::uint64_t mix64(std::uint64_t k) {
+  k ^= k >> 33;
+  k *= 0xff51afd7ed558ccdULL;
+  k ^= k >> 33;
+  k *= 0xc4ceb9fe1a85ec53ULL;
+  k ^= k >> 33;
+  return k;
+}
+
+// For keys of two 32-bit ids (high, low), and for single ids (high = 0). The tables take the slot
+// from the top bits of the hash. The low id goes through Fibonacci hashing: term ids are dense,
+// and the golden-ratio sequence spreads any run of them evenly over a table of any size, so
+// probe runs stay shorter than with a random hash (fewer cache lines per lookup in a big store).
+// The high id shifts that sequence by a random offset. (One multiplication by a constant near 1,
+// as before, laid small ids ~370 apart onto the same slots.)
 struct IdHash {
   std::size_t operator()(std::uint64_t k) const noexcept {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdULL;
-    k ^= k >> 33;
-    return static_cast<std::size_t>(k);
+    return static_cast<std::size_t>((k & 0xFFFFFFFFU) * 0x9E3779B97F4A7C15ULL + mix64(k >> 32));
   }
 };
 
-// For (s,p) keys: the slot depends on the subject only, so the few keys of one subject (its
-// predicates) sit side by side in the table (loading and entailment touch a subject's keys
-// together: one or two cache lines instead of one miss per key). A subject has few predicates,
-// so the runs stay short.
+// For (s,p) keys: the home slot is the subject's, so the few keys of one subject (its
+// predicates) sit side by side (loading and entailment touch a subject's keys together: one or
+// two cache misses instead of one per key). The subject id goes through Fibonacci hashing (see
+// IdHash), so subjects do not pile up and the runs stay about as long as a subject's keys.
 struct SubjectHash {
-  std::size_t operator()(std::uint64_t k) const noexcept { return IdHash{}(k >> 32); }
+  std::size_t operator()(std::uint64_t k) const noexcept {
+    return static_cast<std::size_t>((k >> 32) * 0x9E3779B97F4A7C15ULL);
+  }
 };
 
 inline constexpr std::uint8_t kAsserted = 1;
