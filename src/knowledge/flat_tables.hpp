@@ -83,8 +83,11 @@ class FlatMap {
     size_ = 0;
     capacity_ = 0;
   }
+  // Room for n entries; a table that must grow at least doubles (loading a folder reserves
+  // once per file: no rehash per file).
   void reserve(std::size_t n) {
-    if (n * 5 > slots_.size() * 4) rehash(std::max<std::size_t>(16, n * 5 / 4 + 1));
+    if (n * 5 > slots_.size() * 4)
+      rehash(std::max<std::size_t>({16, n * 5 / 4 + 1, slots_.size() * 2}));
   }
 
   // The smallest table that holds the entries within the load limit (after a bulk load whose
