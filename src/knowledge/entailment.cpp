@@ -63,7 +63,7 @@ void Impl::rebuild_schema() {
   std::unordered_map<TermId, std::vector<TermId>> class_edges, property_edges;
   ranges.clear();
   for (const auto& [t, f] : facts) {
-    if (!(f & kAsserted)) continue;
+    if (!(f.flags() & kAsserted)) continue;
     if (t.predicate == wk.rdfs_subclass) {
       add_edge(class_edges, t.subject, t.object);
     } else if (t.predicate == wk.owl_equivalent_class) {
@@ -152,7 +152,7 @@ bool Impl::derivable(const Triple& t) const {
         if (present({o, p, s})) return true;
     if (sc.symmetric.count(q) && present({o, q, s})) return true;
     if (sc.transitive.count(q))
-      if (const auto* mids = objects(s, q))
+      if (const auto mids = objects(s, q))
         for (TermId z : *mids)
           if (z != o && present({z, q, o})) return true;
   }
@@ -186,11 +186,11 @@ void Impl::retract(const std::vector<Triple>& removed, std::unordered_set<TermId
         for (TermId q : *inv) consider({o, q, s});
       if (sc.symmetric.count(p)) consider({o, p, s});
       if (sc.transitive.count(p)) {
-        if (const auto* next = objects(o, p)) {
+        if (const auto next = objects(o, p)) {
           scratch.assign(next->begin(), next->end());
           for (TermId z : scratch) consider({s, p, z});
         }
-        if (const auto* prev = subjects(p, s)) {
+        if (const auto prev = subjects(p, s)) {
           scratch.assign(prev->begin(), prev->end());
           for (TermId w : scratch) consider({w, p, o});
         }
@@ -247,8 +247,14 @@ void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId
     queue.pop_back();
     const TermId s = t.subject, p = t.predicate, o = t.object;
     if (p == wk.rdf_type) {
+      // A type derived here needs no work of its own: the only rule on types is this one, and
+      // the closed superclasses of a superclass D of o are among o's (and o itself), all
+      // derived by this loop. (Queueing them made a deep hierarchy quadratic per individual.)
       if (sc.rules_of(o) & kRuleClassSupers)
-        for (TermId d : sc.class_supers.find(o)->second) derive({s, p, d});
+        for (TermId d : sc.class_supers.find(o)->second) {
+          const Triple x{s, p, d};
+          if (!is_literal(s) && insert(x, kInferred) && changed) changed->insert(s);
+        }
       continue;
     }
     const std::uint8_t rules = sc.rules_of(p);
@@ -263,11 +269,11 @@ void Impl::materialise_from(std::vector<Triple> queue, std::unordered_set<TermId
       if (rules & kRuleSymmetric) derive({o, p, s});
     }
     if (resource_object && (rules & kRuleTransitive)) {
-      if (const auto* next = objects(o, p)) {
+      if (const auto next = objects(o, p)) {
         scratch.assign(next->begin(), next->end());
         for (TermId z : scratch) derive({s, p, z});
       }
-      if (const auto* prev = subjects(p, s)) {
+      if (const auto prev = subjects(p, s)) {
         scratch.assign(prev->begin(), prev->end());
         for (TermId w : scratch) derive({w, p, o});
       }
@@ -283,39 +289,39 @@ std::unordered_set<TermId> Impl::materialise_all(bool report_changes) {
   const auto start = std::chrono::steady_clock::now();
   // Remember what was inferred to report which subjects changed.
   FactTable before;
-  std::vector<Triple> inferred_only;
-  for (const auto& [t, f] : facts) {
-    if (f == kInferred) inferred_only.push_back(t);
-    if (report_changes && (f & kInferred)) before.try_emplace(t, 1);
+  if (inferred_count > 0) {  // (a first load has nothing inferred yet)
+    std::vector<Triple> inferred_only;
+    for_each_triple([&](const Triple& t) {
+      if (!facts.find_value(t)) inferred_only.push_back(t);
+    });
+    if (report_changes)
+      for (const Triple& t : inferred_only) before.try_emplace(t, FactBits(1));
+    for (const auto& t : inferred_only) erase(t);
   }
-  for (const auto& t : inferred_only) erase(t);
-  for (auto& [t, f] : facts.write()) f = kAsserted;
   inferred_count = 0;
 
   rebuild_schema();
   const Schema& sc = *schema;
   std::vector<Triple> queue;
   queue.reserve(facts.size());
-  for (const auto& [t, f] : facts) {
-    (void)f;
-    queue.push_back(t);
-  }
+  // Every triple left is asserted; in index order, a subject's triples come together.
+  for_each_triple([&](const Triple& t) { queue.push_back(t); });
   // Schema closure as triples, so that queries on rdfs:subClassOf see the hierarchy.
   for (const auto& [c, supers] : sc.class_supers)
     for (TermId d : supers) insert({c, wk.rdfs_subclass, d}, kInferred);
   for (const auto& [p, supers] : sc.property_supers)
     for (TermId q : supers) insert({p, wk.rdfs_subproperty, q}, kInferred);
-  // A triple both asserted and entailed keeps the inferred bit for the change report below.
   materialise_from(std::move(queue), nullptr);
   compact_indexes();
 
   std::unordered_set<TermId> changed;
   if (report_changes) {
-    for (const auto& [t, f] : facts)
-      if ((f & kInferred) && !before.count(t)) changed.insert(t.subject);
+    for_each_triple([&](const Triple& t) {
+      if (!facts.find_value(t) && !before.count(t)) changed.insert(t.subject);
+    });
     for (const auto& [t, unused] : before) {
       (void)unused;
-      if (!(flags(t) & kInferred)) changed.insert(t.subject);
+      if (flags(t) != kInferred) changed.insert(t.subject);
     }
   }
   entailment_ms =

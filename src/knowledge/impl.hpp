@@ -29,12 +29,35 @@ struct TripleHash {
   }
 };
 
+// MurmurHash3's 64-bit finaliser.
+inline std::uint64_t mix64(std::uint64_t k) {
+  k ^= k >> 33;
+  k *= 0xff51afd7ed558ccdULL;
+  k ^= k >> 33;
+  k *= 0xc4ceb9fe1a85ec53ULL;
+  k ^= k >> 33;
+  return k;
+}
+
+// For keys of two 32-bit ids (high, low), and for single ids (high = 0). The tables take the slot
+// from the top bits of the hash. The low id goes through Fibonacci hashing: term ids are dense,
+// and the golden-ratio sequence spreads any run of them evenly over a table of any size, so
+// probe runs stay shorter than with a random hash (fewer cache lines per lookup in a big store).
+// The high id shifts that sequence by a random offset. (One multiplication by a constant near 1,
+// as before, laid small ids ~370 apart onto the same slots.)
 struct IdHash {
   std::size_t operator()(std::uint64_t k) const noexcept {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdULL;
-    k ^= k >> 33;
-    return static_cast<std::size_t>(k);
+    return static_cast<std::size_t>((k & 0xFFFFFFFFU) * 0x9E3779B97F4A7C15ULL + mix64(k >> 32));
+  }
+};
+
+// For (s,p) keys: the home slot is the subject's, so the few keys of one subject (its
+// predicates) sit side by side (loading and entailment touch a subject's keys together: one or
+// two cache misses instead of one per key). The subject id goes through Fibonacci hashing (see
+// IdHash), so subjects do not pile up and the runs stay about as long as a subject's keys.
+struct SubjectHash {
+  std::size_t operator()(std::uint64_t k) const noexcept {
+    return static_cast<std::size_t>((k >> 32) * 0x9E3779B97F4A7C15ULL);
   }
 };
 
@@ -213,9 +236,27 @@ struct Subscriber {
   ChangeCallback callback;
 };
 
-using FactTable = FlatMap<Triple, std::uint8_t, TripleHash>;
-using LocationTable = FlatMap<Triple, CompactLocation, TripleHash>;
+// What the fact table keeps per triple, in the 4 bytes the 12-byte key leaves free in a 16-byte
+// slot: the kAsserted/kInferred bits and, for a triple read from a file, the index of its
+// location in Impl::locations (0: none). No second table keyed by triple for provenance.
+struct FactBits {
+  std::uint32_t word = 0;
+  FactBits() = default;
+  explicit FactBits(std::uint8_t flags) : word(flags) {}
+  [[nodiscard]] std::uint8_t flags() const { return static_cast<std::uint8_t>(word & 3U); }
+  [[nodiscard]] std::uint32_t location() const { return word >> 2; }
+  void set_flags(std::uint8_t flags) { word = (word & ~3U) | flags; }
+  void add_flags(std::uint8_t flags) { word |= flags; }
+  void set_location(std::uint32_t index) { word = (word & 3U) | (index << 2); }
+  static constexpr std::uint32_t kMaxLocation = (std::uint32_t{1} << 30) - 1;
+};
+
+using FactTable = FlatMap<Triple, FactBits, TripleHash>;
+// Locations of asserted triples read from a file, indexed by FactBits::location(); [0] unused.
+// Only appended to (an erased triple leaves its entry behind).
+using LocationList = std::vector<CompactLocation>;
 using IdIndex = IdListMap<IdHash>;
+using SubjectIndex = IdListMap<SubjectHash>;
 
 struct Impl {
   // ---- terms
@@ -225,10 +266,15 @@ struct Impl {
 
   // ---- triples: flat tables (flat_tables.hpp), no heap node per triple
   // (copy-on-write: a snapshot and the knowledge bases restored from it share them)
-  Cow<FactTable> facts;             // triple -> kAsserted | kInferred
-  Cow<IdIndex> sp_index, po_index;  // (s,p) -> objects, (p,o) -> subjects
+  // The graph is the (s,p) lists: every triple, asserted or entailed, is one id in sp_index and
+  // one in po_index. The fact table holds the asserted triples only (with their location), so
+  // the entailed ones, about two thirds of a store, cost no slot there: a triple in the lists
+  // but not in the table is inferred.
+  Cow<FactTable> facts;             // asserted triple -> kAsserted, location index
+  Cow<SubjectIndex> sp_index;       // (s,p) -> objects
+  Cow<IdIndex> po_index;            // (p,o) -> subjects
   Cow<IdIndex> subject_predicates;  // s -> predicates with a non-empty (s,p) list
-  Cow<LocationTable> locations;     // asserted triples read from a file
+  Cow<LocationList> locations;      // of asserted triples read from a file (FactBits)
   std::size_t asserted_count = 0;
   std::size_t inferred_count = 0;
 
@@ -286,14 +332,42 @@ struct Impl {
   bool is_literal(TermId id) const { return terms[id].kind == TermKind::Literal; }
 
   // triples: low-level index maintenance
-  bool insert(const Triple& t, std::uint8_t flag);  // true if the triple is new to the graph
-  void erase(const Triple& t);
-  std::uint8_t flags(const Triple& t) const {
-    const std::uint8_t* f = facts.find_value(t);
-    return f ? *f : std::uint8_t{0};
+  bool insert(const Triple& t, std::uint8_t flag) {  // true if the triple is new to the graph
+    return add_flag(t, flag).second == 0;
   }
-  const IdList* objects(TermId s, TermId p) const { return sp_index.find_list(pair_key(s, p)); }
-  const IdList* subjects(TermId p, TermId o) const { return po_index.find_list(pair_key(p, o)); }
+  // Adds the triple as asserted (kAsserted) or entailed (kInferred); an asserted triple stays
+  // asserted. Returns its fact-table entry (asserted only; valid until the table changes) and
+  // its flags before (0: new to the graph; adding kInferred to a present triple reads kInferred
+  // whether or not it is asserted).
+  std::pair<FactBits*, std::uint8_t> add_flag(const Triple& t, std::uint8_t flag);
+  void erase(const Triple& t);
+  // In the graph (asserted or entailed): one scan of the shorter of its two lists.
+  bool contains(const Triple& t) const {
+    const IdView objs = objects(t.subject, t.predicate);
+    if (objs.size() <= 16) return std::find(objs.begin(), objs.end(), t.object) != objs.end();
+    const IdView subs = subjects(t.predicate, t.object);
+    if (subs.size() < objs.size())
+      return std::find(subs.begin(), subs.end(), t.subject) != subs.end();
+    return std::find(objs.begin(), objs.end(), t.object) != objs.end();
+  }
+  // kAsserted, kInferred (entailed only) or 0 (absent).
+  std::uint8_t flags(const Triple& t) const {
+    if (!contains(t)) return 0;
+    return facts.find_value(t) ? kAsserted : kInferred;
+  }
+  // Every triple of the graph (asserted or entailed), in index order.
+  template <class Fn>
+  void for_each_triple(Fn&& fn) const {
+    const SubjectIndex& sp = sp_index.get();
+    for (const auto& [key, list] : sp) {
+      const auto s = static_cast<TermId>(key >> 32);
+      const auto p = static_cast<TermId>(key & 0xFFFFFFFFU);
+      for (TermId o : sp.view(list)) fn(Triple{s, p, o});
+    }
+  }
+  IdView objects(TermId s, TermId p) const { return sp_index.find_list(pair_key(s, p)); }
+  IdView subjects(TermId p, TermId o) const { return po_index.find_list(pair_key(p, o)); }
+  IdView predicates_of(TermId s) const { return subject_predicates.find_list(s); }
   // Lays the index lists out contiguously and fits the tables after a bulk load.
   void compact_indexes();
 

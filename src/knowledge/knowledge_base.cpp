@@ -242,17 +242,18 @@ void Impl::copy_state_from(const Impl& other) {
 
 void Impl::reserve(std::size_t more_triples) {
   // Entailment roughly doubles the graph; reserving avoids rehashing while loading.
-  facts.reserve(facts.size() + 2 * more_triples);
-  sp_index.reserve(sp_index.size() + more_triples);
+  facts.reserve(facts.size() + more_triples);                // asserted triples only
+  sp_index.reserve(sp_index.size() + more_triples * 5 / 4);  // entailment adds (s,p) keys
   po_index.reserve(po_index.size() + more_triples);
   subject_predicates.reserve(subject_predicates.size() + more_triples / 4);
-  locations.reserve(locations.size() + more_triples);
+  locations.write().reserve(locations.get().size() + more_triples);
   terms.reserve(more_triples / 2);
 }
 
 void Impl::compact_indexes() {
   facts.write().shrink_to_fit();
-  locations.write().shrink_to_fit();
+  if (locations.get().capacity() > locations.get().size() + locations.get().size() / 8)
+    locations.write().shrink_to_fit();
   sp_index.write().compact();
   po_index.write().compact();
   subject_predicates.write().compact();
@@ -293,51 +294,60 @@ TermId Impl::find_iri(std::string_view iri) const {
   return terms.find(TermKind::Iri, iri, kNoTerm, {}, text_hash(iri));
 }
 
-bool Impl::insert(const Triple& t, std::uint8_t flag) {
-  auto [f, fresh] = facts.try_emplace(t, flag);
-  if (!fresh) {
-    const std::uint8_t before = *f;
-    *f |= flag;
-    if (!(before & kAsserted) && (flag & kAsserted)) {
-      ++asserted_count;
-      if (before & kInferred) --inferred_count;  // counted once, as asserted
-    }
-    return false;
-  }
-  if (flag & kAsserted)
+std::pair<FactBits*, std::uint8_t> Impl::add_flag(const Triple& t, std::uint8_t flag) {
+  FactBits* f = nullptr;
+  if (flag & kAsserted) {
+    auto [entry, fresh] = facts.try_emplace(t, FactBits(kAsserted));
+    f = entry;
+    if (!fresh) return {f, kAsserted};
     ++asserted_count;
-  else
+    if (contains(t)) {  // was entailed: now counted once, as asserted
+      --inferred_count;
+      return {f, kInferred};
+    }
+  } else {
+    if (contains(t)) return {nullptr, kInferred};  // (or asserted: not looked up)
     ++inferred_count;
+  }
   if (sp_index.append(pair_key(t.subject, t.predicate), t.object))
     subject_predicates.append(t.subject, t.predicate);
   po_index.append(pair_key(t.predicate, t.object), t.subject);
-  return true;
+  return {f, std::uint8_t{0}};
 }
 
 void Impl::erase(const Triple& t) {
-  const std::uint8_t* f = facts.find_value(t);
-  if (!f) return;
-  if (*f & kAsserted)
+  if (!contains(t)) return;
+  if (facts.find_value(t)) {
     --asserted_count;
-  else
+    facts.erase(t);
+  } else {
     --inferred_count;
-  facts.erase(t);
+  }
   if (sp_index.remove(pair_key(t.subject, t.predicate), t.object))
     subject_predicates.remove(t.subject, t.predicate);
   po_index.remove(pair_key(t.predicate, t.object), t.subject);
 }
 
 bool Impl::assert_triple(const Triple& t, CompactLocation where) {
-  const std::uint8_t before = flags(t);
-  insert(t, kAsserted);
-  if (where.file != 0) locations.try_emplace(t, where);
+  auto [f, before] = add_flag(t, kAsserted);  // f: the asserted triple's entry
+  // The first location read is kept (as for a triple asserted twice).
+  if (where.file != 0 && f->location() == 0) {
+    LocationList& list = locations.write();
+    if (list.empty()) list.emplace_back();  // [0]: no location
+    if (list.size() <= FactBits::kMaxLocation) {
+      f->set_location(static_cast<std::uint32_t>(list.size()));
+      list.push_back(where);
+    }
+  }
   return !(before & kAsserted);
 }
 
 std::optional<SourceLocation> Impl::location_of(const Triple& t) const {
-  auto it = locations.find(t);
-  if (it == locations.end() || it->second.file == 0) return std::nullopt;
-  return SourceLocation{files[it->second.file - 1].string(), it->second.line};
+  const FactBits* f = facts.find_value(t);
+  if (!f || f->location() == 0) return std::nullopt;
+  const CompactLocation& at = locations.get()[f->location()];
+  if (at.file == 0) return std::nullopt;
+  return SourceLocation{files[at.file - 1].string(), at.line};
 }
 
 std::string Impl::where(const Triple& t) const {
@@ -487,10 +497,8 @@ std::optional<std::string> KnowledgeBase::prefix_iri(std::string_view prefix) co
 namespace {
 
 bool described(const Impl& impl, TermId id) {
-  auto it = impl.subject_predicates.find(id);
-  if (it == impl.subject_predicates.end()) return false;
-  for (TermId p : it->second)
-    if (const auto* objs = impl.objects(id, p))
+  for (TermId p : impl.predicates_of(id))
+    if (const auto objs = impl.objects(id, p))
       for (TermId o : *objs)
         if (impl.flags({id, p, o}) & detail::kAsserted) return true;
   return false;
@@ -601,22 +609,20 @@ TermId KnowledgeBase::require(std::string_view name) const {
 // ---- queries --------------------------------------------------------------------------------
 
 std::span<const TermId> KnowledgeBase::objects(TermId subject, TermId predicate) const {
-  const auto* v = impl_->objects(subject, predicate);
-  return v ? std::span<const TermId>(v->data(), v->size()) : std::span<const TermId>();
+  const auto v = impl_->objects(subject, predicate);
+  return v ? std::span<const TermId>(v.data(), v.size()) : std::span<const TermId>();
 }
 std::span<const TermId> KnowledgeBase::subjects(TermId predicate, TermId object) const {
-  const auto* v = impl_->subjects(predicate, object);
-  return v ? std::span<const TermId>(v->data(), v->size()) : std::span<const TermId>();
+  const auto v = impl_->subjects(predicate, object);
+  return v ? std::span<const TermId>(v.data(), v.size()) : std::span<const TermId>();
 }
 TermId KnowledgeBase::object(TermId subject, TermId predicate) const {
-  const auto* v = impl_->objects(subject, predicate);
-  return v && !v->empty() ? v->front() : kNoTerm;
+  const auto v = impl_->objects(subject, predicate);
+  return v ? v.front() : kNoTerm;
 }
 std::vector<Fact> KnowledgeBase::facts_about(TermId subject) const {
   std::vector<Fact> out;
-  auto it = impl_->subject_predicates.find(subject);
-  if (it == impl_->subject_predicates.end()) return out;
-  for (TermId p : it->second)
+  for (TermId p : impl_->predicates_of(subject))
     for (TermId o : objects(subject, p)) {
       const Triple t{subject, p, o};
       out.push_back(
@@ -636,8 +642,9 @@ std::optional<Origin> KnowledgeBase::origin(const Triple& triple) const {
   return (f & detail::kAsserted) ? Origin::Asserted : Origin::Inferred;
 }
 void KnowledgeBase::for_each_fact(const std::function<void(const Fact&)>& fn) const {
-  for (const auto& [t, f] : impl_->facts)
-    fn({t, (f & detail::kAsserted) ? Origin::Asserted : Origin::Inferred});
+  impl_->for_each_triple([&](const Triple& t) {
+    fn({t, impl_->facts.find_value(t) ? Origin::Asserted : Origin::Inferred});
+  });
 }
 
 bool KnowledgeBase::is_instance_of(TermId individual, TermId cls) const {
@@ -727,7 +734,7 @@ namespace {
 
 // The single value of (s, p), or kNoTerm; several distinct values are an error.
 TermId single_value(const Impl& impl, TermId s, TermId p) {
-  const auto* objs = impl.objects(s, p);
+  const auto objs = impl.objects(s, p);
   if (!objs || objs->empty()) return kNoTerm;
   if (objs->size() > 1) {
     // Equal numbers written differently ("0.2" and "0.20"^^xsd:double) are not a conflict.
@@ -881,8 +888,7 @@ Stats KnowledgeBase::stats() const {
   s.load_ms = impl_->load_ms;
   s.entailment_ms = impl_->entailment_ms;
   std::unordered_set<TermId> classes, properties, individuals;
-  for (const auto& [t, f] : impl_->facts) {
-    (void)f;
+  impl_->for_each_triple([&](const Triple& t) {
     if (impl_->term(t.predicate).kind == TermKind::Iri &&
         !builtin_iri(impl_->term(t.predicate).text))
       properties.insert(t.predicate);
@@ -901,7 +907,7 @@ Stats KnowledgeBase::stats() const {
         individuals.insert(t.subject);
       }
     }
-  }
+  });
   s.classes = classes.size();
   s.properties = properties.size();
   s.individuals = individuals.size();

@@ -42,7 +42,7 @@ struct Checker {
   std::vector<Triple> asserted() const {
     std::vector<Triple> v;
     for (const auto& [t, f] : impl.facts)
-      if (f & detail::kAsserted) v.push_back(t);
+      if (f.flags() & detail::kAsserted) v.push_back(t);
     return v;
   }
 
@@ -89,7 +89,7 @@ struct Checker {
       auto range_it = impl.ranges.find(t.predicate);
       // Ranges that are datatypes are kept out of impl.ranges only if literal; look them up here.
       (void)range_it;
-      if (const auto* ranges = impl.objects(t.predicate, impl.wk.rdfs_range)) {
+      if (const auto ranges = impl.objects(t.predicate, impl.wk.rdfs_range)) {
         for (TermId r : *ranges) {
           const Term& range = impl.term(r);
           if (range.kind != TermKind::Iri) continue;
