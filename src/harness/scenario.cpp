@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -327,7 +328,12 @@ Counts run_other_trials(const Mission& mission, std::uint64_t seed, std::size_t 
     }
   };
   std::vector<std::thread> threads;
-  for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  threads.reserve(workers - 1);
+  try {
+    for (std::size_t w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  } catch (const std::system_error&) {
+    // No more threads to be had: the ones started and this one share the trials.
+  }
   work(0);
   for (auto& t : threads) t.join();
   const std::pair<std::size_t, std::exception_ptr>* first = nullptr;

@@ -5,6 +5,7 @@
 // one or two cache lines, copying is a handful of memcpy calls and tear-down frees a few blocks.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -422,7 +423,13 @@ class Cow {
 
   [[nodiscard]] const T& get() const { return *table_; }
   T& write() {
-    if (table_.use_count() > 1) table_ = std::make_shared<T>(*table_);
+    if (table_.use_count() > 1) {
+      table_ = std::make_shared<T>(*table_);
+    } else {
+      // use_count() is a relaxed read: order this write after the reads of an owner that has just
+      // let go of the table on another thread (a snapshot dropped while a live base writes).
+      std::atomic_thread_fence(std::memory_order_acquire);
+    }
     return *table_;
   }
 

@@ -1,5 +1,6 @@
 #include "conversions.hpp"
 
+#include <limits>
 #include <string>
 
 namespace airet::ros {
@@ -33,7 +34,8 @@ std::vector<airet_msgs::CandidateAction> actions_from_json(const nlohmann::order
     m.feasible = a.at("feasible").get<bool>();
     m.decidable = a.at("decidable").get<bool>();
     m.prior = a.at("prior").get<double>();
-    m.reliability = a.value("reliability", 0.0);
+    // `reason --json` (what a mission's events hold) does not carry it: NaN, "not known", not 0.
+    m.reliability = a.value("reliability", std::numeric_limits<double>::quiet_NaN());
     for (const auto& v : a.at("violations")) {
       airet_msgs::Violation mv;
       mv.constraint = text(v, "constraint");

@@ -99,6 +99,7 @@ struct AiretNode::Impl {
   }
 
   ~Impl() {
+    services.clear();  // no new call first (an inline one runs on roscpp's poll thread), then stop
     stopping = true;
     if (reason_thread.joinable()) reason_thread.join();
     if (!options.trace.empty() && !trace.write(options.trace))

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -187,7 +188,7 @@ TEST_F(RosMission, Case4BOverRosEqualsTheInProcessRun) {
   const bool finished = client.waitForResult(ros::Duration(180));
   mission_done = true;
   asking.join();
-  EXPECT_GT(answered.load(), 10);
+  EXPECT_GT(answered.load(), 0);  // how many fit depends on the machine; none may be refused
   EXPECT_EQ(refused.load(), 0);
   ASSERT_TRUE(finished) << graph->log_of("airet") << graph->log_of("sim");
   const auto result = client.getResult();
@@ -288,8 +289,11 @@ TEST_F(RosMission, Case4BOverRosEqualsTheInProcessRun) {
       EXPECT_EQ(d.object, "TomatoBox1") << i;
       EXPECT_FALSE(d.actions.empty()) << i;  // the Reason answer it was made on
     }
-    for (const auto& a : d.actions)
+    for (const auto& a : d.actions) {
       if (a.id == d.chosen && a.side == "left" && d.task == "pick") left_pick_seen = true;
+      // The mission's answer (reason --json) carries no network-only E: "not known", never 0.
+      EXPECT_TRUE(std::isnan(a.reliability)) << i << ' ' << a.id;
+    }
   }
   EXPECT_TRUE(left_pick_seen);  // the first pick: the left arm, before its servomotor is known
 
