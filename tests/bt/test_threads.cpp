@@ -157,12 +157,16 @@ TEST(Groot2Threads, BlackboardRequestsWhileASubtreeWritesThroughARemappedPort) {
   auto publisher = startPublisher(tree, port);
   ASSERT_TRUE(publisher);
   std::atomic<bool> ticking{true};
+  std::atomic<int> answers{0};
   std::thread ticker([&] {
-    for (int i = 0; i < 3000; ++i) tree.tickOnce();
+    // At least 3000 ticks, and on until the client has had its answers while the tree writes: a
+    // fast tree may otherwise finish before the client's first request (10 s at most).
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    for (int i = 0; i < 3000 || (answers < 20 && std::chrono::steady_clock::now() < give_up); ++i)
+      tree.tickOnce();
     ticking = false;
   });
   Groot2Client client(port);
-  int answers = 0;
   while (ticking) {
     const auto reply = client.request('B', std::string("MainTree"));
     ASSERT_EQ(reply.size(), 2u);
