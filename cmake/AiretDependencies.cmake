@@ -1,6 +1,7 @@
 # Every third-party library comes from Debian 12 packages (scripts/install-deps.sh installs them).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # the knowledge room's image cache
 pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 find_package(nlohmann_json 3 REQUIRED)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git ccache
   libgtest-dev libgmock-dev libbenchmark-dev
-  libserd-dev libraptor2-dev libxml2-dev
+  libserd-dev libraptor2-dev libxml2-dev libxxhash-dev
   nlohmann-json3-dev libyaml-cpp-dev libtinyxml2-dev libcli11-dev libfmt-dev libeigen3-dev
   libzmq3-dev cppzmq-dev
   libboost-dev libssl-dev openssl curl  # openssl, curl: the service tests and docs.service run them

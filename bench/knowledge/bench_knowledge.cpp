@@ -1,5 +1,5 @@
-// Knowledge-room speed goals (issue 2): load the AIR-lab store (< 1 ms), load a generated
-// 100,000-triple store (< 0.3 s), typed point lookup (< 100 ns).
+// Knowledge-room speed goals (issues 2 and 10): load the AIR-lab store (< 1 ms: from its image),
+// load a generated 100,000-triple store (< 0.3 s), typed point lookup (< 100 ns).
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -35,6 +35,32 @@ void BM_LoadAirlabStore(benchmark::State& state) {
   state.counters["asserted_triples"] = static_cast<double>(triples);
 }
 BENCHMARK(BM_LoadAirlabStore)->Unit(benchmark::kMillisecond);
+
+// The same load taking the image an earlier load left in an image cache of its own (the ≤ 1 ms
+// of issue 10: checking every file read, mapping and decoding the image).
+void BM_LoadAirlabStoreFromImage(benchmark::State& state) {
+  const auto paths = airlab_store();
+  std::string cache =
+      (std::filesystem::temp_directory_path() / "airet-bench-image-cache-XXXXXX").string();
+  if (::mkdtemp(cache.data()) == nullptr) {
+    state.SkipWithError("cannot make a temporary folder");
+    return;
+  }
+  kn::LoadOptions options;
+  options.image_cache = cache;
+  (void)kn::KnowledgeBase::load(paths, options);
+  if (kn::KnowledgeBase::load(paths, options).stats().image_cache.rfind("loaded", 0) != 0) {
+    state.SkipWithError("the image cache was not used");
+  } else {
+    for (auto _ : state) {
+      auto kb = kn::KnowledgeBase::load(paths, options);
+      benchmark::DoNotOptimize(kb);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(options.image_cache, ec);
+}
+BENCHMARK(BM_LoadAirlabStoreFromImage)->Unit(benchmark::kMicrosecond);
 
 void BM_LoadGeneratedStore(benchmark::State& state) {
   const std::string text =

@@ -23,6 +23,7 @@ from ._core import (  # noqa: F401  (re-exported)
     UnknownNameError,
     Violation,
     ambiguity,
+    default_image_cache,
     risk,
     run_model_json,
     softmax,
@@ -36,6 +37,6 @@ __version__ = "0.1.0"
 __all__ = [
     "Action", "Agent", "Answer", "Diagnostic", "Error", "Factor", "KnowledgeBase",
     "KnowledgeError", "Literal", "ModelError", "QueryError", "Reasoner", "Resource", "TreeError",
-    "UnknownNameError", "Violation", "ambiguity", "bt", "risk", "run_model_json", "softmax",
-    "spm_log", "utils",
+    "UnknownNameError", "Violation", "ambiguity", "bt", "default_image_cache", "risk",
+    "run_model_json", "softmax", "spm_log", "utils",
 ]

@@ -72,14 +72,15 @@ inline std::vector<std::filesystem::path> journals_to_replay(
   return out;
 }
 
-// Loads `paths` and replays `journal` if given, else default_journals(), except `skip` (which the
-// caller opens itself). Each replay is announced on stderr when `announce`.
+// Loads `paths` (through the image cache, knowledge::default_image_cache()) and replays `journal`
+// if given, else default_journals(), except `skip` (which the caller opens itself). Each replay is
+// announced on stderr when `announce`.
 inline knowledge::KnowledgeBase load_with_journals(
     const std::vector<std::filesystem::path>& paths,
     const std::vector<std::filesystem::path>& catalogs, const std::filesystem::path& journal,
     bool collect_errors, const std::optional<std::filesystem::path>& skip, bool announce) {
   return knowledge::load_with_journals(paths, catalogs, journal, collect_errors, skip, announce,
-                                       shipped_vocabulary());
+                                       shipped_vocabulary(), knowledge::default_image_cache());
 }
 
 // Where `kb set` journals an update of `subject` without --journal: the journal of the --kb path

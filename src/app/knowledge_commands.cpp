@@ -408,6 +408,7 @@ void add_stats(Commands& commands, CLI::App* kb_cmd) {
                          {"individuals", s.individuals},
                          {"load_ms", s.load_ms},
                          {"entailment_ms", s.entailment_ms},
+                         {"image_cache", s.image_cache},
                          {"version", kb.version()}};
       std::cout << doc.dump(2) << '\n';
       return;
@@ -416,9 +417,10 @@ void add_stats(Commands& commands, CLI::App* kb_cmd) {
         "files              {}\nasserted triples   {}\ninferred triples   {}\nterms              "
         "{}\nclasses            {}\nproperties         {}\nindividuals        {}\nload time        "
         "  "
-        "{:.3f} ms (entailment {:.3f} ms)\nupdates replayed   {}\n",
+        "{:.3f} ms (entailment {:.3f} ms)\nimage cache        {}\nupdates replayed   {}\n",
         s.files, s.asserted_triples, s.inferred_triples, s.terms, s.classes, s.properties,
-        s.individuals, s.load_ms, s.entailment_ms, kb.version());
+        s.individuals, s.load_ms, s.entailment_ms, s.image_cache.empty() ? "off" : s.image_cache,
+        kb.version());
   });
 }
 
@@ -518,6 +520,20 @@ void add_bench(Commands& commands) {
       results.push_back(measure(
           "kb: load AIR-lab store (parse + entailment)",
           [&] { (void)kn::KnowledgeBase::load(store); }, 200, 5));
+      {
+        // The same load through an image cache of its own (the first load writes the image).
+        std::string cache = (fs::temp_directory_path() / "airet-bench-kb-cache-XXXXXX").string();
+        if (::mkdtemp(cache.data()) == nullptr) throw airet::Error("cannot make " + cache, "io");
+        kn::LoadOptions cached;
+        cached.image_cache = cache;
+        (void)kn::KnowledgeBase::load(store, cached);
+        if (kn::KnowledgeBase::load(store, cached).stats().image_cache.rfind("loaded", 0) == 0)
+          results.push_back(measure(
+              "kb: load AIR-lab store from its image (cache hit)",
+              [&] { (void)kn::KnowledgeBase::load(store, cached); }, 500, 20));
+        std::error_code ec;
+        fs::remove_all(cache, ec);
+      }
       const auto loaded = kn::KnowledgeBase::load(store);
       const kn::Snapshot snap = loaded.snapshot();
       results.push_back(measure(

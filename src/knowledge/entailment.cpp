@@ -111,20 +111,25 @@ void Impl::rebuild_schema() {
     for (TermId c : classes) sc.domain_of_class[c].push_back(p);
   for (const auto& [p, classes] : ranges)
     for (TermId c : classes) sc.range_of_class[c].push_back(p);
+  sc.mark_rules(ranges, terms.size());
+  schema = std::move(next);
+}
+
+void Schema::mark_rules(const std::unordered_map<TermId, std::vector<TermId>>& ranges,
+                        std::size_t term_count) {
   // One byte per term says which rules can fire, so most triples skip the map lookups.
-  sc.rules.assign(terms.size(), 0);
+  rules.assign(term_count, 0);
   auto mark = [&](const std::unordered_map<TermId, std::vector<TermId>>& m, std::uint8_t bit) {
     for (const auto& [id, v] : m)
-      if (!v.empty()) sc.rules[id] |= bit;
+      if (!v.empty()) rules[id] |= bit;
   };
-  mark(sc.property_supers, kRuleSupers);
-  mark(sc.inverses, kRuleInverse);
-  mark(sc.domains, kRuleDomain);
+  mark(property_supers, kRuleSupers);
+  mark(inverses, kRuleInverse);
+  mark(domains, kRuleDomain);
   mark(ranges, kRuleRange);
-  mark(sc.class_supers, kRuleClassSupers);
-  for (TermId p : sc.symmetric) sc.rules[p] |= kRuleSymmetric;
-  for (TermId p : sc.transitive) sc.rules[p] |= kRuleTransitive;
-  schema = std::move(next);
+  mark(class_supers, kRuleClassSupers);
+  for (TermId p : symmetric) rules[p] |= kRuleSymmetric;
+  for (TermId p : transitive) rules[p] |= kRuleTransitive;
 }
 
 bool Impl::derivable(const Triple& t) const {

@@ -140,6 +140,23 @@ class FlatMap {
   }
   V& operator[](const K& key) { return *try_emplace(key).first; }
 
+  // ---- store images (image.cpp): the slot array as it is
+  [[nodiscard]] const std::vector<Slot>& slots() const { return slots_; }
+  // Takes a slot array written by slots(); false (and the map unchanged) when it cannot be one
+  // this map made: an empty array or one within the load limit, so that every probe meets an
+  // empty slot.
+  bool assign_slots(std::vector<Slot> slots) {
+    std::size_t used = 0;
+    for (const Slot& s : slots) used += s.first == K{} ? 0 : 1;
+    if (!slots.empty() && (slots.size() < 16 || used * 5 > slots.size() * 4 ||
+                           slots.size() >= (std::size_t{1} << 32)))
+      return false;
+    slots_ = std::move(slots);
+    size_ = used;
+    capacity_ = slots_.size();
+    return true;
+  }
+
   bool erase(const K& key) {
     V* v = find_value(key);
     if (!v) return false;
@@ -265,6 +282,15 @@ class IdPool {
     free_.fill(kNone);
   }
   [[nodiscard]] std::size_t size() const { return items_.size(); }
+  // ---- store images: a pool laid out afresh (no free room) as its items
+  [[nodiscard]] bool has_free_room() const {
+    return std::any_of(free_.begin(), free_.end(), [](std::uint32_t f) { return f != kNone; });
+  }
+  [[nodiscard]] const std::vector<std::uint32_t>& items() const { return items_; }
+  void assign_items(std::vector<std::uint32_t> items) {
+    items_ = std::move(items);
+    free_.fill(kNone);
+  }
 
  private:
   static constexpr std::uint32_t kNone = ~std::uint32_t{0};
@@ -381,6 +407,32 @@ class IdListMap {
     filter_.clear();
   }
   [[nodiscard]] std::size_t size() const { return map_.size(); }
+  // ---- store images (image.cpp)
+  [[nodiscard]] const Map& map() const { return map_; }
+  [[nodiscard]] const std::vector<std::uint32_t>& pool_items() const { return pool_.items(); }
+  [[nodiscard]] const std::vector<std::uint64_t>& filter() const { return filter_; }
+  // Laid out afresh (every list exact, no free room in the pool): what an image holds.
+  [[nodiscard]] bool compacted() const {
+    if (pool_.has_free_room()) return false;
+    for (const auto& [key, list] : map_)
+      if (list.count() >= 2 && !list.exact()) return false;
+    return true;
+  }
+  // Takes the parts written by map(), pool_items() and filter() of a compacted map; false (and
+  // this map unchanged) unless every list lies inside the pool and every key is in the filter.
+  bool assign(Map map, std::vector<std::uint32_t> pool, std::vector<std::uint64_t> filter) {
+    for (const auto& [key, list] : map) {
+      const std::uint64_t high = key >> 32;
+      if (high >= filter.size() || !(filter[high] & filter_bit(key))) return false;
+      const std::uint32_t n = list.count();
+      if (n >= 2 && (!list.exact() || std::uint64_t{list.at} + n > pool.size())) return false;
+    }
+    map_ = std::move(map);
+    pool_.assign_items(std::move(pool));
+    filter_ = std::move(filter);
+    return true;
+  }
+
   // Lays every list out contiguously again (after a bulk load, whose growth left holes).
   void compact() {
     map_.shrink_to_fit();

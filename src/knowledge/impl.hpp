@@ -161,7 +161,9 @@ class TermChunks {
 struct TermBase {
   TermChunks terms;  // index = TermId; [0] is "no term"
   TermIndex iri, blank, literal;
-  std::unordered_map<std::string, std::vector<TermId>> local_index;  // local name -> IRIs
+  // Every IRI as (text_hash of its local name, id), sorted: local names found without a string
+  // per IRI (an image's terms are indexed in one pass and a sort).
+  std::vector<std::pair<std::uint32_t, TermId>> local_names;
 };
 
 // The term table: a shared frozen base plus the terms interned since (stable addresses, so
@@ -182,6 +184,8 @@ class TermStore {
   void reserve(std::size_t more_terms);
   // The terms as a shared base (a new one when terms were interned since the last freeze).
   [[nodiscard]] std::shared_ptr<const TermBase> frozen() const;
+  // A base of the given terms ([0] is "no term"), indexed (a store image's terms).
+  static std::shared_ptr<const TermBase> indexed(TermChunks terms);
   void reset_to(std::shared_ptr<const TermBase> base);
   // IRIs whose local name (after the last '#', '/' or ':') is `local`.
   [[nodiscard]] std::vector<TermId> with_local_name(std::string_view local) const;
@@ -220,6 +224,9 @@ struct Schema {
   std::unordered_set<TermId> transitive, symmetric;
   std::vector<std::uint8_t> rules;  // kRule* bits by TermId; ids past the end: none
 
+  // Sets `rules` from the maps (every id below term_count; `ranges` is Impl::ranges).
+  void mark_rules(const std::unordered_map<TermId, std::vector<TermId>>& ranges,
+                  std::size_t term_count);
   [[nodiscard]] std::uint8_t rules_of(TermId id) const {
     return id < rules.size() ? rules[id] : std::uint8_t{0};
   }
@@ -287,6 +294,8 @@ struct Impl {
   std::vector<Diagnostic> diagnostics;
   double load_ms = 0;
   double entailment_ms = 0;
+  std::string image_status;     // what the image cache did in the last load (Stats::image_cache)
+  std::size_t fresh_terms = 0;  // terms interned by the constructor
 
   // ---- updates
   std::uint64_t version = 0;
@@ -321,6 +330,11 @@ struct Impl {
   ~Impl();
   // Everything but subscribers and the journal, which belong to one KnowledgeBase object.
   void copy_state_from(const Impl& other);
+  // As constructed: nothing loaded, interned, updated or journalled (what an image replaces).
+  [[nodiscard]] bool is_fresh() const {
+    return files.empty() && facts.empty() && sp_index.empty() && diagnostics.empty() &&
+           version == 0 && journal_fd < 0 && terms.size() == fresh_terms;
+  }
 
   // terms
   TermId intern_iri(std::string_view iri);

@@ -101,6 +101,30 @@ void TermStore::reserve(std::size_t more_terms) {
   literal_.reserve(literal_.size() + more_terms / 2);
 }
 
+namespace {
+// Puts term `id` (already in base.terms) into the base's indexes.
+void index_in_base(TermBase& base, const Term& t, TermId id) {
+  if (id == kNoTerm) return;
+  TermIndex& in = t.kind == TermKind::Iri     ? base.iri
+                  : t.kind == TermKind::Blank ? base.blank
+                                              : base.literal;
+  in.insert(t.kind == TermKind::Literal ? literal_hash(t.text, t.datatype, t.language)
+                                        : text_hash(t.text),
+            id);
+  if (t.kind == TermKind::Iri) base.local_names.emplace_back(text_hash(local_of(t.text)), id);
+}
+}  // namespace
+
+std::shared_ptr<const TermBase> TermStore::indexed(TermChunks terms) {
+  auto base = std::make_shared<TermBase>();
+  base->terms = std::move(terms);
+  base->iri.reserve(base->terms.size());
+  for (std::size_t i = 0; i < base->terms.size(); ++i)
+    index_in_base(*base, base->terms[i], static_cast<TermId>(i));
+  std::sort(base->local_names.begin(), base->local_names.end());
+  return base;
+}
+
 std::shared_ptr<const TermBase> TermStore::frozen() const {
   if (base_ && own_.empty()) return base_;
   auto base = std::make_shared<TermBase>();
@@ -109,25 +133,13 @@ std::shared_ptr<const TermBase> TermStore::frozen() const {
     base->iri = base_->iri;
     base->blank = base_->blank;
     base->literal = base_->literal;
-    base->local_index = base_->local_index;
+    base->local_names = base_->local_names;
   }
   for (std::size_t i = 0; i < own_.size(); ++i) {
-    const Term& t = own_[i];
-    const auto id = static_cast<TermId>(base_size_ + i);
-    base->terms.push_back(t);
-    if (id == kNoTerm) continue;
-    TermIndex& in = t.kind == TermKind::Iri     ? base->iri
-                    : t.kind == TermKind::Blank ? base->blank
-                                                : base->literal;
-    std::uint32_t hash = 0;
-    if (t.kind == TermKind::Literal) {
-      hash = literal_hash(t.text, t.datatype, t.language);
-    } else {
-      hash = text_hash(t.text);
-    }
-    in.insert(hash, id);
-    if (t.kind == TermKind::Iri) base->local_index[std::string(local_of(t.text))].push_back(id);
+    base->terms.push_back(own_[i]);
+    index_in_base(*base, own_[i], static_cast<TermId>(base_size_ + i));
   }
+  std::sort(base->local_names.begin(), base->local_names.end());
   return base;
 }
 
@@ -155,9 +167,14 @@ void TermStore::build_own_local_index() const {
 std::vector<TermId> TermStore::with_local_name(std::string_view local) const {
   build_own_local_index();
   std::vector<TermId> out;
+  if (base_) {
+    const auto& names = base_->local_names;
+    const std::uint32_t hash = text_hash(local);
+    for (auto it = std::lower_bound(names.begin(), names.end(), std::pair(hash, TermId{0}));
+         it != names.end() && it->first == hash; ++it)
+      if (local_of(base_->terms[it->second].text) == local) out.push_back(it->second);
+  }
   const std::string key(local);
-  if (base_)
-    if (auto it = base_->local_index.find(key); it != base_->local_index.end()) out = it->second;
   if (auto it = own_local_.find(key); it != own_local_.end())
     out.insert(out.end(), it->second.begin(), it->second.end());
   return out;
@@ -166,7 +183,9 @@ std::vector<TermId> TermStore::with_local_name(std::string_view local) const {
 std::unordered_map<std::string, std::vector<TermId>> TermStore::all_local_names() const {
   build_own_local_index();
   if (!base_) return own_local_;
-  auto out = base_->local_index;
+  std::unordered_map<std::string, std::vector<TermId>> out;
+  for (const auto& [hash, id] : base_->local_names)
+    out[std::string(local_of(base_->terms[id].text))].push_back(id);
   for (const auto& [local, ids] : own_local_) {
     auto& v = out[local];
     v.insert(v.end(), ids.begin(), ids.end());
@@ -213,6 +232,7 @@ Impl::Impl() {
               {"airet", std::string(vocab::airet)},  {"lab", std::string(vocab::lab)},
               {"cora", std::string(vocab::cora)},    {"corax", std::string(vocab::corax)},
               {"rparts", std::string(vocab::rparts)}};
+  fresh_terms = terms.size();
 }
 
 Impl::~Impl() {
@@ -236,6 +256,7 @@ void Impl::copy_state_from(const Impl& other) {
   diagnostics = other.diagnostics;
   load_ms = other.load_ms;
   entailment_ms = other.entailment_ms;
+  fresh_terms = other.fresh_terms;
   version = other.version;
   subject_versions = other.subject_versions;
 }
@@ -887,6 +908,7 @@ Stats KnowledgeBase::stats() const {
   s.files = impl_->files.size();
   s.load_ms = impl_->load_ms;
   s.entailment_ms = impl_->entailment_ms;
+  s.image_cache = impl_->image_status;
   std::unordered_set<TermId> classes, properties, individuals;
   impl_->for_each_triple([&](const Triple& t) {
     if (impl_->term(t.predicate).kind == TermKind::Iri &&

@@ -16,19 +16,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 
 #include "airet/knowledge/vocabulary.hpp"
+#include "image.hpp"
 #include "impl.hpp"
+#include "load_inputs.hpp"
 #include "prescan.hpp"
 
 namespace airet::knowledge {
 
 namespace fs = std::filesystem;
 using detail::CompactLocation;
+using detail::FileText;
 using detail::Impl;
+using detail::LoadInputs;
+using detail::must_be_xml;
+using detail::PathKind;
 
 namespace {
 
@@ -454,31 +459,6 @@ Syntax syntax_of(const fs::path& path, std::string_view text) {
   return Syntax::Turtle;
 }
 
-// .rdf and .xml files are RDF/XML; only .owl (Protégé saves any syntax under it) is sniffed.
-bool must_be_xml(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == ".rdf" || ext == ".xml";
-}
-
-bool is_owl(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == ".owl";
-}
-
-bool is_loadable(const fs::path& path) {
-  const std::string name = path.filename().string();
-  if (name.empty() || name[0] == '.' || name == "catalog-v001.xml") return false;
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == ".ttl" || ext == ".nt" || ext == ".owl" || ext == ".rdf" || ext == ".xml" ||
-         ext == ".turtle" || ext == ".n3";
-}
-
 std::string file_uri(const fs::path& path) {
   SerdNode node = serd_node_new_file_uri(reinterpret_cast<const uint8_t*>(path.c_str()), nullptr,
                                          nullptr, true);
@@ -497,13 +477,20 @@ struct Catalog {
   std::unordered_set<std::string> read;               // catalog files already read
 };
 
-void read_catalog(Catalog& catalog, const fs::path& path, std::vector<Diagnostic>& diagnostics) {
-  std::error_code ec;
-  const fs::path canonical = fs::weakly_canonical(path, ec);
-  if (!catalog.read.insert(canonical.string()).second) return;
-  if (!fs::exists(path)) return;
+void read_catalog(Catalog& catalog, const fs::path& path, std::vector<Diagnostic>& diagnostics,
+                  LoadInputs& inputs, std::size_t max_bytes) {
+  if (!catalog.read.insert(inputs.canonical(path)).second) return;
+  if (inputs.kind(path) == PathKind::Missing) return;
+  const FileText xml = inputs.read(path, max_bytes);
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+  if (xml.status != FileText::Status::Ok) {
+    diagnostics.push_back({Severity::Error, path.string(), 0, "syntax",
+                           xml.status == FileText::Status::TooLarge
+                               ? "catalog larger than " + std::to_string(max_bytes) + " bytes"
+                               : std::string("cannot read catalog")});
+    return;
+  }
+  if (doc.Parse(xml.text.data(), xml.text.size()) != tinyxml2::XML_SUCCESS) {
     diagnostics.push_back({Severity::Error, path.string(),
                            static_cast<unsigned>(doc.ErrorLineNum()), "syntax",
                            std::string("malformed catalog: ") + doc.ErrorStr()});
@@ -542,7 +529,7 @@ void read_catalog(Catalog& catalog, const fs::path& path, std::vector<Diagnostic
 }
 
 std::optional<fs::path> resolve_import(const Catalog& catalog, const std::string& iri,
-                                       const fs::path& from) {
+                                       const fs::path& from, LoadInputs& inputs) {
   if (auto it = catalog.entries.find(trim_iri(iri)); it != catalog.entries.end()) return it->second;
   if (iri.rfind("file://", 0) == 0) return fs::path(iri.substr(7));
   const std::string trimmed = trim_iri(iri);
@@ -551,8 +538,7 @@ std::optional<fs::path> resolve_import(const Catalog& catalog, const std::string
   const fs::path dir = from.parent_path();
   for (const char* ext : {"", ".ttl", ".owl", ".rdf", ".nt"}) {
     const fs::path candidate = dir / (segment + ext);
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return candidate;
+    if (inputs.kind(candidate) == PathKind::Regular) return candidate;
   }
   return std::nullopt;
 }
@@ -690,6 +676,7 @@ void KnowledgeBase::load_text(std::string_view text, Syntax syntax, const std::s
   const auto start = std::chrono::steady_clock::now();
   const std::size_t first_diag = impl_->diagnostics.size();
   impl_->forget_origin();
+  impl_->image_status.clear();
   (void)parse_text(*impl_, text, syntax, name, "file:///" + name, options, nullptr, nullptr);
   (void)impl_->materialise_all(false);
   impl_->load_ms =
@@ -701,33 +688,48 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
   const auto start = std::chrono::steady_clock::now();
   Impl& impl = *impl_;
   impl.forget_origin();
+  impl.image_status.clear();
+  // The image of the same load (same files, same bytes, same options), when a cache is given
+  // and this knowledge base holds nothing yet; it stands for everything up to the journal.
+  std::optional<detail::ImageCache> cache;
+  std::string key;
+  if (!options.image_cache.empty()) {
+    if (!impl.is_fresh()) {
+      impl.image_status = "not used: the knowledge base already holds knowledge";
+    } else if ((cache = detail::ImageCache::open(options.image_cache, &impl.image_status))) {
+      key = detail::image_key(paths, options);
+      if (auto loaded = cache->load(key, &impl.image_status)) {
+        impl.copy_state_from(*loaded);
+        impl.load_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        impl.entailment_ms = 0;
+        if (options.journal) open_journal(*options.journal);
+        return;
+      }
+    }
+  }
+  detail::LoadInputs inputs(cache ? &cache->digester() : nullptr);
+
   const std::size_t first_diag = impl.diagnostics.size();
   Catalog catalog;
   for (const auto& c : options.catalogs) {
-    if (!fs::exists(c))
+    if (inputs.kind(c) == PathKind::Missing)
       impl.diagnostics.push_back(
           {Severity::Error, c.string(), 0, "import", "catalog file does not exist"});
-    read_catalog(catalog, c, impl.diagnostics);
+    read_catalog(catalog, c, impl.diagnostics, inputs, options.max_file_bytes);
   }
 
   std::vector<fs::path> queue;
   for (const auto& p : paths) {
-    std::error_code ec;
-    if (fs::is_directory(p, ec)) {
-      std::vector<fs::path> inside;
-      for (const auto& entry : fs::directory_iterator(p, ec))
-        if (entry.is_regular_file() && is_loadable(entry.path())) inside.push_back(entry.path());
-      // Turtle and N-Triples first (the canonical saves), then RDF/XML, each in name order: when
-      // a folder holds one ontology in both (x.ttl and its Protégé x.rdf), the Turtle is kept.
-      auto rank = [](const fs::path& f) { return must_be_xml(f) || is_owl(f) ? 1 : 0; };
-      std::sort(inside.begin(), inside.end(), [&](const fs::path& a, const fs::path& b) {
-        return std::pair(rank(a), a) < std::pair(rank(b), b);
-      });
+    const PathKind kind = inputs.kind(p);
+    if (kind == PathKind::Directory) {
+      const auto inside = inputs.loadable_files(p);
       if (inside.empty())
         impl.diagnostics.push_back({Severity::Warning, p.string(), 0, "syntax",
                                     "folder holds no .ttl, .nt, .owl, .rdf or .xml file"});
       queue.insert(queue.end(), inside.begin(), inside.end());
-    } else if (fs::is_regular_file(p, ec)) {
+    } else if (kind == PathKind::Regular) {
       queue.push_back(p);
     } else {
       impl.diagnostics.push_back(
@@ -746,37 +748,29 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
   std::vector<PendingImport> pending;
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const fs::path file = queue[qi];
-    std::error_code ec;
-    const std::string key = fs::weakly_canonical(file, ec).string();
-    if (!loaded.insert(key).second) continue;
-    read_catalog(catalog, file.parent_path() / "catalog-v001.xml", impl.diagnostics);
-    const auto size = fs::file_size(file, ec);
-    if (ec) {
-      impl.diagnostics.push_back({Severity::Error, file.string(), 0, "syntax", "cannot read file"});
-      continue;
-    }
-    if (size > options.max_file_bytes) {
+    if (!loaded.insert(inputs.canonical(file)).second) continue;
+    read_catalog(catalog, file.parent_path() / "catalog-v001.xml", impl.diagnostics, inputs,
+                 options.max_file_bytes);
+    const FileText read = inputs.read(file, options.max_file_bytes);
+    if (read.status == FileText::Status::TooLarge) {
       impl.diagnostics.push_back(
           {Severity::Error, file.string(), 0, "syntax",
            "file larger than " + std::to_string(options.max_file_bytes) + " bytes"});
       continue;
     }
-    std::ifstream in(file, std::ios::binary);
-    std::string text(size, '\0');  // one read, not a byte at a time
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != size) {
+    if (read.status != FileText::Status::Ok) {
       impl.diagnostics.push_back({Severity::Error, file.string(), 0, "syntax", "cannot read file"});
       continue;
     }
     auto imports =
-        parse_text(impl, text, Syntax::Guess, file.string(), file_uri(fs::absolute(file)), options,
-                   &ontology_iris, &ontology_files);
+        parse_text(impl, read.text, Syntax::Guess, file.string(), file_uri(fs::absolute(file)),
+                   options, &ontology_iris, &ontology_files);
     if (!options.follow_imports) continue;
     for (auto& imp : imports) pending.push_back({imp.iri, file, imp.line});
     // Resolve what can be resolved now; the rest waits until every file has been read, since an
     // import may name an ontology that a later file of the same folder defines.
     for (auto& imp : imports) {
-      if (auto target = resolve_import(catalog, imp.iri, file)) queue.push_back(*target);
+      if (auto target = resolve_import(catalog, imp.iri, file, inputs)) queue.push_back(*target);
     }
   }
   if (options.follow_imports) {
@@ -784,9 +778,8 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
       const std::string iri = trim_iri(imp.iri);
       if (std::find(ontology_iris.begin(), ontology_iris.end(), iri) != ontology_iris.end())
         continue;
-      auto target = resolve_import(catalog, imp.iri, imp.from);
-      std::error_code ec;
-      if (target && fs::exists(*target, ec)) continue;
+      auto target = resolve_import(catalog, imp.iri, imp.from, inputs);
+      if (target && inputs.kind(*target) != PathKind::Missing) continue;
       impl.diagnostics.push_back(
           {target ? Severity::Error : Severity::Warning, imp.from.string(), imp.line, "import",
            target ? "owl:imports <" + imp.iri + ">: catalog names " + target->string() +
@@ -799,6 +792,7 @@ void KnowledgeBase::load_paths(const std::vector<fs::path>& paths, const LoadOpt
   (void)impl.materialise_all(false);
   impl.load_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (cache) cache->store(key, impl, inputs.questions(), &impl.image_status);
   if (options.throw_on_error) throw_first_error(impl, first_diag);
   if (options.journal) open_journal(*options.journal);
 }

@@ -147,8 +147,10 @@ std::vector<fs::path> default_journals(const std::vector<fs::path>& paths,
 KnowledgeBase load_with_journals(const std::vector<fs::path>& paths,
                                  const std::vector<fs::path>& catalogs, const fs::path& journal,
                                  bool collect_errors, const std::optional<fs::path>& skip,
-                                 bool announce, const fs::path& vocabulary) {
+                                 bool announce, const fs::path& vocabulary,
+                                 const fs::path& image_cache) {
   kn::LoadOptions options;
+  options.image_cache = image_cache;
   for (const auto& c : catalogs) options.catalogs.emplace_back(c);
   options.throw_on_error = !collect_errors;
   auto kb = kn::KnowledgeBase::load(paths, options);

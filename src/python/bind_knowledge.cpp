@@ -111,6 +111,7 @@ py::dict stats_dict(const kn::Stats& s) {
   d["individuals"] = s.individuals;
   d["files"] = s.files;
   d["load_ms"] = s.load_ms;
+  d["image_cache"] = s.image_cache;
   d["entailment_ms"] = s.entailment_ms;
   return d;
 }
@@ -148,6 +149,14 @@ auto typed(Getter getter) {
 }  // namespace
 
 void bind_knowledge(py::module_& m) {
+  m.def(
+      "default_image_cache",
+      [] {
+        const auto dir = kn::default_image_cache();
+        return dir.empty() ? py::object(py::none()) : py::cast(dir.string());
+      },
+      "The image cache the command line uses ($AIRET_CACHE_DIR, $XDG_CACHE_HOME/airet or "
+      "~/.cache/airet), or None when AIRET_CACHE_DIR is 'off'.");
   py::class_<Literal>(m, "Literal", "An explicit literal for updates: Literal('0.2', 'xsd:double')")
       .def(py::init<std::string, std::string>(), py::arg("lexical"), py::arg("datatype"))
       .def_readonly("lexical", &Literal::lexical)
@@ -170,19 +179,24 @@ void bind_knowledge(py::module_& m) {
   py::class_<Handle, HandlePtr>(m, "KnowledgeBase",
                                 "The knowledge base: OWL files (Turtle, N-Triples, RDF/XML) with "
                                 "entailment, typed access, updates and a journal.")
-      .def(py::init([](const py::object& paths, const py::object& journal, bool follow_imports) {
+      .def(py::init([](const py::object& paths, const py::object& journal, bool follow_imports,
+                       const py::object& image_cache) {
              kn::LoadOptions options;
              options.follow_imports = follow_imports;
              if (!journal.is_none()) options.journal = py::cast<std::filesystem::path>(journal);
+             if (!image_cache.is_none())
+               options.image_cache = py::cast<std::filesystem::path>(image_cache);
              auto files = to_paths(paths);
              auto h = std::make_shared<Handle>();
              without_gil(h->mutex, [&] { h->kb = kn::KnowledgeBase::load(files, options); });
              return h;
            }),
            py::arg("paths") = py::none(), py::kw_only(), py::arg("journal") = py::none(),
-           py::arg("follow_imports") = true,
+           py::arg("follow_imports") = true, py::arg("image_cache") = py::none(),
            "Loads files or folders (a str/path or a list of them); journal: replay and append "
-           "updates to this file.")
+           "updates to this file; image_cache: a folder of store images (e.g. "
+           "airet.default_image_cache()), so that a second load of the same files reads the "
+           "image instead of parsing.")
       .def(
           "load",
           [](Handle& h, const py::object& paths) {

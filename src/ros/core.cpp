@@ -32,7 +32,8 @@ kn::KnowledgeBase load_files(const CoreOptions& options) {
   const fs::path write_journal = update_journal(options);
   return kn::load_with_journals(
       paths, {}, {}, false,
-      write_journal.empty() ? std::nullopt : std::optional<fs::path>(write_journal), false);
+      write_journal.empty() ? std::nullopt : std::optional<fs::path>(write_journal), false, {},
+      kn::default_image_cache());
 }
 
 reasoner::Options reasoner_options(const CoreOptions& o) {

@@ -197,8 +197,9 @@ Service::Service(ServiceOptions options) : state_(std::make_unique<State>()) {
                        "give --journal FILE");
   // As `kb set` loads: the files, every other journal that belongs to them, then the one that
   // takes the updates (replayed and opened for appending).
-  s.master = kn::load_with_journals(s.options.kb, s.options.catalogs, s.options.journal, false,
-                                    s.journal, true, s.options.vocabulary);
+  s.master =
+      kn::load_with_journals(s.options.kb, s.options.catalogs, s.options.journal, false, s.journal,
+                             true, s.options.vocabulary, kn::default_image_cache());
   s.master.open_journal(s.journal);
   s.writer_reasoner = std::make_unique<reasoner::Reasoner>(s.master);
   s.publish();

@@ -70,6 +70,16 @@ def test_journal_survives_a_reload(tmp_path):
     assert plain.value("ServomotorLeftTiago1", "airet:hasHealth") != "Failed"
 
 
+def test_a_second_load_reads_the_image(tmp_path):
+    first = airet.KnowledgeBase(AIRLAB, image_cache=tmp_path)
+    assert first.stats()["image_cache"].startswith("written to ")
+    second = airet.KnowledgeBase(AIRLAB, image_cache=tmp_path)
+    assert second.stats()["image_cache"].startswith("loaded from ")
+    assert second.stats()["asserted_triples"] == first.stats()["asserted_triples"]
+    assert second.value("ServomotorLeftTiago1", "airet:hasHealth") == "Healthy"
+    assert airet.KnowledgeBase(AIRLAB).stats()["image_cache"] == ""
+
+
 def test_save_turtle_round_trips(kb, tmp_path):
     kb.set("CerealBox1", "airet:width", 0.21)
     out = tmp_path / "snapshot.ttl"

@@ -73,7 +73,18 @@ struct LoadOptions {
   std::size_t max_file_bytes = std::size_t{256} << 20;
   // Journal replayed after loading and appended to by every update (see open_journal()).
   std::optional<std::filesystem::path> journal;
+  // Folder of the image cache (docs/knowledge.md, "Image cache"), e.g. default_image_cache();
+  // empty: none. A load into an empty knowledge base that asks the file system the same
+  // questions and gets the same answers as an earlier one (same paths, same bytes in every file
+  // read, same folder listings, same options, same working folder) takes that load's image
+  // instead of parsing; a load without errors leaves its image there. Never an error: a cache
+  // that cannot be used is said in Stats::image_cache and the files are parsed.
+  std::filesystem::path image_cache;
 };
+
+// $AIRET_CACHE_DIR, else $XDG_CACHE_HOME/airet, else $HOME/.cache/airet; empty when
+// AIRET_CACHE_DIR is "off" or nothing is set.
+[[nodiscard]] std::filesystem::path default_image_cache();
 
 struct Stats {
   std::size_t asserted_triples = 0;
@@ -85,6 +96,9 @@ struct Stats {
   std::size_t files = 0;
   double load_ms = 0;        // parse + entailment of the last load() call
   double entailment_ms = 0;  // part of load_ms spent materialising
+  // What the image cache did in the last load: "loaded from FILE", "written to FILE", or why
+  // it was not used; empty without LoadOptions::image_cache.
+  std::string image_cache;
 };
 
 // A literal or resource value for the update API.

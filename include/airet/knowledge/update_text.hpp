@@ -26,13 +26,15 @@ std::vector<std::filesystem::path> default_journals(const std::vector<std::files
                                                     const std::filesystem::path& vocabulary,
                                                     bool warn = true);
 
-// Loads `paths` and replays `journal` if given, else default_journals(), except `skip` (which
-// the caller opens itself). Each replay is announced on stderr when `announce`.
+// Loads `paths` (through the image cache `image_cache`, if not empty: LoadOptions::image_cache)
+// and replays `journal` if given, else default_journals(), except `skip` (which the caller opens
+// itself). Each replay is announced on stderr when `announce`.
 KnowledgeBase load_with_journals(const std::vector<std::filesystem::path>& paths,
                                  const std::vector<std::filesystem::path>& catalogs,
                                  const std::filesystem::path& journal, bool collect_errors,
                                  const std::optional<std::filesystem::path>& skip, bool announce,
-                                 const std::filesystem::path& vocabulary = {});
+                                 const std::filesystem::path& vocabulary = {},
+                                 const std::filesystem::path& image_cache = {});
 
 // The value for `property` written as `text`: a resource for object properties (or a known
 // name), else a literal typed by the property's declared range, else a number or a string.
