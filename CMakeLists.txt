@@ -51,6 +51,9 @@ include(cmake/AiretDependencies.cmake)
 
 if(AIRET_BUILD_TESTS)
   enable_testing()
+  # Tests keep their store images in the build tree, not in the user's ~/.cache/airet
+  # (docs/knowledge.md, "Image cache"): a CTest ENVIRONMENT_MODIFICATION entry.
+  set(AIRET_TEST_IMAGE_CACHE "AIRET_CACHE_DIR=set:${CMAKE_BINARY_DIR}/test-image-cache")
   include(GoogleTest)
 endif()
 

@@ -48,7 +48,8 @@ function(airet_add_tests room)
   target_include_directories(test_${room} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(test_${room} airet)
   gtest_discover_tests(test_${room} DISCOVERY_MODE PRE_TEST
-                       PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1")
+                       PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1"
+                                  ENVIRONMENT_MODIFICATION "${AIRET_TEST_IMAGE_CACHE}")
 endfunction()
 
 # Fuzz builds (clang): every library is instrumented for coverage; the fuzz binaries add the driver.

@@ -7,6 +7,7 @@
 // the AIR-lab store is ready in a fraction of the time its parse and entailment take.
 #include "image.hpp"
 
+#include <dirent.h>
 #include <elf.h>
 #include <fcntl.h>
 #include <link.h>
@@ -20,6 +21,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -73,7 +76,7 @@ const char kAnchor = 0;
 std::uint64_t code_fingerprint() {
   static const std::uint64_t value = [] {
     struct Found {
-      std::string ids;
+      std::vector<std::string> ids;  // sorted before hashing: load order differs by program
       bool own = false;
     } found;
     dl_iterate_phdr(
@@ -94,6 +97,8 @@ std::uint64_t code_fingerprint() {
           for (int i = 0; i < info->dlpi_phnum; ++i) {
             const auto& ph = info->dlpi_phdr[i];
             if (ph.p_type != PT_NOTE) continue;
+            // Note entries: a 12-byte header, the name and the descriptor, each padded to the
+            // segment's alignment (4, or 8 for .note.gnu.property) from the entry's start.
             const std::size_t align = ph.p_align > 4 ? ph.p_align : 4;
             auto pad = [align](std::size_t n) { return (n + align - 1) / align * align; };
             const char* at = reinterpret_cast<const char*>(info->dlpi_addr + ph.p_vaddr);
@@ -102,26 +107,31 @@ std::uint64_t code_fingerprint() {
               ElfW(Nhdr) note;
               std::memcpy(&note, at, sizeof note);
               const char* note_name = at + sizeof note;
-              const char* desc = note_name + pad(note.n_namesz);
-              if (desc + note.n_descsz > end) break;
+              const std::size_t desc_at = pad(sizeof note + note.n_namesz);
+              if (static_cast<std::size_t>(end - at) < desc_at + note.n_descsz) break;
+              const char* desc = at + desc_at;
               if (note.n_type == NT_GNU_BUILD_ID && note.n_namesz == 4 &&
                   std::memcmp(note_name, "GNU", 4) == 0) {
-                out.ids.append(desc, note.n_descsz).push_back('|');
+                out.ids.emplace_back(desc, note.n_descsz);
                 out.own = out.own || own;
               }
-              at = desc + pad(note.n_descsz);
+              at += pad(desc_at + note.n_descsz);
             }
           }
           return 0;
         },
         &found);
+    std::sort(found.ids.begin(), found.ids.end());
+    std::string all;
+    for (const auto& id : found.ids) all.append(id).push_back('|');
     if (!found.own) {
-      // no build id to tell this build by: images are for this process only
+      // no build id to tell this build by (linked with --build-id=none): images are for this
+      // process only
       char random[16] = {};
       (void)::getrandom(random, sizeof random, 0);
-      found.ids.append(random, sizeof random);
+      all.append(random, sizeof random);
     }
-    return static_cast<std::uint64_t>(XXH3_64bits(found.ids.data(), found.ids.size()));
+    return static_cast<std::uint64_t>(XXH3_64bits(all.data(), all.size()));
   }();
   return value;
 }
@@ -522,10 +532,15 @@ bool write_all(int fd, std::string_view bytes) {
   return true;
 }
 
-// A regular file of this user, not a link, mapped whole if its size is within [min, max].
-std::optional<MappedFile> map_private_file(const fs::path& path, std::uint64_t min,
+// Every file operation below is relative to the descriptor of kb/, opened once and checked once
+// (this user's, mode 0700, not a link): whoever renames folders above it afterwards cannot send
+// a read, a write or a removal anywhere else.
+
+// A regular file of this user in the folder, not a link, mapped whole if its size is in
+// [min, max].
+std::optional<MappedFile> map_private_file(int dir, const std::string& name, std::uint64_t min,
                                            std::uint64_t max, std::string* why) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  const int fd = ::openat(dir, name.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (fd < 0) {
     *why = errno == ENOENT ? "none" : errno_text();
     return std::nullopt;
@@ -546,11 +561,25 @@ std::optional<MappedFile> map_private_file(const fs::path& path, std::uint64_t m
   return out;
 }
 
-// Writes `bytes` to a new temporary file in `folder`; its path, or empty (and *why).
-fs::path write_temporary(const fs::path& folder, std::string_view bytes, std::string* why,
-                         bool durable = false) {
-  std::string name = (folder / "tmp.XXXXXX").string();
-  const int fd = ::mkstemp(name.data());
+std::string random_hex(std::size_t bytes) {
+  std::string raw(bytes, '\0');
+  if (::getrandom(raw.data(), raw.size(), 0) != static_cast<ssize_t>(raw.size()))
+    throw std::runtime_error("no random bytes: " + errno_text());
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : raw) {
+    out.push_back(kDigits[c >> 4]);
+    out.push_back(kDigits[c & 15]);
+  }
+  return out;
+}
+
+// Writes `bytes` to a new temporary file in the folder; its name, or empty (and *why).
+std::string write_temporary(int dir, std::string_view bytes, std::string* why,
+                            bool durable = false) {
+  const std::string name = "tmp." + random_hex(8);
+  const int fd =
+      ::openat(dir, name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
   if (fd < 0) {
     *why = errno_text();
     return {};
@@ -559,23 +588,24 @@ fs::path write_temporary(const fs::path& folder, std::string_view bytes, std::st
   if (!ok) *why = errno_text();
   if (::close(fd) != 0 && ok) *why = errno_text();
   if (!ok) {
-    ::unlink(name.c_str());
+    ::unlinkat(dir, name.c_str(), 0);
     return {};
   }
   return name;
 }
 
-// The cache's secret: read, or made once (link() publishes it only if no other process did).
-std::optional<std::string> cache_secret(const fs::path& folder, std::string* why) {
-  const fs::path path = folder / "secret";
+// The cache's secret: read, or made once (linkat() publishes it only if no other process did).
+std::optional<std::string> cache_secret(int dir, std::string* why) {
+  const std::string name = "secret";
   std::string problem;
-  if (auto s = map_private_file(path, Digester::kSecretBytes, Digester::kSecretBytes, &problem))
+  if (auto s =
+          map_private_file(dir, name, Digester::kSecretBytes, Digester::kSecretBytes, &problem))
     return std::string(s->bytes());
   // A secret of the wrong size (cut short by a crash) is replaced: the images digested with it
   // then fail their digest and are made again.
   const bool replace = problem == "unexpected size";
   if (problem != "none" && !replace) {
-    *why = path.string() + ": " + problem;
+    *why = "secret: " + problem;
     return std::nullopt;
   }
   std::string secret(Digester::kSecretBytes, '\0');
@@ -583,25 +613,26 @@ std::optional<std::string> cache_secret(const fs::path& folder, std::string* why
     *why = "no random bytes: " + errno_text();
     return std::nullopt;
   }
-  const fs::path tmp = write_temporary(folder, secret, why, /*durable=*/true);
+  const std::string tmp = write_temporary(dir, secret, why, /*durable=*/true);
   if (tmp.empty()) return std::nullopt;
   if (replace) {
-    if (::rename(tmp.c_str(), path.c_str()) == 0) return secret;
-    *why = path.string() + ": " + errno_text();
-    ::unlink(tmp.c_str());
+    if (::renameat(dir, tmp.c_str(), dir, name.c_str()) == 0) return secret;
+    *why = "secret: " + errno_text();
+    ::unlinkat(dir, tmp.c_str(), 0);
     return std::nullopt;
   }
-  const bool linked = ::link(tmp.c_str(), path.c_str()) == 0;
+  const bool linked = ::linkat(dir, tmp.c_str(), dir, name.c_str(), 0) == 0;
   const int link_errno = errno;
-  ::unlink(tmp.c_str());
+  ::unlinkat(dir, tmp.c_str(), 0);
   if (linked) return secret;
   if (link_errno != EEXIST) {
-    *why = path.string() + ": " + std::strerror(link_errno);
+    *why = "secret: " + std::string(std::strerror(link_errno));
     return std::nullopt;
   }
-  if (auto s = map_private_file(path, Digester::kSecretBytes, Digester::kSecretBytes, &problem))
+  if (auto s =
+          map_private_file(dir, name, Digester::kSecretBytes, Digester::kSecretBytes, &problem))
     return std::string(s->bytes());
-  *why = path.string() + ": " + problem;
+  *why = "secret: " + problem;
   return std::nullopt;
 }
 
@@ -615,52 +646,65 @@ std::string hex(const Digest128& d) {
 
 }  // namespace
 
+ImageCache::ImageCache(ImageCache&& other) noexcept
+    : folder_(std::move(other.folder_)),
+      dir_(std::exchange(other.dir_, -1)),
+      digester_(std::move(other.digester_)) {}
+
+ImageCache& ImageCache::operator=(ImageCache&& other) noexcept {
+  std::swap(folder_, other.folder_);
+  std::swap(dir_, other.dir_);
+  std::swap(digester_, other.digester_);
+  return *this;
+}
+
+ImageCache::~ImageCache() {
+  if (dir_ >= 0) ::close(dir_);
+}
+
 std::optional<ImageCache> ImageCache::open(const fs::path& folder, std::string* status) {
   const fs::path kb = folder / "kb";
-  struct stat st {};
-  // Whoever may rename entries of the folder holding kb/ could swap kb/ for a link after the
-  // checks below: that folder must be this user's (or root's), and others may write into it only
-  // when it is sticky (as /tmp is).
-  if (::stat(folder.c_str(), &st) == 0 &&
-      ((st.st_uid != ::geteuid() && st.st_uid != 0) ||
-       ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0 && (st.st_mode & S_ISVTX) == 0))) {
-    *status = "not used: " + folder.string() + " may be changed by other users";
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (::mkdir(kb.c_str(), 0700) != 0 && errno != EEXIST) {
+    *status = "not used: cannot make " + kb.string() + ": " + errno_text();
     return std::nullopt;
   }
-  if (::lstat(kb.c_str(), &st) != 0) {
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (::mkdir(kb.c_str(), 0700) != 0 && errno != EEXIST) {
-      *status = "not used: cannot make " + kb.string() + ": " + errno_text();
-      return std::nullopt;
-    }
-    if (::lstat(kb.c_str(), &st) != 0) {
-      *status = "not used: " + kb.string() + ": " + errno_text();
-      return std::nullopt;
-    }
+  const int dir = ::open(kb.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (dir < 0) {
+    *status = "not used: " + kb.string() + ": " + errno_text();
+    return std::nullopt;
   }
   // Images are trusted as far as the folder is: it must be this user's alone.
-  if (!S_ISDIR(st.st_mode) || st.st_uid != ::geteuid() || (st.st_mode & 077) != 0) {
+  struct stat st {};
+  if (::fstat(dir, &st) != 0 || st.st_uid != ::geteuid() || (st.st_mode & 077) != 0) {
+    ::close(dir);
     *status = "not used: " + kb.string() + " is not a folder of this user's alone (mode 0700)";
     return std::nullopt;
   }
   std::string why;
-  auto secret = cache_secret(kb, &why);
+  auto secret = cache_secret(dir, &why);
   if (!secret) {
-    *status = "not used: " + why;
+    ::close(dir);
+    *status = "not used: " + kb.string() + ": " + why;
     return std::nullopt;
   }
-  return ImageCache(kb, Digester(std::move(*secret)));
+  return ImageCache(kb, dir, Digester(std::move(*secret)));
 }
 
-fs::path ImageCache::file_for(const std::string& key) const {
-  return folder_ / (hex(digester_.of(key)) + ".kbi");
+std::string ImageCache::file_for(const std::string& key) const {
+  // Named by the build too: builds that share a cache (the CLI, the Python module) keep one
+  // image each instead of replacing each other's.
+  Writer w;
+  w.u64(build_fingerprint());
+  w.str(key);
+  return hex(digester_.of(w.take())) + ".kbi";
 }
 
 std::unique_ptr<Impl> ImageCache::load(const std::string& key, std::string* status) const {
-  const fs::path file = file_for(key);
+  const std::string file = file_for(key);
   std::string why;
-  const auto mapped = map_private_file(file, kHeaderBytes, kMaxImageBytes, &why);
+  const auto mapped = map_private_file(dir_, file, kHeaderBytes, kMaxImageBytes, &why);
   if (!mapped) {
     *status = why == "none" ? "" : "unreadable (" + why + ")";
     return nullptr;
@@ -695,7 +739,7 @@ std::unique_ptr<Impl> ImageCache::load(const std::string& key, std::string* stat
       *status = "stale: what it was made from changed";
       return nullptr;
     }
-    *status = "loaded from " + file.string();
+    *status = "loaded from " + (folder_ / file).string();
     return std::move(image.impl);
   } catch (const KnowledgeError& e) {
     *status = std::string("damaged (") + e.what() + ")";
@@ -742,52 +786,62 @@ void ImageCache::write_image(const std::string& key, const Impl& impl,
   w.u64(digest.high);
   w.raw(payload.data(), payload.size());
   std::string why;
-  const fs::path tmp = write_temporary(folder_, w.take(), &why);
-  const fs::path file = file_for(key);
+  const std::string tmp = write_temporary(dir_, w.take(), &why);
   if (tmp.empty()) {
     *status += "not written: " + why;
     return;
   }
+  const std::string file = file_for(key);
   // No fsync: an image cut short by a crash fails its digest and is made again.
-  if (::rename(tmp.c_str(), file.c_str()) != 0) {
+  if (::renameat(dir_, tmp.c_str(), dir_, file.c_str()) != 0) {
     *status += "not written: " + errno_text();
-    ::unlink(tmp.c_str());
+    ::unlinkat(dir_, tmp.c_str(), 0);
     return;
   }
-  *status += "written to " + file.string();
+  *status += "written to " + (folder_ / file).string();
   trim(file);
 }
 
 // Keeps the newest images (file times are coarse: `keep`, the one just written, always stays).
-void ImageCache::trim(const fs::path& keep) const {
+void ImageCache::trim(const std::string& keep) const {
   struct Entry {
-    fs::file_time_type time;
+    std::int64_t time_ns;
     std::uint64_t bytes;
-    fs::path path;
+    std::string name;
   };
+  const int listing = ::dup(dir_);
+  DIR* d = listing >= 0 ? ::fdopendir(listing) : nullptr;
+  if (!d) {
+    if (listing >= 0) ::close(listing);
+    return;
+  }
+  ::rewinddir(d);
   std::vector<Entry> images;
-  std::error_code ec;
-  const auto now = fs::file_time_type::clock::now();
-  for (fs::directory_iterator it(folder_, ec), end; !ec && it != end; it.increment(ec)) {
-    std::error_code entry_ec;
-    const auto time = it->last_write_time(entry_ec);
-    if (entry_ec) continue;
-    const std::string name = it->path().filename().string();
+  std::uint64_t total = 0;
+  struct timespec now {};
+  ::clock_gettime(CLOCK_REALTIME, &now);
+  const std::int64_t now_ns = std::int64_t{now.tv_sec} * 1000000000 + now.tv_nsec;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string name = e->d_name;
+    struct stat st {};
+    if (::fstatat(dir_, name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(st.st_mode))
+      continue;
+    const std::int64_t time_ns = std::int64_t{st.st_mtim.tv_sec} * 1000000000 + st.st_mtim.tv_nsec;
     if (name.rfind("tmp.", 0) == 0) {
       // a temporary file left by a process that died while writing
-      if (now - time > std::chrono::minutes(10)) fs::remove(it->path(), entry_ec);
-    } else if (it->path().extension() == ".kbi" && it->path() != keep) {
-      const auto bytes = it->file_size(entry_ec);
-      images.push_back({time, entry_ec ? 0 : bytes, it->path()});
+      if (now_ns - time_ns > std::int64_t{600} * 1000000000) ::unlinkat(dir_, name.c_str(), 0);
+    } else if (name == keep) {
+      total += static_cast<std::uint64_t>(st.st_size);
+    } else if (name.size() > 4 && name.compare(name.size() - 4, 4, ".kbi") == 0) {
+      images.push_back({time_ns, static_cast<std::uint64_t>(st.st_size), name});
     }
   }
+  ::closedir(d);
   std::sort(images.begin(), images.end(),
-            [](const Entry& a, const Entry& b) { return a.time > b.time; });  // newest first
-  std::error_code keep_ec;
-  std::uint64_t total = fs::file_size(keep, keep_ec);
+            [](const Entry& a, const Entry& b) { return a.time_ns > b.time_ns; });  // newest first
   for (std::size_t i = 0; i < images.size(); ++i) {
     total += images[i].bytes;
-    if (i + 1 >= kMaxImages || total > kMaxTotalBytes) fs::remove(images[i].path, ec);
+    if (i + 1 >= kMaxImages || total > kMaxTotalBytes) ::unlinkat(dir_, images[i].name.c_str(), 0);
   }
 }
 

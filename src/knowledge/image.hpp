@@ -36,8 +36,9 @@ struct DecodedImage {
 // wrote from any other).
 DecodedImage decode_image(std::string_view payload);
 
-// The image files of one cache folder (<folder>/kb, private to the user): named by the digest of
-// their key, a header with the payload's digest, written to a temporary file and renamed.
+// The image files of one cache folder (<folder>/kb, private to the user, held open): named by the
+// digest of their build and key, a header with the payload's digest, written to a temporary file
+// and renamed.
 class ImageCache {
  public:
   // nullopt (and *status says why) when the folder cannot be made or is not private.
@@ -54,14 +55,21 @@ class ImageCache {
   static constexpr std::uint64_t kMaxTotalBytes = std::uint64_t{1} << 30;  // 1 GiB in all
   static constexpr std::uint64_t kMaxImageBytes = std::uint64_t{512} << 20;
 
+  ImageCache(ImageCache&& other) noexcept;
+  ImageCache& operator=(ImageCache&& other) noexcept;
+  ImageCache(const ImageCache&) = delete;
+  ImageCache& operator=(const ImageCache&) = delete;
+  ~ImageCache();
+
  private:
-  ImageCache(std::filesystem::path folder, Digester digester)
-      : folder_(std::move(folder)), digester_(std::move(digester)) {}
-  [[nodiscard]] std::filesystem::path file_for(const std::string& key) const;
+  ImageCache(std::filesystem::path folder, int dir, Digester digester)
+      : folder_(std::move(folder)), dir_(dir), digester_(std::move(digester)) {}
+  [[nodiscard]] std::string file_for(const std::string& key) const;
   void write_image(const std::string& key, const Impl& impl,
                    const std::vector<LoadInputs::Question>& questions, std::string* status) const;
-  void trim(const std::filesystem::path& keep) const;
-  std::filesystem::path folder_;
+  void trim(const std::string& keep) const;
+  std::filesystem::path folder_;  // <cache>/kb, for messages
+  int dir_;                       // its descriptor: every operation is relative to it
   Digester digester_;
 };
 

@@ -1,8 +1,10 @@
 // Lexical forms of the XSD datatypes we read. Neither serd nor raptor checks them
 // ("1.2.3"^^xsd:double parses), so we do.
+#include <locale.h>
+
 #include <array>
 #include <cerrno>
-#include <charconv>
+#include <clocale>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -53,28 +55,15 @@ bool valid_double(std::string_view s) {
   return valid_decimal(s.substr(0, e)) && valid_integer(s.substr(e + 1));
 }
 
-// from_chars, not strtod: the value must not depend on the process's LC_NUMERIC (a library in a
-// program that called setlocale would read "0.5" as 0 in a comma locale).
+// strtod in the C locale, not the process's: a library in a program that called setlocale must
+// not read "0.5" as 0 in a comma locale. (from_chars differs from strtod at the edges of range.)
 double parse_double(std::string_view s) {
   if (s == "INF" || s == "+INF") return HUGE_VAL;
   if (s == "-INF") return -HUGE_VAL;
   if (s == "NaN") return std::nan("");
-  const bool negative = !s.empty() && s.front() == '-';
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double value = 0;
-  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
-  (void)end;
-  if (error == std::errc::result_out_of_range) {
-    // as strtod: too large is infinite, too small is zero (with the sign)
-    const std::string_view digits = negative ? s.substr(1) : s;
-    const auto e = digits.find_first_of("eE");
-    const auto first = digits.find_first_not_of('0');  // without an exponent: 0.000…1 is tiny
-    const bool tiny = e != std::string_view::npos
-                          ? digits.substr(e + 1).starts_with('-')
-                          : first == std::string_view::npos || digits[first] == '.';
-    return tiny ? (negative ? -0.0 : 0.0) : (negative ? -HUGE_VAL : HUGE_VAL);
-  }
-  return value;
+  static const locale_t c_locale = ::newlocale(LC_ALL_MASK, "C", nullptr);
+  const std::string copy(s);
+  return ::strtod_l(copy.c_str(), nullptr, c_locale);
 }
 
 }  // namespace

@@ -106,10 +106,18 @@ std::string LoadInputs::canonical(const fs::path& path) {
 FileText LoadInputs::read(const fs::path& path, std::size_t max_bytes) {
   FileText out;
   Digest128 digest;
-  // O_NONBLOCK: a FIFO planted where a file is expected must not make the load wait.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
+  // Only regular files are opened (a device named by an import, /dev/watchdog say, must never
+  // be), and with O_NONBLOCK: a FIFO swapped in after the check must not make the load wait.
+  // A file too large is said so before it is opened.
   struct stat st {};
-  if (fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+  const bool regular = ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  const bool too_large = regular && static_cast<std::uint64_t>(st.st_size) > max_bytes;
+  const int fd = regular && !too_large
+                     ? ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY)
+                     : -1;
+  if (too_large) {
+    out.status = FileText::Status::TooLarge;
+  } else if (fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
     const auto size = static_cast<std::uint64_t>(st.st_size);
     if (size > max_bytes) {
       out.status = FileText::Status::TooLarge;

@@ -156,7 +156,8 @@ void bind_knowledge(py::module_& m) {
         return dir.empty() ? py::object(py::none()) : py::cast(dir.string());
       },
       "The image cache the command line uses ($AIRET_CACHE_DIR, $XDG_CACHE_HOME/airet or "
-      "~/.cache/airet), or None when AIRET_CACHE_DIR is 'off'.");
+      "~/.cache/airet), or None when AIRET_CACHE_DIR is 'off' or neither HOME nor "
+      "XDG_CACHE_HOME is set.");
   py::class_<Literal>(m, "Literal", "An explicit literal for updates: Literal('0.2', 'xsd:double')")
       .def(py::init<std::string, std::string>(), py::arg("lexical"), py::arg("datatype"))
       .def_readonly("lexical", &Literal::lexical)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -203,14 +204,17 @@ TEST(ImageCache, EveryChangeToWhatWasReadIsNoticed) {
 TEST(ImageCache, OptionsAndTheWorkingFolderNameTheirOwnImage) {
   SmallStore store;
   TempDir cache, other;
-  const fs::path was = fs::current_path();
   // the same relative path from two folders: two stores, two images
+  struct BackToWhereItWas {
+    fs::path was = fs::current_path();
+    ~BackToWhereItWas() { fs::current_path(was); }
+  } guard;
   fs::current_path(store.dir.path());
   (void)KnowledgeBase::load({"abox.ttl"}, cached_in(cache));
   other.write("abox.ttl", std::string(kPrefixes) + "lab:R9 a airet:Robot .\n");
   fs::current_path(other.path());
   const auto here = KnowledgeBase::load({"abox.ttl"}, cached_in(cache));
-  fs::current_path(was);
+  fs::current_path(guard.was);
   EXPECT_TRUE(starts_with(here.stats().image_cache, "written to ")) << here.stats().image_cache;
   EXPECT_NE(here.resolve("lab:R9"), kNoTerm);
   EXPECT_EQ(here.resolve("lab:A1"), kNoTerm);
@@ -293,14 +297,14 @@ TEST(ImageCache, ALinkOrAFolderOthersCanWriteIsNotTrusted) {
   EXPECT_TRUE(starts_with(kb.stats().image_cache, "not used: ")) << kb.stats().image_cache;
   EXPECT_EQ(dump(kb), dump(KnowledgeBase::load(paths)));
   ::chmod((cache.path() / "kb").c_str(), 0700);
-  // the folder holding kb/: others could swap kb/ for a link unless it is sticky
-  ::chmod(cache.path().c_str(), 0777);
+  // kb/ itself a link (to a private folder of this user's): not followed
+  TempDir elsewhere_dir;
+  ::chmod(elsewhere_dir.path().c_str(), 0700);
+  fs::rename(cache.path() / "kb", cache.path() / "kb.moved");
+  fs::create_directory_symlink(elsewhere_dir.path(), cache.path() / "kb");
   kb = KnowledgeBase::load(paths, cached_in(cache));
   EXPECT_TRUE(starts_with(kb.stats().image_cache, "not used: ")) << kb.stats().image_cache;
-  ::chmod(cache.path().c_str(), 01777);
-  kb = KnowledgeBase::load(paths, cached_in(cache));
-  EXPECT_TRUE(starts_with(kb.stats().image_cache, "loaded from ")) << kb.stats().image_cache;
-  ::chmod(cache.path().c_str(), 0700);
+  EXPECT_TRUE(fs::is_empty(elsewhere_dir.path()));
 }
 
 TEST(ImageCache, ALoadWithErrorsLeavesNoImage) {
@@ -386,15 +390,11 @@ namespace {
 detail::DecodedImage decoded_airlab(std::string* payload) {
   TempDir cache;
   const auto kb = KnowledgeBase::load(airlab_store(), cached_in(cache));
-  const auto opened = [&] {
-    std::string status;
-    auto c = detail::ImageCache::open(cache.path(), &status);
-    EXPECT_TRUE(c.has_value()) << status;
-    return c;
-  }();
   std::string status;
+  const auto opened = detail::ImageCache::open(cache.path(), &status);
+  if (!opened) throw std::runtime_error("the image cache was not opened: " + status);
   auto impl = opened->load(detail::image_key(airlab_store(), cached_in(cache)), &status);
-  EXPECT_NE(impl, nullptr) << status;
+  if (!impl) throw std::runtime_error("the AIR-lab image was not read: " + status);
   *payload = detail::encode_image(*impl, {}, "key");
   return detail::decode_image(*payload);
 }

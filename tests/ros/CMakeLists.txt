@@ -25,7 +25,8 @@ endfunction()
 # seconds on a loaded machine) rather than once per test.
 airet_ros_test(test_ros test_node.cpp test_backend.cpp)
 add_test(NAME RosNode COMMAND test_ros)
-set_tests_properties(RosNode PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1" TIMEOUT 120)
+set_tests_properties(RosNode PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1" TIMEOUT 120
+                                         ENVIRONMENT_MODIFICATION "${AIRET_TEST_IMAGE_CACHE}")
 
 # Thesis case 4-B over ROS against the simulated ROS robot, compared with `airet run` (the
 # harness room's command; src/app defines the target after the rooms).
@@ -35,5 +36,6 @@ if("harness" IN_LIST AIRET_ROOMS)
   add_dependencies(test_ros_mission airet)
   add_test(NAME RosMission COMMAND test_ros_mission)
   set_tests_properties(RosMission PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1"
-                                             TIMEOUT 300)
+                                             TIMEOUT 300
+                                             ENVIRONMENT_MODIFICATION "${AIRET_TEST_IMAGE_CACHE}")
 endif()

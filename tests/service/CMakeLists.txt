@@ -14,4 +14,5 @@ if(TARGET airet)
   target_compile_definitions(test_service PRIVATE AIRET_CLI="$<TARGET_FILE:airet>")
 endif()
 gtest_discover_tests(test_service DISCOVERY_MODE PRE_TEST
-                     PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1")
+                     PROPERTIES ENVIRONMENT "UBSAN_OPTIONS=print_stacktrace=1"
+                                ENVIRONMENT_MODIFICATION "${AIRET_TEST_IMAGE_CACHE}")
