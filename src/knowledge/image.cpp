@@ -22,7 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
-#include <stdexcept>
+#include <new>
 #include <type_traits>
 #include <utility>
 
@@ -561,10 +561,10 @@ std::optional<MappedFile> map_private_file(int dir, const std::string& name, std
   return out;
 }
 
+// Hex of `bytes` random bytes; empty when the kernel gives none.
 std::string random_hex(std::size_t bytes) {
   std::string raw(bytes, '\0');
-  if (::getrandom(raw.data(), raw.size(), 0) != static_cast<ssize_t>(raw.size()))
-    throw std::runtime_error("no random bytes: " + errno_text());
+  if (::getrandom(raw.data(), raw.size(), 0) != static_cast<ssize_t>(raw.size())) return {};
   static constexpr char kDigits[] = "0123456789abcdef";
   std::string out;
   for (unsigned char c : raw) {
@@ -577,7 +577,12 @@ std::string random_hex(std::size_t bytes) {
 // Writes `bytes` to a new temporary file in the folder; its name, or empty (and *why).
 std::string write_temporary(int dir, std::string_view bytes, std::string* why,
                             bool durable = false) {
-  const std::string name = "tmp." + random_hex(8);
+  const std::string suffix = random_hex(8);
+  if (suffix.empty()) {
+    *why = "no random bytes: " + errno_text();
+    return {};
+  }
+  const std::string name = "tmp." + suffix;
   const int fd =
       ::openat(dir, name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
   if (fd < 0) {
