@@ -561,17 +561,21 @@ std::optional<MappedFile> map_private_file(int dir, const std::string& name, std
   return out;
 }
 
+std::string to_hex(const unsigned char* bytes, std::size_t n) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.push_back(kDigits[bytes[i] >> 4]);
+    out.push_back(kDigits[bytes[i] & 15]);
+  }
+  return out;
+}
+
 // Hex of `bytes` random bytes; empty when the kernel gives none.
 std::string random_hex(std::size_t bytes) {
   std::string raw(bytes, '\0');
   if (::getrandom(raw.data(), raw.size(), 0) != static_cast<ssize_t>(raw.size())) return {};
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string out;
-  for (unsigned char c : raw) {
-    out.push_back(kDigits[c >> 4]);
-    out.push_back(kDigits[c & 15]);
-  }
-  return out;
+  return to_hex(reinterpret_cast<const unsigned char*>(raw.data()), raw.size());
 }
 
 // Writes `bytes` to a new temporary file in the folder; its name, or empty (and *why).
@@ -641,12 +645,14 @@ std::optional<std::string> cache_secret(int dir, std::string* why) {
   return std::nullopt;
 }
 
+// High half first, each big-endian: the digest as one 128-bit number.
 std::string hex(const Digest128& d) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string out;
-  for (std::uint64_t v : {d.high, d.low})
-    for (int shift = 60; shift >= 0; shift -= 4) out.push_back(kDigits[(v >> shift) & 15]);
-  return out;
+  unsigned char bytes[16];
+  for (int i = 0; i < 8; ++i) {
+    bytes[i] = static_cast<unsigned char>(d.high >> (56 - 8 * i));
+    bytes[8 + i] = static_cast<unsigned char>(d.low >> (56 - 8 * i));
+  }
+  return to_hex(bytes, sizeof bytes);
 }
 
 }  // namespace

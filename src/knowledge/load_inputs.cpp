@@ -27,6 +27,18 @@ Digest128 Digester::of(std::string_view bytes) const {
 }
 
 namespace {
+// Reads n bytes into `into`; false when the file ends (or fails) first.
+bool read_fully(int fd, char* into, std::size_t n) {
+  std::size_t got = 0;
+  while (got < n) {
+    const ssize_t r = ::read(fd, into + got, n - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    got += static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
 std::string lower_extension(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -129,28 +141,16 @@ FileText LoadInputs::read(const fs::path& path, std::size_t max_bytes) {
         replay_buffer_ = std::make_unique_for_overwrite<char[]>(n);
         replay_buffer_size_ = n;
       }
-      std::size_t got = 0;
-      while (got < n) {
-        const ssize_t r = ::read(fd, replay_buffer_.get() + got, n - got);
-        if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) break;
-        got += static_cast<std::size_t>(r);
-      }
-      if (got == n) {
+      if (read_fully(fd, replay_buffer_.get(), n)) {
         out.status = FileText::Status::Ok;
         digest = recorder_->of(std::string_view(replay_buffer_.get(), n));
       }
     } else {
       out.text.resize(static_cast<std::size_t>(size));
-      std::size_t got = 0;
-      while (got < out.text.size()) {
-        const ssize_t n = ::read(fd, out.text.data() + got, out.text.size() - got);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;
-        got += static_cast<std::size_t>(n);
-      }
-      out.status = got == out.text.size() ? FileText::Status::Ok : FileText::Status::Unreadable;
-      if (out.status != FileText::Status::Ok) out.text.clear();
+      if (read_fully(fd, out.text.data(), out.text.size()))
+        out.status = FileText::Status::Ok;
+      else
+        out.text.clear();
     }
   }
   if (fd >= 0) ::close(fd);
